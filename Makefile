@@ -1,0 +1,98 @@
+# walkmech - build, test and run. `make test` runs every test in four builds (see README).
+# Everything is written under build/.
+
+GCC      ?= gcc
+GXX      ?= g++
+CLANG    ?= clang
+ARM_CC   ?= arm-none-eabi-gcc
+ARM_SIZE ?= arm-none-eabi-size
+RV_CC    ?= riscv64-unknown-elf-gcc
+QEMU_ARM ?= qemu-system-arm
+PREFIX   ?= /usr/local
+
+HEADERS  := walkmech.h prosthesis.h muscle.h cmg.h
+TESTS    := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
+EXAMPLES := $(patsubst examples/%.c,%,$(wildcard examples/*.c))
+FLAGSHIP ?= heel_drop
+
+STD      := -std=c99
+WARN     := -Wall -Wextra -Wpedantic -Werror
+FLOATW   := -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion
+M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
+DEPS     := $(HEADERS) tests/check.h
+
+.PHONY: all test examples run cross size qemu-test headers-check install clean
+.SUFFIXES:
+
+all: examples $(addprefix build/gcc-double/,$(TESTS))
+
+# ---- tests: the four builds ----
+build/gcc-double/%: tests/%.c $(DEPS)
+	@mkdir -p $(@D)
+	$(GCC) $(STD) -O2 $(WARN) $< -o $@ -lm
+
+build/gcc-float/%: tests/%.c $(DEPS)
+	@mkdir -p $(@D)
+	$(GCC) $(STD) -O2 $(WARN) $(FLOATW) $< -o $@ -lm
+
+build/clang-asan/%: tests/%.c $(DEPS)
+	@mkdir -p $(@D)
+	$(CLANG) $(STD) -O1 -g $(WARN) -fsanitize=address,undefined -fno-sanitize-recover=all \
+	    -fno-omit-frame-pointer $< -o $@ -lm
+
+build/m4f/%.elf: tests/%.c $(DEPS) tests/m4f/startup.c tests/m4f/mps2_an386.ld
+	@mkdir -p $(@D)
+	$(ARM_CC) $(STD) -O2 $(WARN) $(FLOATW) $(M4F) $(M4F_LINK) tests/m4f/startup.c $< -lm -o $@
+
+test:
+	@sh tests/run.sh
+
+qemu-test:
+	@WM_ONLY=m4f sh tests/run.sh
+
+# Each header alone, as C99 (double and float) and as C++11, with every warning an error.
+headers-check:
+	@mkdir -p build
+	@for h in $(HEADERS); do \
+	  printf '#include "%s"\n' $$h > build/hdr_check.c; \
+	  $(GCC) $(STD) $(WARN) -I. -fsyntax-only build/hdr_check.c || exit 1; \
+	  $(GCC) $(STD) $(WARN) $(FLOATW) -I. -fsyntax-only build/hdr_check.c || exit 1; \
+	  $(GXX) -std=c++11 $(WARN) -I. -x c++ -fsyntax-only build/hdr_check.c || exit 1; \
+	  $(GXX) -std=c++11 $(WARN) -DWM_FLOAT -I. -x c++ -fsyntax-only build/hdr_check.c || exit 1; \
+	  echo "header $$h: alone in C99, C99 float and C++11: ok"; \
+	done
+
+# ---- examples ----
+build/examples/%: examples/%.c $(HEADERS)
+	@mkdir -p $(@D)
+	$(GCC) $(STD) -O2 $(WARN) -I. $< -o $@ -lm
+
+examples: $(addprefix build/examples/,$(EXAMPLES))
+
+run: build/examples/$(FLAGSHIP)
+	./build/examples/$(FLAGSHIP) build/$(FLAGSHIP).csv
+
+# ---- cross builds: the float library for Cortex-M4F and freestanding RISC-V ----
+PROBE := tests/firmware_probe.c
+cross: $(addprefix build/m4f/,$(addsuffix .elf,$(TESTS)))
+	@mkdir -p build/rv
+	$(RV_CC) $(STD) -O2 $(WARN) $(FLOATW) -march=rv32imafc -mabi=ilp32f -ffreestanding \
+	    -DWM_PROBE_FREESTANDING -c $(PROBE) -o build/rv/firmware_probe.o
+	@echo "cross: Cortex-M4F test images built; the firmware probe compiles for freestanding RISC-V"
+
+# Flash and RAM of the firmware probe's hot-path laws, per function, for Cortex-M4F (-Os, float).
+size:
+	@mkdir -p build/m4f
+	$(ARM_CC) $(STD) -Os $(WARN) $(FLOATW) $(M4F) -ffunction-sections -fstack-usage \
+	    -c $(PROBE) -o build/m4f/firmware_probe.o
+	@$(ARM_SIZE) -A build/m4f/firmware_probe.o | grep -E '^\.text\.probe|^section' 
+	@$(ARM_SIZE) build/m4f/firmware_probe.o
+	@echo "stack (bytes, from -fstack-usage):"; sed 's/^.*://' build/m4f/firmware_probe.su
+
+install:
+	install -d $(DESTDIR)$(PREFIX)/include/walkmech
+	install -m 644 $(HEADERS) $(DESTDIR)$(PREFIX)/include/walkmech/
+
+clean:
+	rm -rf build

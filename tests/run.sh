@@ -1,0 +1,90 @@
+#!/bin/sh
+# Runs every test program in the four builds of the walkmech suite and the header checks,
+# adds up their "N passed, M failed" lines and ends with the total. A build whose toolchain
+# is missing prints one SKIP line naming the Debian package; WM_REQUIRE_ALL=1 (set by .ci/run)
+# turns a skip into a failure. WM_ONLY=<build> runs one build.
+set -u
+MAKE=${MAKE:-make}
+tests=$(ls tests/test_*.c | sed 's|tests/||; s|\.c$||')
+total_pass=0
+total_fail=0
+skips=0
+mkdir -p build
+
+tally() { # $1 = label, $2 = log file, $3 = exit status of the run
+    line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$2" | tail -n 1)
+    if [ -z "$line" ]; then
+        echo "$1: no summary line (exit $3)"
+        total_fail=$((total_fail + 1))
+        tail -n 20 "$2"
+        return
+    fi
+    p=${line%% passed*}
+    f=${line#*passed, }
+    f=${f%% failed*}
+    if [ "$3" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; fi
+    total_pass=$((total_pass + p))
+    total_fail=$((total_fail + f))
+    echo "$1: $line"
+    if [ "$f" -ne 0 ]; then grep -A4 '^FAIL' "$2" | head -n 40; fi
+}
+
+skip() { # $1 = build, $2 = missing tool, $3 = Debian package
+    echo "SKIP $1: $2 not found (apt-get install $3)"
+    skips=$((skips + 1))
+}
+
+have() { command -v "$1" >/dev/null 2>&1; }
+
+run_build() { # $1 = build directory name, $2 = runner prefix, $3 = suffix
+    for t in $tests; do
+        if ! $MAKE -s "build/$1/$t$3" >"build/$1-$t.build.log" 2>&1; then
+            echo "$1/$t: build failed"
+            tail -n 30 "build/$1-$t.build.log"
+            total_fail=$((total_fail + 1))
+            continue
+        fi
+        if [ -n "$2" ]; then
+            timeout 600 $2 "build/$1/$t$3" >"build/$1-$t.log" 2>&1
+        else
+            timeout 600 "./build/$1/$t$3" >"build/$1-$t.log" 2>&1
+        fi
+        tally "$1/$t" "build/$1-$t.log" $?
+    done
+}
+
+only=${WM_ONLY:-}
+want() { [ -z "$only" ] || [ "$only" = "$1" ]; }
+
+if want headers; then
+    if $MAKE -s headers-check >build/headers.log 2>&1; then
+        n=$(grep -c ': ok$' build/headers.log)
+        echo "headers: $n passed, 0 failed"
+        total_pass=$((total_pass + n))
+    else
+        echo "headers: FAILED"
+        cat build/headers.log
+        total_fail=$((total_fail + 1))
+    fi
+fi
+if want gcc-double; then run_build gcc-double "" ""; fi
+if want gcc-float; then run_build gcc-float "" ""; fi
+if want clang-asan; then
+    if have "${CLANG:-clang}"; then run_build clang-asan "" ""; else skip clang-asan clang "clang libclang-rt-14-dev"; fi
+fi
+if want m4f; then
+    if ! have "${ARM_CC:-arm-none-eabi-gcc}"; then
+        skip m4f arm-none-eabi-gcc "gcc-arm-none-eabi libnewlib-arm-none-eabi"
+    elif ! have "${QEMU_ARM:-qemu-system-arm}"; then
+        skip m4f qemu-system-arm qemu-system-arm
+    else
+        run_build m4f "${QEMU_ARM:-qemu-system-arm} -M mps2-an386 -nographic -semihosting-config enable=on,target=native -kernel" ".elf"
+    fi
+fi
+
+if [ "${WM_REQUIRE_ALL:-0}" = 1 ] && [ "$skips" -ne 0 ]; then
+    echo "WM_REQUIRE_ALL=1: $skips build(s) skipped"
+    total_fail=$((total_fail + skips))
+fi
+echo "all builds: $total_pass passed, $total_fail failed"
+[ "$total_fail" -eq 0 ]

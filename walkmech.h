@@ -1,0 +1,1023 @@
+/* walkmech.h - the core of walkmech: physics of transfemoral prostheses, header-only C99.
+
+   walkmech 0.1.0, MIT license (see LICENSE at the end of this file and in the repository).
+
+   WHAT IT IS
+   Pure functions for the force laws and the integrator that every walkmech model stands on:
+   configuration (real type, math wrappers, linkage), status codes, planar geometry, a
+   fixed-step RK4 stepper with zero-crossing event location, spring / damper / friction /
+   contact laws with their partial derivatives, a PD torque law, and (issue 5) the WalkMECH
+   device elements. The modules prosthesis.h, muscle.h and cmg.h include this file.
+
+   CONFIGURATION (define before the first #include)
+     WM_FLOAT            wm_real is float (default double). Literals go through WM_R(x).
+     WM_API              linkage of every function (default: static inline). The shared-object
+                         build defines it empty in one translation unit.
+     wm_sin, wm_cos, wm_tan, wm_asin, wm_acos, wm_atan2, wm_sqrt, wm_exp, wm_log, wm_pow,
+     wm_fabs, wm_floor, wm_fmod, wm_tanh, wm_isfinite
+                         math wrappers; define any of them to substitute your own (e.g. a
+                         CMSIS-DSP sine). WM_NO_MATH_H skips <math.h> when all are defined.
+
+   CONVENTIONS (used by every walkmech header)
+     Units       SI and radians: m, s, kg, N, N m, rad, rad/s. Degrees appear only in examples.
+     Plane       sagittal x-z plane: x forward (direction of walking), z up. Planar angles are
+                 counter-clockwise positive as drawn with x to the right and z up (the same
+                 sense as Winter's absolute segment angles). Gravity is -z.
+     Axial       an axial element (spring, damper, friction pair) has a length or coordinate x,
+     elements    x' > 0 when it lengthens (extension). Its force F is TENSION-POSITIVE: F > 0
+                 pulls its two ends together; the force on the coordinate is -F. The power the
+                 element absorbs is F x'; a passive law has F x' >= 0. Rotational elements are
+                 the same with angle q and torque.
+     Contact     the normal force is >= 0 and pushes the body out of the ground; penetration
+                 d > 0 when the body is inside the ground, d' > 0 while it goes deeper.
+     Derivatives each law returns wm_force {f, df_dx, df_dv}: the value and its partial
+                 derivatives with respect to the law's displacement and velocity arguments
+                 (zero where the law does not depend on one), for implicit integrators and
+                 gradient-based design optimisation. At a kink the one-sided derivative of the
+                 branch that holds is returned.
+     Status      functions that can meet bad input return wm_status; force laws that cannot
+                 fail on finite input return their value and document their domain. Finite
+                 valid input never yields NaN or Inf. Every parameter struct has *_check().
+     Purity      no malloc, no static mutable data, no I/O, no errno; state that evolves lives
+                 in caller-owned structs. Reentrant, bounded stack.
+
+   API OVERVIEW
+     wm_status_str                      text of a status code
+     wm_vec2_*                          planar vectors: rotate, add, point velocity
+     wm_rk4_step, wm_rk4_locate,        fixed-step RK4, locating a guard's zero inside a step,
+     wm_rk4_integrate                   integrating an interval with observer and event guard
+     wm_spring_*                        linear (free length, preload, tension/compression only),
+                                        torsional, progressive N-stage (printed and continuous)
+     wm_damper_*                        linear, asymmetric, Coulomb + viscous (seed 004 B-1)
+     wm_friction_*                      regularised Coulomb, viscous, Stribeck, stick/slip step,
+                                        Fourier-series angle profile (seed 003 5.2.2)
+     wm_contact_*                       Hunt-Crossley, WalkMECH eq 11-12 law, Coulomb friction,
+                                        circle-on-ground geometry (seed 000 eqs 1-10)
+     wm_pd_torque                       PD tracking torque (seed 003 eq 4)
+
+   EXAMPLE
+     #define WM_FLOAT
+     #include "walkmech.h"
+     wm_spring_t s = { WM_R(20000.0), WM_R(0.1), WM_R(0.0), WM_SPRING_COMPRESSION_ONLY };
+     wm_force f = wm_spring_linear(&s, WM_R(0.098));    // f.f = -40 N: compressed, pushes out
+
+   SOURCES named in comments
+     seed 000  Unal et al., Modeling of WalkMECH (Univ. Twente)
+     seed 001  Haider, Takhakh, Al-Waily, virtual test platform for prosthetic knees (2022)
+     seed 003  MHSc thesis, All-Terrain knee swing-phase model (Univ. Toronto)
+     seed 004  N. Timmers, 3R60 knee prosthesis and a control moment gyroscope (TU Delft)
+     DESIGN    ../shared/DESIGN.md, "Errata and interpretation of the seeds"
+*/
+#ifndef WALKMECH_H
+#define WALKMECH_H
+
+#define WM_VERSION_MAJOR 0
+#define WM_VERSION_MINOR 1
+#define WM_VERSION_PATCH 0
+#define WM_VERSION_STRING "0.1.0"
+
+#include <stddef.h>
+
+/* ---------------------------------------------------------------------------------------------
+   Configuration
+   ------------------------------------------------------------------------------------------- */
+#ifndef WM_API
+#define WM_API static inline
+#endif
+
+#ifdef WM_FLOAT
+typedef float wm_real;
+#define WM_REAL_EPSILON 1.1920929e-7f
+#else
+typedef double wm_real;
+#define WM_REAL_EPSILON 2.220446049250313e-16
+#endif
+
+/* A literal in the build's precision: WM_R(0.5) is 0.5f in the float build. */
+#define WM_R(x) ((wm_real)(x))
+
+#define WM_PI WM_R(3.14159265358979323846)
+#define WM_DEG WM_R(0.0174532925199432957692) /* rad per degree */
+
+#ifndef WM_NO_MATH_H
+#include <math.h>
+#endif
+
+#ifdef WM_FLOAT
+#define WM_MATH_(name) name##f
+#else
+#define WM_MATH_(name) name
+#endif
+#ifndef wm_sin
+#define wm_sin WM_MATH_(sin)
+#endif
+#ifndef wm_cos
+#define wm_cos WM_MATH_(cos)
+#endif
+#ifndef wm_tan
+#define wm_tan WM_MATH_(tan)
+#endif
+#ifndef wm_asin
+#define wm_asin WM_MATH_(asin)
+#endif
+#ifndef wm_acos
+#define wm_acos WM_MATH_(acos)
+#endif
+#ifndef wm_atan2
+#define wm_atan2 WM_MATH_(atan2)
+#endif
+#ifndef wm_sqrt
+#define wm_sqrt WM_MATH_(sqrt)
+#endif
+#ifndef wm_exp
+#define wm_exp WM_MATH_(exp)
+#endif
+#ifndef wm_log
+#define wm_log WM_MATH_(log)
+#endif
+#ifndef wm_pow
+#define wm_pow WM_MATH_(pow)
+#endif
+#ifndef wm_fabs
+#define wm_fabs WM_MATH_(fabs)
+#endif
+#ifndef wm_floor
+#define wm_floor WM_MATH_(floor)
+#endif
+#ifndef wm_fmod
+#define wm_fmod WM_MATH_(fmod)
+#endif
+#ifndef wm_tanh
+#define wm_tanh WM_MATH_(tanh)
+#endif
+#ifndef wm_isfinite
+#define wm_isfinite(x) isfinite(x)
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------------------------------------
+   Status codes. Zero is success, positive values are information (the call did its work and
+   reports how it ended), negative values are errors (outputs are unspecified unless stated).
+   ------------------------------------------------------------------------------------------- */
+typedef enum wm_status {
+    WM_OK = 0,
+    WM_STOPPED = 1,        /* an observer asked to stop an integration */
+    WM_EVENT = 2,          /* an integration stopped at a guard's zero crossing */
+    WM_EINVAL = -1,        /* NULL pointer, zero size, or an argument of the wrong kind */
+    WM_EDOMAIN = -2,       /* an argument outside the model's domain (h <= 0, k < 0, ...) */
+    WM_ENONFINITE = -3,    /* NaN or Inf in the input, or produced by a callback */
+    WM_ESINGULAR = -4,     /* a matrix or a denominator is singular */
+    WM_ENOBRACKET = -5,    /* the guard does not change sign over the step */
+    WM_ENOCONVERGE = -6    /* an iteration did not reach its tolerance in its bounded count */
+} wm_status;
+
+WM_API const char *wm_status_str(wm_status s);
+
+/* Value of a law and its partial derivatives (see CONVENTIONS). */
+typedef struct wm_force {
+    wm_real f;     /* force (N), torque (N m) or the law's value */
+    wm_real df_dx; /* d f / d displacement (N/m, N m/rad) */
+    wm_real df_dv; /* d f / d velocity (N s/m, N m s/rad) */
+} wm_force;
+
+/* ---------------------------------------------------------------------------------------------
+   Planar geometry (x forward, z up, angles counter-clockwise)
+   ------------------------------------------------------------------------------------------- */
+typedef struct wm_vec2 {
+    wm_real x, z;
+} wm_vec2;
+
+WM_API wm_vec2 wm_vec2_make(wm_real x, wm_real z);
+WM_API wm_vec2 wm_vec2_add(wm_vec2 a, wm_vec2 b);
+WM_API wm_vec2 wm_vec2_sub(wm_vec2 a, wm_vec2 b);
+WM_API wm_vec2 wm_vec2_scale(wm_vec2 a, wm_real s);
+WM_API wm_real wm_vec2_dot(wm_vec2 a, wm_vec2 b);
+WM_API wm_real wm_vec2_cross(wm_vec2 a, wm_vec2 b); /* a.x b.z - a.z b.x */
+WM_API wm_real wm_vec2_norm(wm_vec2 a);
+/* v rotated counter-clockwise by angle theta (rad). */
+WM_API wm_vec2 wm_vec2_rotate(wm_vec2 v, wm_real theta);
+/* Velocity of a body point at offset r from a reference point moving with v and spinning at
+   omega (rad/s, counter-clockwise): v + omega x r = (v.x - omega r.z, v.z + omega r.x). */
+WM_API wm_vec2 wm_vec2_point_velocity(wm_vec2 v, wm_real omega, wm_vec2 r);
+
+/* ---------------------------------------------------------------------------------------------
+   RK4 stepper with event location
+
+   The model is y' = rhs(t, y, ctx) of dimension n. The right-hand side returns WM_OK or an
+   error status, which the stepper passes on. The caller owns every array: `work` holds
+   WM_RK4_WORK_LEN(n) reals and is scratch (its content between calls means nothing).
+   One `ctx` serves the right-hand side, the guard and the observer: they describe one model.
+   ------------------------------------------------------------------------------------------- */
+typedef wm_status (*wm_rhs_fn)(wm_real t, const wm_real *y, wm_real *dydt, void *ctx);
+/* A guard is a scalar function of the state; an event is the instant it crosses zero. */
+typedef wm_real (*wm_guard_fn)(wm_real t, const wm_real *y, void *ctx);
+/* An observer sees each accepted state; returning non-zero stops the integration. */
+typedef int (*wm_observer_fn)(wm_real t, const wm_real *y, void *ctx);
+
+#define WM_RK4_WORK_LEN(n) (8u * (size_t)(n))
+/* Bound on the iterations of event location; the Illinois method needs far fewer. */
+#define WM_RK4_LOCATE_MAX_ITER 200
+/* Bound on the steps of one wm_rk4_integrate call (a guard against h far too small). */
+#define WM_RK4_MAX_STEPS 1000000000.0
+
+typedef struct wm_rk4 {
+    size_t n;        /* state dimension, > 0 */
+    wm_rhs_fn rhs;   /* right-hand side, not NULL */
+    void *ctx;       /* passed to rhs, guard and observer; may be NULL */
+    wm_real *work;   /* WM_RK4_WORK_LEN(n) reals, caller-owned */
+} wm_rk4;
+
+/* One classic RK4 step of size h > 0 from (t, y) into y_out (y_out may be y).
+   WM_EINVAL (NULL, n == 0), WM_EDOMAIN (h <= 0 or not finite), WM_ENONFINITE (t or y not
+   finite, or the step produced a non-finite state), or the rhs's own error. */
+WM_API wm_status wm_rk4_step(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,
+                             wm_real *y_out);
+
+/* Locate the zero of guard g inside the step from (t, y) of size h. The guard must change
+   sign between g(t, y) and g(t + h, y_h), else WM_ENOBRACKET. The state at an instant
+   t + tau inside the step is the RK4 step of size tau from (t, y) (the fixed-step dense
+   output); the root is found by the Illinois variant of regula falsi until the bracket is
+   no wider than tol > 0 (or the guard is exactly zero). On WM_OK, *t_event and y_event hold
+   the bracket's end on the far side of the crossing (the guard there has left the sign it had
+   at t, or is zero), within tol of the true zero in time. */
+WM_API wm_status wm_rk4_locate(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,
+                               wm_guard_fn g, wm_real tol, wm_real *t_event, wm_real *y_event);
+
+/* Integrate from t0 to t1 > t0 with steps of h (the last step is shortened to land on t1),
+   updating y in place. `observe` (may be NULL) sees the initial state and every step's end.
+   `guard` (may be NULL) ends the run at its first zero crossing, located to event_tol: a guard
+   that is exactly zero at the start does not count as crossing there. On return *t_end (may
+   be NULL) is the time y belongs to. Returns WM_OK at t1, WM_STOPPED when the observer asked,
+   WM_EVENT at a crossing, or an error as wm_rk4_step. */
+WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
+                                  wm_real *y, wm_observer_fn observe, wm_guard_fn guard,
+                                  wm_real event_tol, wm_real *t_end);
+
+/* ---------------------------------------------------------------------------------------------
+   Springs (tension-positive: f > 0 when stretched, see CONVENTIONS)
+   ------------------------------------------------------------------------------------------- */
+typedef enum wm_spring_mode {
+    WM_SPRING_BIDIRECTIONAL = 0,   /* pushes and pulls */
+    WM_SPRING_TENSION_ONLY = 1,    /* a cable: f = max(0, linear law) */
+    WM_SPRING_COMPRESSION_ONLY = 2 /* a bumper: f = min(0, linear law) */
+} wm_spring_mode;
+
+typedef struct wm_spring_t {
+    wm_real k;        /* stiffness, N/m (N m/rad for torsion), >= 0 */
+    wm_real x0;       /* free length, m (rad) */
+    wm_real preload;  /* force at the free length, N (N m); tension-positive */
+    wm_spring_mode mode;
+} wm_spring_t;
+
+WM_API wm_status wm_spring_check(const wm_spring_t *p);
+/* f = preload + k (x - x0), then cut to the sign the mode allows (Hooke). */
+WM_API wm_force wm_spring_linear(const wm_spring_t *p, wm_real x);
+/* Torsion spring: tau = k (q - q0), bidirectional, no preload (Hooke). */
+WM_API wm_force wm_spring_torsional(wm_real k, wm_real q0, wm_real q);
+
+/* Multi-stage progressive spring (seed 000 sec III-B, the WalkMECH coupling element C2).
+   Stage 0 acts from the start with stiffness k[0] about the free length x0; stage i >= 1
+   adds k[i] beyond its threshold s[i] (s[1] < s[2] < ...); below s[0] (seed: x < 0) the
+   stiffness is k_low. s[0] is the lower threshold. */
+#define WM_PROGRESSIVE_MAX_STAGES 4
+typedef struct wm_progressive_t {
+    int n_stages;                          /* 1 .. WM_PROGRESSIVE_MAX_STAGES */
+    wm_real x0;                            /* free ("zero") length, m */
+    wm_real k_low;                         /* stiffness below s[0], N/m (seed k0) */
+    wm_real k[WM_PROGRESSIVE_MAX_STAGES];  /* stage stiffnesses, N/m (seed k1, k2, k3), >= 0 */
+    wm_real s[WM_PROGRESSIVE_MAX_STAGES];  /* thresholds, m: s[0] lower bound (seed 0), then
+                                              the engagement points of stages 1.. (seed s1, s2) */
+} wm_progressive_t;
+
+WM_API wm_status wm_progressive_check(const wm_progressive_t *p);
+/* As printed in seed 000 sec III-B: in the band s[j] < x <= s[j+1] the force is
+   (k[0] + ... + k[j]) (x - x0); below s[0] it is k_low (x - x0). It jumps at every threshold
+   unless x0 lies there (DESIGN errata 1): kept to reproduce the paper's model. */
+WM_API wm_force wm_spring_progressive_printed(const wm_progressive_t *p, wm_real x);
+/* Continuous reading (DESIGN errata 1): each stage engages from its own threshold,
+   f = k[0] (x - x0) + sum_{i>=1} k[i] (x - s[i])+ + (k_low - k[0]) min(x - s[0], 0).
+   Equal to the printed law in its first band; continuous everywhere. */
+WM_API wm_force wm_spring_progressive(const wm_progressive_t *p, wm_real x);
+
+/* ---------------------------------------------------------------------------------------------
+   Dampers (tension-positive: f > 0 resists lengthening)
+   ------------------------------------------------------------------------------------------- */
+/* f = c v (viscous). */
+WM_API wm_force wm_damper_linear(wm_real c, wm_real v);
+/* f = c_ext v while lengthening (v > 0), c_comp v while shortening. */
+WM_API wm_force wm_damper_asymmetric(wm_real c_comp, wm_real c_ext, wm_real v);
+
+/* Smooth sign used by every Coulomb-type law: sgn_eps(v) = v / sqrt(v^2 + v_eps^2).
+   |sgn_eps| < 1; it reaches 0.707 at |v| = v_eps and 0.995 at 10 v_eps; slope 1/v_eps at 0.
+   A square root, no exponential: cheap on a Cortex-M4F (hardware VSQRT). v_eps > 0. */
+WM_API wm_real wm_sign_smooth(wm_real v, wm_real v_eps, wm_real *d_dv);
+
+/* Coulomb + viscous damping, seed 004 Table B-1: c(v) = a / |v| + b, that is
+   f = a sgn(v) + b v, with its own (a, b) for compression (v < 0) and extension (v > 0).
+   sgn is regularised over v_eps (wm_sign_smooth). A negative b (the 3R60 swing element,
+   link 8) makes the force fall with speed and reverse above |v| = a / |b|: the law as printed
+   then injects energy (DESIGN errata 3). passive_clamp != 0 sets f = 0 wherever f v < 0. */
+typedef struct wm_coulomb_viscous_t {
+    wm_real a_comp;   /* Coulomb level in compression, N, >= 0 */
+    wm_real b_comp;   /* viscous coefficient in compression, N s/m (may be negative) */
+    wm_real a_ext;    /* Coulomb level in extension, N, >= 0 */
+    wm_real b_ext;    /* viscous coefficient in extension, N s/m (may be negative) */
+    wm_real v_eps;    /* sign regularisation width, m/s, > 0 */
+    int passive_clamp; /* 0: as printed; non-zero: never inject energy */
+} wm_coulomb_viscous_t;
+
+WM_API wm_status wm_coulomb_viscous_check(const wm_coulomb_viscous_t *p);
+WM_API wm_force wm_damper_coulomb_viscous(const wm_coulomb_viscous_t *p, wm_real v);
+
+/* ---------------------------------------------------------------------------------------------
+   Friction (tension-positive: f has the sign of v and resists it; the force on the body is -f)
+   ------------------------------------------------------------------------------------------- */
+/* Regularised Coulomb friction f = f_c sgn_eps(v) (see wm_sign_smooth). */
+WM_API wm_force wm_friction_coulomb(wm_real f_c, wm_real v_eps, wm_real v);
+/* Viscous friction f = c v: the linear damper under its friction name. */
+WM_API wm_force wm_friction_viscous(wm_real c, wm_real v);
+
+/* Stribeck friction (Armstrong-Helouvry 1991; Olsson et al. 1998, Eur. J. Control 4):
+   f = (f_c + (f_s - f_c) exp(-(v/v_s)^2)) sgn_eps(v) + c v. */
+typedef struct wm_stribeck_t {
+    wm_real f_c;      /* Coulomb (kinetic) level, N, >= 0 */
+    wm_real f_s;      /* static (breakaway) level, N, >= f_c */
+    wm_real v_s;      /* Stribeck velocity, m/s, > 0 */
+    wm_real c;        /* viscous coefficient, N s/m, >= 0 */
+    wm_real v_eps;    /* sign regularisation width, m/s, > 0 */
+} wm_stribeck_t;
+
+WM_API wm_status wm_stribeck_check(const wm_stribeck_t *p);
+WM_API wm_force wm_friction_stribeck(const wm_stribeck_t *p, wm_real v);
+
+/* Stick/slip (stiction) friction as a pure step function, the switching model of Karnopp
+   (1985, ASME J. Dyn. Sys. Meas. Control 107) as Simulink's and seed 003's stiction actuator
+   use it: the mode lives in a caller-owned state.
+     STICK: the friction balances the applied force, f = f_applied, while |f_applied| <=
+            f_static; beyond it the joint breaks away: SLIP with f = f_kinetic sgn(f_applied).
+     SLIP:  f = f_kinetic sgn(v) + c v. When the velocity reaches the stick window
+            (|v| <= v_stick, or its sign changed since the last step) and |f_applied| <=
+            f_static, the joint sticks.
+   f_applied is the net force the rest of the model applies to the joint in the +v sense
+   (without this friction). In STICK the caller holds the joint (v = 0, no acceleration);
+   df_dv is c in SLIP and 0 in STICK, df_dx is 0. */
+typedef enum wm_stiction_mode { WM_SLIP = 0, WM_STICK = 1 } wm_stiction_mode;
+
+typedef struct wm_stiction_t {
+    wm_real f_static;   /* breakaway force, N (N m), >= f_kinetic */
+    wm_real f_kinetic;  /* Coulomb level while slipping, N (N m), >= 0 */
+    wm_real c;          /* viscous coefficient while slipping, N s/m, >= 0 */
+    wm_real v_stick;    /* stick window, m/s (rad/s), >= 0 */
+} wm_stiction_t;
+
+typedef struct wm_stiction_state {
+    wm_stiction_mode mode;
+    wm_real v_prev;     /* velocity at the previous step (for the sign-change test) */
+} wm_stiction_state;
+
+WM_API wm_status wm_stiction_check(const wm_stiction_t *p);
+/* Updates *st and returns the friction; st is in/out, nothing else is touched. */
+WM_API wm_force wm_friction_stiction(const wm_stiction_t *p, wm_stiction_state *st, wm_real v,
+                                     wm_real f_applied);
+
+/* Fourier series in an angle or a time, seed 003 sec 5.2.2 (the variable-friction profile of
+   the All-Terrain knee) and sec 6 (hip paths), in Matlab's fourierN form:
+     f(q) = a0 + sum_{k=1..n} (a[k-1] cos(k w q) + b[k-1] sin(k w q)).
+   Evaluated with one sine and one cosine and the angle-addition recurrence. */
+#define WM_FOURIER_MAX_TERMS 8
+typedef struct wm_fourier_t {
+    int n;                              /* harmonics, 0 .. WM_FOURIER_MAX_TERMS */
+    wm_real a0;                         /* constant term */
+    wm_real w;                          /* fundamental frequency, rad per unit of q */
+    wm_real a[WM_FOURIER_MAX_TERMS];    /* cosine coefficients */
+    wm_real b[WM_FOURIER_MAX_TERMS];    /* sine coefficients */
+} wm_fourier_t;
+
+WM_API wm_status wm_fourier_check(const wm_fourier_t *p);
+/* Returns f(q); *d1 = f'(q) and *d2 = f''(q) when not NULL. */
+WM_API wm_real wm_fourier_eval(const wm_fourier_t *p, wm_real q, wm_real *d1, wm_real *d2);
+/* The profile as a law of angle: f = f(q), df_dx = f'(q), df_dv = 0. */
+WM_API wm_force wm_friction_fourier(const wm_fourier_t *p, wm_real q);
+
+/* ---------------------------------------------------------------------------------------------
+   Contact (normal force >= 0 out of the ground; d > 0 penetration, d' > 0 going deeper)
+   ------------------------------------------------------------------------------------------- */
+/* Hunt & Crossley (1975, ASME J. Appl. Mech. 42): f = k d^n + lambda d^n d', zero when
+   separated (d <= 0) and never negative (a fast separation cannot pull). df_dx is with
+   respect to d, df_dv with respect to d'. */
+typedef struct wm_hunt_crossley_t {
+    wm_real k;        /* stiffness, N/m^n, >= 0 */
+    wm_real n;        /* exponent, >= 1 (1.5 for Hertzian contact) */
+    wm_real lambda;   /* damping, N s/m^(n+1), >= 0; Hunt-Crossley's alpha (s/m) is
+                         lambda / (1.5 k), and Lankarani & Nikravesh (1990) give
+                         lambda = 3 k (1 - e^2) / (4 v_impact) for a restitution e */
+} wm_hunt_crossley_t;
+
+WM_API wm_status wm_hunt_crossley_check(const wm_hunt_crossley_t *p);
+WM_API wm_force wm_contact_hunt_crossley(const wm_hunt_crossley_t *p, wm_real d, wm_real d_dot);
+
+/* Regularised Coulomb tangential friction of a contact: f_t = -mu f_n sgn_eps(v_t), the
+   force on the body along the ground (opposes the slip velocity v_t). df_dx is with respect
+   to f_n, df_dv with respect to v_t. */
+WM_API wm_force wm_contact_friction(wm_real mu, wm_real v_eps, wm_real f_n, wm_real v_t);
+
+/* Sagittal circle-on-ground geometry of seed 000 eqs 1-10: a heel or toe profile is a circle
+   of radius r whose centre sits r along the local +z axis of an attachment point fixed in a
+   body (eq 2). Given the body's reference point, angle and velocities, it returns the contact
+   point (the circle's point closest to flat ground at height ground_z, eqs 3-7), the
+   penetration, and the velocity of the body's material point there. For flat ground the
+   normalisation of eq 5 is exact; its epsilon only guards a zero normal and is not needed. */
+typedef struct wm_circle_t {
+    wm_vec2 attach;   /* attachment point in the body frame, m (seed: H_heel in H_p2) */
+    wm_real r;        /* radius, m, > 0 */
+} wm_circle_t;
+
+typedef struct wm_circle_contact {
+    wm_vec2 center;   /* circle centre, world frame, m */
+    wm_vec2 point;    /* contact point on the circle, world frame, m */
+    wm_real d;        /* penetration ground_z - point.z, m (> 0 inside the ground) */
+    wm_real d_dot;    /* rate of penetration, m/s (-v_point.z) */
+    wm_vec2 v_point;  /* velocity of the body's material point at the contact point, m/s */
+    wm_real dz;       /* seed 000 eq 10: point.z - ground_z = -d */
+} wm_circle_contact;
+
+/* origin, theta: the body frame's position (m) and angle (rad, counter-clockwise);
+   v, omega: its velocity (m/s) and angular velocity (rad/s). */
+WM_API wm_circle_contact wm_contact_circle(const wm_circle_t *c, wm_vec2 origin, wm_real theta,
+                                           wm_vec2 v, wm_real omega, wm_real ground_z);
+
+/* WalkMECH's normal law as printed, seed 000 eq 11, in the paper's variables: dz = the
+   contact point's height over the ground (eq 10, negative in contact) and vz = the heel's
+   vertical velocity (eq 9, z up):
+     f = -k dz + l vz  if vz >= 0,   f = -k dz  if vz < 0,   f = 0 if f < 0 or dz >= 0.
+   Read with z up, the damping acts while the heel rises (restitution) and adds force then, so
+   the law as printed can inject energy (DESIGN errata 2); wm_contact_hunt_crossley is the
+   standard alternative. df_dx is with respect to dz, df_dv with respect to vz. */
+WM_API wm_force wm_contact_walkmech_normal(wm_real k, wm_real l, wm_real dz, wm_real vz);
+/* Seed 000 eq 12 tangential force as printed: f_t = mu vx dz in contact (dz < 0), else 0:
+   a viscous drag proportional to the penetration (opposes vx for mu > 0). df_dx is with
+   respect to dz, df_dv with respect to vx. */
+WM_API wm_force wm_contact_walkmech_friction(wm_real mu, wm_real dz, wm_real vx);
+
+/* ---------------------------------------------------------------------------------------------
+   PD torque law (seed 003 eq 4): tau = K (q_ref - q) + C (q_ref' - q'), the ideal torque
+   generator that tracks reference kinematics; optional symmetric saturation.
+   ------------------------------------------------------------------------------------------- */
+typedef struct wm_pd_t {
+    wm_real kp;       /* K, N m/rad, >= 0 */
+    wm_real kd;       /* C, N m s/rad, >= 0 */
+    wm_real tau_max;  /* |tau| limit, N m, > 0; 0 means no limit */
+} wm_pd_t;
+
+WM_API wm_status wm_pd_check(const wm_pd_t *p);
+/* The torque applied to the joint (drives q towards q_ref); df_dx = d tau/d q,
+   df_dv = d tau/d q' (zero while saturated). */
+WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm_real q,
+                             wm_real qd);
+
+/* =============================================================================================
+   Implementation
+   =========================================================================================== */
+
+WM_API const char *wm_status_str(wm_status s)
+{
+    switch (s) {
+    case WM_OK: return "ok";
+    case WM_STOPPED: return "stopped by the observer";
+    case WM_EVENT: return "stopped at an event";
+    case WM_EINVAL: return "invalid argument (NULL pointer or zero size)";
+    case WM_EDOMAIN: return "argument outside the domain";
+    case WM_ENONFINITE: return "non-finite value";
+    case WM_ESINGULAR: return "singular matrix or denominator";
+    case WM_ENOBRACKET: return "guard does not change sign over the step";
+    case WM_ENOCONVERGE: return "iteration did not converge";
+    }
+    return "unknown status";
+}
+
+static inline wm_force wm_force_make_(wm_real f, wm_real df_dx, wm_real df_dv)
+{
+    wm_force r;
+    r.f = f;
+    r.df_dx = df_dx;
+    r.df_dv = df_dv;
+    return r;
+}
+
+/* ---- planar geometry ---- */
+WM_API wm_vec2 wm_vec2_make(wm_real x, wm_real z)
+{
+    wm_vec2 v;
+    v.x = x;
+    v.z = z;
+    return v;
+}
+WM_API wm_vec2 wm_vec2_add(wm_vec2 a, wm_vec2 b) { return wm_vec2_make(a.x + b.x, a.z + b.z); }
+WM_API wm_vec2 wm_vec2_sub(wm_vec2 a, wm_vec2 b) { return wm_vec2_make(a.x - b.x, a.z - b.z); }
+WM_API wm_vec2 wm_vec2_scale(wm_vec2 a, wm_real s) { return wm_vec2_make(a.x * s, a.z * s); }
+WM_API wm_real wm_vec2_dot(wm_vec2 a, wm_vec2 b) { return a.x * b.x + a.z * b.z; }
+WM_API wm_real wm_vec2_cross(wm_vec2 a, wm_vec2 b) { return a.x * b.z - a.z * b.x; }
+WM_API wm_real wm_vec2_norm(wm_vec2 a) { return wm_sqrt(a.x * a.x + a.z * a.z); }
+WM_API wm_vec2 wm_vec2_rotate(wm_vec2 v, wm_real theta)
+{
+    wm_real c = wm_cos(theta), s = wm_sin(theta);
+    return wm_vec2_make(c * v.x - s * v.z, s * v.x + c * v.z); /* planar rotation matrix */
+}
+WM_API wm_vec2 wm_vec2_point_velocity(wm_vec2 v, wm_real omega, wm_vec2 r)
+{
+    return wm_vec2_make(v.x - omega * r.z, v.z + omega * r.x); /* v + omega e_y' x r */
+}
+
+/* ---- RK4 ---- */
+static inline int wm_all_finite_(const wm_real *y, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (!wm_isfinite(y[i])) return 0;
+    return 1;
+}
+
+static inline wm_status wm_rk4_args_(const wm_rk4 *s, const wm_real *y)
+{
+    if (!s || !s->rhs || !s->work || s->n == 0 || !y) return WM_EINVAL;
+    return WM_OK;
+}
+
+/* The step without argument checks; work holds 5 n reals (k1..k4, stage state). */
+static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_real t, wm_real h,
+                                         const wm_real *y, wm_real *y_out, wm_real *work)
+{
+    /* Classic RK4 (Kutta 1901): y + h/6 (k1 + 2 k2 + 2 k3 + k4). */
+    const size_t n = s->n;
+    wm_real *k1 = work, *k2 = work + n, *k3 = work + 2 * n, *k4 = work + 3 * n;
+    wm_real *ys = work + 4 * n;
+    const wm_real half = WM_R(0.5) * h;
+    wm_status st;
+    size_t i;
+    if ((st = s->rhs(t, y, k1, s->ctx)) != WM_OK) return st;
+    for (i = 0; i < n; ++i) ys[i] = y[i] + half * k1[i];
+    if ((st = s->rhs(t + half, ys, k2, s->ctx)) != WM_OK) return st;
+    for (i = 0; i < n; ++i) ys[i] = y[i] + half * k2[i];
+    if ((st = s->rhs(t + half, ys, k3, s->ctx)) != WM_OK) return st;
+    for (i = 0; i < n; ++i) ys[i] = y[i] + h * k3[i];
+    if ((st = s->rhs(t + h, ys, k4, s->ctx)) != WM_OK) return st;
+    for (i = 0; i < n; ++i)
+        y_out[i] = y[i] + (h / WM_R(6.0)) * (k1[i] + WM_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    return wm_all_finite_(y_out, n) ? WM_OK : WM_ENONFINITE;
+}
+
+WM_API wm_status wm_rk4_step(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,
+                             wm_real *y_out)
+{
+    wm_status st = wm_rk4_args_(s, y);
+    if (st != WM_OK || !y_out) return WM_EINVAL;
+    if (!wm_isfinite(h) || h <= WM_R(0.0)) return WM_EDOMAIN;
+    if (!wm_isfinite(t) || !wm_all_finite_(y, s->n)) return WM_ENONFINITE;
+    return wm_rk4_step_raw_(s, t, h, y, y_out, s->work);
+}
+
+static inline int wm_sign_(wm_real x) { return (x > WM_R(0.0)) - (x < WM_R(0.0)); }
+
+/* Locate with the end of the step already known: g0 = g(t, y), g1 = g(t + h, y1) of
+   opposite signs (or g1 == 0). work: 5 n for steps + n for the trial state. */
+static inline wm_status wm_rk4_locate_raw_(const wm_rk4 *s, wm_real t, wm_real h,
+                                           const wm_real *y, wm_guard_fn g, wm_real tol,
+                                           wm_real g0, const wm_real *y1, wm_real g1,
+                                           wm_real *t_event, wm_real *y_event)
+{
+    const size_t n = s->n;
+    wm_real *ytrial = s->work + 5 * n;
+    wm_real a = WM_R(0.0), b = h; /* bracket in tau = time since t */
+    wm_real ga = g0, gb = g1;
+    int side = 0, iter;
+    size_t i;
+    for (i = 0; i < n; ++i) y_event[i] = y1[i];
+    *t_event = t + h;
+    if (gb == WM_R(0.0)) return WM_OK;
+    for (iter = 0; iter < WM_RK4_LOCATE_MAX_ITER && (b - a) > tol; ++iter) {
+        /* Illinois regula falsi (Dowell & Jarratt 1971): halve the weight of a stale end. */
+        wm_real c = (a * gb - b * ga) / (gb - ga), gc;
+        wm_status st;
+        if (!(c > a && c < b)) c = WM_R(0.5) * (a + b); /* guards rounding at tiny brackets */
+        if (!(c > a && c < b)) break;                   /* bracket cannot shrink further */
+        st = wm_rk4_step_raw_(s, t, c, y, ytrial, s->work);
+        if (st != WM_OK) return st;
+        gc = g(t + c, ytrial, s->ctx);
+        if (!wm_isfinite(gc)) return WM_ENONFINITE;
+        if (wm_sign_(gc) == wm_sign_(ga)) {
+            a = c;
+            ga = gc;
+            if (side == -1) gb *= WM_R(0.5);
+            side = -1;
+        } else {
+            b = c;
+            gb = gc;
+            for (i = 0; i < n; ++i) y_event[i] = ytrial[i];
+            *t_event = t + c;
+            if (gc == WM_R(0.0)) return WM_OK;
+            if (side == 1) ga *= WM_R(0.5);
+            side = 1;
+        }
+    }
+    return (b - a) <= tol ? WM_OK : WM_ENOCONVERGE;
+}
+
+static inline int wm_guard_crossed_(wm_real g0, wm_real g1)
+{
+    return g0 != WM_R(0.0) && (g1 == WM_R(0.0) || wm_sign_(g1) != wm_sign_(g0));
+}
+
+WM_API wm_status wm_rk4_locate(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,
+                               wm_guard_fn g, wm_real tol, wm_real *t_event, wm_real *y_event)
+{
+    wm_real g0, g1, *y1;
+    wm_status st = wm_rk4_args_(s, y);
+    if (st != WM_OK || !g || !t_event || !y_event) return WM_EINVAL;
+    if (!wm_isfinite(h) || h <= WM_R(0.0) || !wm_isfinite(tol) || tol <= WM_R(0.0))
+        return WM_EDOMAIN;
+    if (!wm_isfinite(t) || !wm_all_finite_(y, s->n)) return WM_ENONFINITE;
+    y1 = s->work + 6 * s->n;
+    if ((st = wm_rk4_step_raw_(s, t, h, y, y1, s->work)) != WM_OK) return st;
+    g0 = g(t, y, s->ctx);
+    g1 = g(t + h, y1, s->ctx);
+    if (!wm_isfinite(g0) || !wm_isfinite(g1)) return WM_ENONFINITE;
+    if (!wm_guard_crossed_(g0, g1)) return WM_ENOBRACKET;
+    return wm_rk4_locate_raw_(s, t, h, y, g, tol, g0, y1, g1, t_event, y_event);
+}
+
+WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
+                                  wm_real *y, wm_observer_fn observe, wm_guard_fn guard,
+                                  wm_real event_tol, wm_real *t_end)
+{
+    const size_t n = s ? s->n : 0;
+    wm_real *y1, *yev, t = t0, g0 = WM_R(0.0);
+    double steps_d;
+    long k, steps;
+    size_t i;
+    wm_status st = wm_rk4_args_(s, y);
+    if (t_end) *t_end = t0;
+    if (st != WM_OK) return WM_EINVAL;
+    if (!wm_isfinite(t0) || !wm_isfinite(t1) || !wm_all_finite_(y, n)) return WM_ENONFINITE;
+    if (!wm_isfinite(h) || h <= WM_R(0.0) || !(t1 > t0)) return WM_EDOMAIN;
+    if (guard && (!wm_isfinite(event_tol) || event_tol <= WM_R(0.0))) return WM_EDOMAIN;
+    steps_d = (double)((t1 - t0) / h);
+    if (steps_d > WM_RK4_MAX_STEPS) return WM_EDOMAIN;
+    steps = (long)steps_d;
+    /* one more (shortened) step unless the interval is a whole number of steps to rounding */
+    if ((double)steps < steps_d * (1.0 - 1e-9)) ++steps;
+    if (steps < 1) steps = 1;
+    y1 = s->work + 6 * n;
+    yev = s->work + 7 * n;
+    if (observe && observe(t, y, s->ctx)) return WM_STOPPED;
+    if (guard) {
+        g0 = guard(t, y, s->ctx);
+        if (!wm_isfinite(g0)) return WM_ENONFINITE;
+    }
+    for (k = 1; k <= steps; ++k) {
+        /* time from the step index, not by accumulation, and the last step lands on t1 */
+        wm_real tn = (k == steps) ? t1 : t0 + (wm_real)k * h;
+        wm_real hk = tn - t;
+        if ((st = wm_rk4_step_raw_(s, t, hk, y, y1, s->work)) != WM_OK) return st;
+        if (guard) {
+            wm_real g1 = guard(tn, y1, s->ctx);
+            if (!wm_isfinite(g1)) return WM_ENONFINITE;
+            if (wm_guard_crossed_(g0, g1)) {
+                wm_real tev;
+                st = wm_rk4_locate_raw_(s, t, hk, y, guard, event_tol, g0, y1, g1, &tev, yev);
+                if (st != WM_OK) return st;
+                for (i = 0; i < n; ++i) y[i] = yev[i];
+                if (t_end) *t_end = tev;
+                if (observe) (void)observe(tev, y, s->ctx);
+                return WM_EVENT;
+            }
+            if (g1 != WM_R(0.0)) g0 = g1;
+        }
+        for (i = 0; i < n; ++i) y[i] = y1[i];
+        t = tn;
+        if (t_end) *t_end = t;
+        if (observe && observe(t, y, s->ctx)) return WM_STOPPED;
+    }
+    return WM_OK;
+}
+
+/* ---- springs ---- */
+WM_API wm_status wm_spring_check(const wm_spring_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->x0) || !wm_isfinite(p->preload) || !wm_isfinite(p->k))
+        return WM_ENONFINITE;
+    if (p->k < WM_R(0.0)) return WM_EDOMAIN;
+    if (p->mode != WM_SPRING_BIDIRECTIONAL && p->mode != WM_SPRING_TENSION_ONLY &&
+        p->mode != WM_SPRING_COMPRESSION_ONLY)
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_spring_linear(const wm_spring_t *p, wm_real x)
+{
+    wm_real f = p->preload + p->k * (x - p->x0); /* Hooke's law with preload */
+    if ((p->mode == WM_SPRING_TENSION_ONLY && f < WM_R(0.0)) ||
+        (p->mode == WM_SPRING_COMPRESSION_ONLY && f > WM_R(0.0)))
+        return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(f, p->k, WM_R(0.0));
+}
+
+WM_API wm_force wm_spring_torsional(wm_real k, wm_real q0, wm_real q)
+{
+    return wm_force_make_(k * (q - q0), k, WM_R(0.0)); /* Hooke's law in rotation */
+}
+
+WM_API wm_status wm_progressive_check(const wm_progressive_t *p)
+{
+    int i;
+    if (!p) return WM_EINVAL;
+    if (p->n_stages < 1 || p->n_stages > WM_PROGRESSIVE_MAX_STAGES) return WM_EDOMAIN;
+    if (!wm_isfinite(p->x0) || !wm_isfinite(p->k_low) || !wm_isfinite(p->s[0]))
+        return WM_ENONFINITE;
+    if (p->k_low < WM_R(0.0)) return WM_EDOMAIN;
+    for (i = 0; i < p->n_stages; ++i) {
+        if (!wm_isfinite(p->k[i]) || !wm_isfinite(p->s[i])) return WM_ENONFINITE;
+        if (p->k[i] < WM_R(0.0)) return WM_EDOMAIN;
+        if (i > 0 && !(p->s[i] > p->s[i - 1])) return WM_EDOMAIN;
+    }
+    return WM_OK;
+}
+
+WM_API wm_force wm_spring_progressive_printed(const wm_progressive_t *p, wm_real x)
+{
+    wm_real k = p->k[0];
+    int i;
+    if (x < p->s[0]) return wm_force_make_(p->k_low * (x - p->x0), p->k_low, WM_R(0.0));
+    for (i = 1; i < p->n_stages && x > p->s[i]; ++i) k += p->k[i]; /* seed 000 sec III-B */
+    return wm_force_make_(k * (x - p->x0), k, WM_R(0.0));
+}
+
+WM_API wm_force wm_spring_progressive(const wm_progressive_t *p, wm_real x)
+{
+    wm_real f = p->k[0] * (x - p->x0), k = p->k[0]; /* DESIGN errata 1, continuous law */
+    int i;
+    for (i = 1; i < p->n_stages; ++i) {
+        if (x > p->s[i]) {
+            f += p->k[i] * (x - p->s[i]);
+            k += p->k[i];
+        }
+    }
+    if (x < p->s[0]) {
+        f += (p->k_low - p->k[0]) * (x - p->s[0]);
+        k += p->k_low - p->k[0];
+    }
+    return wm_force_make_(f, k, WM_R(0.0));
+}
+
+/* ---- dampers ---- */
+WM_API wm_force wm_damper_linear(wm_real c, wm_real v)
+{
+    return wm_force_make_(c * v, WM_R(0.0), c); /* viscous damper */
+}
+
+WM_API wm_force wm_damper_asymmetric(wm_real c_comp, wm_real c_ext, wm_real v)
+{
+    wm_real c = v > WM_R(0.0) ? c_ext : c_comp;
+    return wm_force_make_(c * v, WM_R(0.0), c);
+}
+
+WM_API wm_real wm_sign_smooth(wm_real v, wm_real v_eps, wm_real *d_dv)
+{
+    wm_real q = v * v + v_eps * v_eps, r;
+    if (!(q > WM_R(0.0))) { /* v == 0 with v_eps == 0: the sign function's value at 0 */
+        if (d_dv) *d_dv = WM_R(0.0);
+        return WM_R(0.0);
+    }
+    r = WM_R(1.0) / wm_sqrt(q);
+    /* v / sqrt(v^2 + eps^2); derivative eps^2 / (v^2 + eps^2)^(3/2) */
+    if (d_dv) *d_dv = (v_eps * r) * (v_eps * r) * r; /* ordered so that it cannot overflow */
+    return v * r;
+}
+
+WM_API wm_status wm_coulomb_viscous_check(const wm_coulomb_viscous_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->a_comp) || !wm_isfinite(p->b_comp) || !wm_isfinite(p->a_ext) ||
+        !wm_isfinite(p->b_ext) || !wm_isfinite(p->v_eps))
+        return WM_ENONFINITE;
+    if (p->a_comp < WM_R(0.0) || p->a_ext < WM_R(0.0) || p->v_eps <= WM_R(0.0))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_damper_coulomb_viscous(const wm_coulomb_viscous_t *p, wm_real v)
+{
+    int ext = v > WM_R(0.0);
+    wm_real a = ext ? p->a_ext : p->a_comp, b = ext ? p->b_ext : p->b_comp, ds;
+    wm_real s = wm_sign_smooth(v, p->v_eps, &ds);
+    wm_real f = a * s + b * v; /* seed 004 Table B-1: c = a/|v| + b, so F = a sgn v + b v */
+    if (p->passive_clamp && f * v < WM_R(0.0)) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(f, WM_R(0.0), a * ds + b);
+}
+
+/* ---- friction ---- */
+WM_API wm_force wm_friction_coulomb(wm_real f_c, wm_real v_eps, wm_real v)
+{
+    wm_real ds, s = wm_sign_smooth(v, v_eps, &ds); /* Coulomb, regularised */
+    return wm_force_make_(f_c * s, WM_R(0.0), f_c * ds);
+}
+
+WM_API wm_force wm_friction_viscous(wm_real c, wm_real v) { return wm_damper_linear(c, v); }
+
+WM_API wm_status wm_stribeck_check(const wm_stribeck_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->f_c) || !wm_isfinite(p->f_s) || !wm_isfinite(p->v_s) ||
+        !wm_isfinite(p->c) || !wm_isfinite(p->v_eps))
+        return WM_ENONFINITE;
+    if (p->f_c < WM_R(0.0) || p->f_s < p->f_c || p->v_s <= WM_R(0.0) || p->c < WM_R(0.0) ||
+        p->v_eps <= WM_R(0.0))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_friction_stribeck(const wm_stribeck_t *p, wm_real v)
+{
+    wm_real u = v / p->v_s, e = wm_exp(-u * u), ds;
+    wm_real s = wm_sign_smooth(v, p->v_eps, &ds);
+    wm_real level = p->f_c + (p->f_s - p->f_c) * e; /* Stribeck curve (Olsson et al. 1998) */
+    wm_real dlevel = (p->f_s - p->f_c) * e * (WM_R(-2.0) * u / p->v_s);
+    return wm_force_make_(level * s + p->c * v, WM_R(0.0), dlevel * s + level * ds + p->c);
+}
+
+WM_API wm_status wm_stiction_check(const wm_stiction_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->f_static) || !wm_isfinite(p->f_kinetic) || !wm_isfinite(p->c) ||
+        !wm_isfinite(p->v_stick))
+        return WM_ENONFINITE;
+    if (p->f_kinetic < WM_R(0.0) || p->f_static < p->f_kinetic || p->c < WM_R(0.0) ||
+        p->v_stick < WM_R(0.0))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_friction_stiction(const wm_stiction_t *p, wm_stiction_state *st, wm_real v,
+                                     wm_real f_applied)
+{
+    /* Karnopp (1985) switching friction */
+    const int holds = wm_fabs(f_applied) <= p->f_static;
+    const int crossed = wm_sign_(v) != wm_sign_(st->v_prev) && st->v_prev != WM_R(0.0);
+    wm_force r;
+    if (st->mode == WM_SLIP && holds && (wm_fabs(v) <= p->v_stick || crossed))
+        st->mode = WM_STICK;
+    else if (st->mode == WM_STICK && !holds)
+        st->mode = WM_SLIP;
+    st->v_prev = v;
+    if (st->mode == WM_STICK) return wm_force_make_(f_applied, WM_R(0.0), WM_R(0.0));
+    /* slipping: the sign of v, or at v == 0 of the force that breaks the joint away */
+    r.f = WM_R(wm_sign_(v != WM_R(0.0) ? v : f_applied)) * p->f_kinetic + p->c * v;
+    r.df_dx = WM_R(0.0);
+    r.df_dv = p->c;
+    return r;
+}
+
+WM_API wm_status wm_fourier_check(const wm_fourier_t *p)
+{
+    int k;
+    if (!p) return WM_EINVAL;
+    if (p->n < 0 || p->n > WM_FOURIER_MAX_TERMS) return WM_EDOMAIN;
+    if (!wm_isfinite(p->a0) || !wm_isfinite(p->w)) return WM_ENONFINITE;
+    for (k = 0; k < p->n; ++k)
+        if (!wm_isfinite(p->a[k]) || !wm_isfinite(p->b[k])) return WM_ENONFINITE;
+    return WM_OK;
+}
+
+WM_API wm_real wm_fourier_eval(const wm_fourier_t *p, wm_real q, wm_real *d1, wm_real *d2)
+{
+    const wm_real c1 = wm_cos(p->w * q), s1 = wm_sin(p->w * q);
+    wm_real ck = c1, sk = s1, f = p->a0, f1 = WM_R(0.0), f2 = WM_R(0.0);
+    int k;
+    for (k = 1; k <= p->n; ++k) {
+        const wm_real kw = (wm_real)k * p->w;
+        const wm_real a = p->a[k - 1], b = p->b[k - 1];
+        wm_real cn;
+        f += a * ck + b * sk;                   /* seed 003 sec 5.2.2, Fourier series */
+        f1 += kw * (b * ck - a * sk);           /* d/dq */
+        f2 -= kw * kw * (a * ck + b * sk);      /* d2/dq2 */
+        cn = ck * c1 - sk * s1;                 /* cos((k+1) wq) by angle addition */
+        sk = sk * c1 + ck * s1;                 /* sin((k+1) wq) */
+        ck = cn;
+    }
+    if (d1) *d1 = f1;
+    if (d2) *d2 = f2;
+    return f;
+}
+
+WM_API wm_force wm_friction_fourier(const wm_fourier_t *p, wm_real q)
+{
+    wm_real d1, f = wm_fourier_eval(p, q, &d1, NULL);
+    return wm_force_make_(f, d1, WM_R(0.0));
+}
+
+/* ---- contact ---- */
+WM_API wm_status wm_hunt_crossley_check(const wm_hunt_crossley_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->k) || !wm_isfinite(p->n) || !wm_isfinite(p->lambda))
+        return WM_ENONFINITE;
+    if (p->k < WM_R(0.0) || p->n < WM_R(1.0) || p->lambda < WM_R(0.0)) return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_contact_hunt_crossley(const wm_hunt_crossley_t *p, wm_real d, wm_real d_dot)
+{
+    wm_real dn1, dn, f;
+    if (!(d > WM_R(0.0))) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    dn1 = wm_pow(d, p->n - WM_R(1.0));
+    dn = dn1 * d;
+    f = dn * (p->k + p->lambda * d_dot); /* Hunt & Crossley 1975 */
+    if (f <= WM_R(0.0)) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(f, p->n * dn1 * (p->k + p->lambda * d_dot), p->lambda * dn);
+}
+
+WM_API wm_force wm_contact_friction(wm_real mu, wm_real v_eps, wm_real f_n, wm_real v_t)
+{
+    wm_real ds, s = wm_sign_smooth(v_t, v_eps, &ds); /* Coulomb's law, regularised */
+    return wm_force_make_(-mu * f_n * s, -mu * s, -mu * f_n * ds);
+}
+
+WM_API wm_circle_contact wm_contact_circle(const wm_circle_t *c, wm_vec2 origin, wm_real theta,
+                                           wm_vec2 v, wm_real omega, wm_real ground_z)
+{
+    wm_circle_contact out;
+    /* seed 000 eqs 1-2: the centre is r along the attachment frame's local z */
+    wm_vec2 local_center = wm_vec2_make(c->attach.x, c->attach.z + c->r);
+    wm_vec2 r_center = wm_vec2_rotate(local_center, theta);
+    wm_vec2 r_point;
+    out.center = wm_vec2_add(origin, r_center);
+    /* seed 000 eqs 3-7: the closest point lies r against the ground normal (0, 1) */
+    out.point = wm_vec2_make(out.center.x, out.center.z - c->r);
+    out.dz = out.point.z - ground_z; /* seed 000 eq 10 */
+    out.d = -out.dz;
+    r_point = wm_vec2_sub(out.point, origin);
+    out.v_point = wm_vec2_point_velocity(v, omega, r_point); /* seed 000 eq 9 at the point */
+    out.d_dot = -out.v_point.z;
+    return out;
+}
+
+WM_API wm_force wm_contact_walkmech_normal(wm_real k, wm_real l, wm_real dz, wm_real vz)
+{
+    const int damped = vz >= WM_R(0.0);
+    wm_real f;
+    if (!(dz < WM_R(0.0))) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    f = -k * dz + (damped ? l * vz : WM_R(0.0)); /* seed 000 eq 11 as printed */
+    if (f < WM_R(0.0)) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(f, -k, damped ? l : WM_R(0.0));
+}
+
+WM_API wm_force wm_contact_walkmech_friction(wm_real mu, wm_real dz, wm_real vx)
+{
+    if (!(dz < WM_R(0.0))) return wm_force_make_(WM_R(0.0), WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(mu * vx * dz, mu * vx, mu * dz); /* seed 000 eq 12 as printed */
+}
+
+/* ---- PD torque ---- */
+WM_API wm_status wm_pd_check(const wm_pd_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->kp) || !wm_isfinite(p->kd) || !wm_isfinite(p->tau_max))
+        return WM_ENONFINITE;
+    if (p->kp < WM_R(0.0) || p->kd < WM_R(0.0) || p->tau_max < WM_R(0.0)) return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm_real q,
+                             wm_real qd)
+{
+    wm_real tau = p->kp * (q_ref - q) + p->kd * (qd_ref - qd); /* seed 003 eq 4 */
+    if (p->tau_max > WM_R(0.0) && wm_fabs(tau) > p->tau_max)
+        return wm_force_make_(tau > WM_R(0.0) ? p->tau_max : -p->tau_max, WM_R(0.0), WM_R(0.0));
+    return wm_force_make_(tau, -p->kp, -p->kd);
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* WALKMECH_H */
+
+/*
+   LICENSE (MIT)
+   Copyright (c) 2026 the walkmech authors
+   Permission is hereby granted, free of charge, to any person obtaining a copy of this software
+   and associated documentation files (the "Software"), to deal in the Software without
+   restriction, including without limitation the rights to use, copy, modify, merge, publish,
+   distribute, sublicense, and/or sell copies of the Software, and to permit persons to whom the
+   Software is furnished to do so, subject to the following conditions: The above copyright
+   notice and this permission notice shall be included in all copies or substantial portions of
+   the Software. THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+   IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY, FITNESS FOR A
+   PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS BE
+   LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR
+   OTHERWISE, ARISING FROM, OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS
+   IN THE SOFTWARE.
+*/
