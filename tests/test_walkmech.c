@@ -632,6 +632,46 @@ static void test_pd(void)
     CHECK_EQ_INT(wm_pd_check(NULL), WM_EINVAL);
 }
 
+static wm_real sign_slope(wm_real v, wm_real eps)
+{
+    wm_real d;
+    (void)wm_sign_smooth(v, eps, &d);
+    return d;
+}
+
+/* Every remaining law's derivatives against central differences, at points off its kinks. */
+static void test_derivatives(void)
+{
+    wm_spring_t sp = {WM_R(1000.0), WM_R(0.2), WM_R(5.0), WM_SPRING_TENSION_ONLY};
+    wm_pd_t pd = {WM_R(100.0), WM_R(5.0), WM_R(0.0)};
+    SECTION("derivatives against finite differences");
+    CHECK_DERIV(wm_spring_linear(&sp, x).f, x, WM_R(0.23), WM_R(1e-4),
+                wm_spring_linear(&sp, WM_R(0.23)).df_dx, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_spring_torsional(WM_R(2.5), WM_R(0.1), q).f, q, WM_R(0.7), WM_R(1e-3),
+                wm_spring_torsional(WM_R(2.5), WM_R(0.1), WM_R(0.7)).df_dx, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_damper_linear(WM_R(30.0), v).f, v, WM_R(0.2), WM_R(1e-3),
+                wm_damper_linear(WM_R(30.0), WM_R(0.2)).df_dv, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_friction_coulomb(WM_R(3.0), WM_R(0.01), v).f, v, WM_R(0.004), WM_R(1e-5),
+                wm_friction_coulomb(WM_R(3.0), WM_R(0.01), WM_R(0.004)).df_dv, TOL(1e-6, 1e-2));
+    CHECK_DERIV(wm_sign_smooth(v, WM_R(0.01), NULL), v, WM_R(-0.006), WM_R(1e-5),
+                sign_slope(WM_R(-0.006), WM_R(0.01)),
+                TOL(1e-6, 1e-2));
+    CHECK_DERIV(wm_contact_walkmech_normal(WM_R(1e5), WM_R(1e3), x, WM_R(0.1)).f, x, WM_R(-0.01),
+                WM_R(1e-5), wm_contact_walkmech_normal(WM_R(1e5), WM_R(1e3), WM_R(-0.01), WM_R(0.1)).df_dx,
+                TOL(1e-6, 1e-2));
+    CHECK_DERIV(wm_contact_walkmech_normal(WM_R(1e5), WM_R(1e3), WM_R(-0.01), v).f, v, WM_R(0.1),
+                WM_R(1e-4), wm_contact_walkmech_normal(WM_R(1e5), WM_R(1e3), WM_R(-0.01), WM_R(0.1)).df_dv,
+                TOL(1e-6, 1e-2));
+    CHECK_DERIV(wm_contact_walkmech_friction(WM_R(0.5), x, WM_R(0.2)).f, x, WM_R(-0.01), WM_R(1e-4),
+                wm_contact_walkmech_friction(WM_R(0.5), WM_R(-0.01), WM_R(0.2)).df_dx, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_contact_walkmech_friction(WM_R(0.5), WM_R(-0.01), v).f, v, WM_R(0.2), WM_R(1e-3),
+                wm_contact_walkmech_friction(WM_R(0.5), WM_R(-0.01), WM_R(0.2)).df_dv, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_pd_torque(&pd, WM_R(0.5), WM_R(1.0), q, WM_R(3.0)).f, q, WM_R(0.2), WM_R(1e-3),
+                wm_pd_torque(&pd, WM_R(0.5), WM_R(1.0), WM_R(0.2), WM_R(3.0)).df_dx, TOL(1e-8, 1e-3));
+    CHECK_DERIV(wm_pd_torque(&pd, WM_R(0.5), WM_R(1.0), WM_R(0.2), v).f, v, WM_R(3.0), WM_R(1e-3),
+                wm_pd_torque(&pd, WM_R(0.5), WM_R(1.0), WM_R(0.2), WM_R(3.0)).df_dv, TOL(1e-8, 1e-3));
+}
+
 int main(void)
 {
     test_status();
@@ -642,5 +682,6 @@ int main(void)
     test_friction();
     test_contact();
     test_pd();
+    test_derivatives();
     return CHECK_DONE();
 }
