@@ -1,13 +1,614 @@
-/* muscle.h - walkmech module: the Geyer Hill-type muscle-tendon unit, activation dynamics, moment arms and MTU length, the Umberger metabolic rate and the muscle tables of seed 004 Appendix C (issue 3).
+/* muscle.h - walkmech module: the Geyer Hill-type muscle-tendon unit (MTU), activation
+   dynamics, moment arms and MTU length, the Umberger metabolic rate, and the muscle tables of
+   seed 004 Appendix C.
 
-   Part of walkmech 0.1.0 (MIT license, see walkmech.h). Include walkmech.h's configuration
-   macros (WM_FLOAT, WM_API, the math wrappers) before this file as for the core; this module
-   includes walkmech.h itself and no other module.
+   Part of walkmech 0.1.0 (MIT license, see walkmech.h). Configure as for walkmech.h (WM_FLOAT,
+   WM_API, math wrappers) before including; this module includes walkmech.h and no other module.
 
-   STATUS: this module's API is being built; until then it adds nothing to the core. */
+   THE MODEL (seed 004 App. C-1: Geyer, Seyfarth & Blickhan 2003; Geyer & Herr 2010; Song &
+   Geyer 2015), as DESIGN.md "Muscle" corrects the garbled lines (errata 4 and 5):
+     contractile element (CE) in series with a tendon (SE), a parallel element (PE) and a
+     buffer element (BE) that keeps the CE from collapsing. Normalised units:
+       l = l_CE / l_opt                 CE length
+       e = (l_SE - l_slack) / l_slack   tendon strain
+       v = v_CE / (v_max l_opt)         CE velocity, v_max > 0 in l_opt/s, v < 0 shortening
+     f_l(l)  = exp(c |(l - 1)/w|^3)                            force-length (seed C-3)
+     f_v(v)  = (1 + v)/(1 - K v)                    v < 0      force-velocity (seed C-4,
+             = N + (N - 1)(v - 1)/(7.56 K v + 1)    v >= 0       v_max as a positive magnitude)
+     f_PE(l) = ((l - 1)/w)^2 for l > 1                        parallel element
+     f_BE(l) = ((l - (1 - w))/(w/2))^2 for l < 1 - w          buffer element (Geyer 2003)
+     f_SE(e) = (e / eps_ref)^2 for e > 0                      tendon
+     F_SE = F_max (f_v (a f_l + f_PE) - f_BE),  F_MTU = F_SE   force balance (seed C-1, C-2)
+   The state of a muscle is l_CE (and its activation a): given l_MTU, l_CE and a the balance is
+   solved for f_v, inverted exactly for v, and l_CE' = v v_max l_opt.
+
+   CONVENTIONS
+     Lengths in m, forces in N, velocities in m/s (v_CE > 0 lengthening), angles in rad.
+     Joint angles follow seed 004 App. A-1: hip EXTENSION, hip abduction, knee FLEXION and
+     ankle PLANTARFLEXION are positive. The tables keep the seed's printed reference angles.
+     A moment arm here is -d l_MTU / d phi: the torque the MTU force applies to the joint in
+     the +phi sense is arm * F_MTU (virtual work). Geyer's models apply r F without the factor
+     rho that the length change carries; ours is the energy-consistent torque.
+
+   ROBUSTNESS (our documented guards)
+     - the activation in the force balance is at least shape.a_min (0.01, as Geyer's models),
+       and the balance's denominator a f_l + f_PE is at least WM_MUSCLE_MIN_DENOM, so that
+       l_CE' stays finite at zero activation far from l_opt;
+     - beyond f_v = N the inverse of the printed curve runs towards its asymptote
+       N + (N - 1)/(7.56 K), where v grows without bound. The inverse used is exact up to N
+       and continues beyond it on the tangent at N: v = 1 + (f - N)(1 + 7.56 K)/(N - 1),
+       continuous with a continuous slope (Geyer's Simulink library uses a different
+       continuation, v = 0.01 (f - N) + 1, per DESIGN.md).
+
+   API
+     wm_muscle_shape_default, wm_muscle_shape_check   shared constants w, c, N, K, eps_ref, tau
+     wm_muscle_fl, _fv, _fv_inverse, _fpe, _fbe, _fse  normalised curves with derivatives
+     wm_muscle_derivative                              l_CE' and the MTU force
+     wm_muscle_equilibrium                             static l_CE for l_MTU and a (v_CE = 0)
+     wm_muscle_activation_rate                         a' = (s - a)/tau
+     wm_muscle_arm_length, wm_muscle_mtu_length,       MTU length and moment arms from joint
+     wm_muscle_joint_torques                           angles; torques from the MTU force
+     wm_muscle_params, wm_muscle_geometry, wm_muscle_name   seed 004 Tables C-2 and C-3
+     wm_muscle_mass, wm_muscle_metabolic_rate, wm_muscle_metabolic_total   Umberger 2010
+
+   EXAMPLE
+     wm_muscle_shape_t sh = wm_muscle_shape_default();
+     const wm_muscle_t *sol = wm_muscle_params(WM_MUSCLE_SOL);
+     wm_real l_ce, l_mtu = sol->l_opt + sol->l_slack * WM_R(1.04);
+     wm_muscle_equilibrium(sol, &sh, l_mtu, WM_R(1.0), &l_ce);   // l_ce = l_opt: F = F_max
+*/
 #ifndef WM_MUSCLE_H
 #define WM_MUSCLE_H
 
 #include "walkmech.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Floor of the force balance's denominator a f_l + f_PE (our guard, see ROBUSTNESS). */
+#define WM_MUSCLE_MIN_DENOM WM_R(1e-9)
+/* Bisection steps of wm_muscle_equilibrium (halves the bracket each: far below 1e-15). */
+#define WM_MUSCLE_EQ_MAX_ITER 200
+
+/* Shared constants of the Geyer model. */
+typedef struct wm_muscle_shape_t {
+    wm_real w;          /* width of f_l, in l_opt (0.56) */
+    wm_real c;          /* ln(0.05): f_l(1 +- w) = 0.05 */
+    wm_real N;          /* eccentric force enhancement (1.5) */
+    wm_real K;          /* curvature of f_v (5) */
+    wm_real eps_ref;    /* tendon strain at F_max (0.04) */
+    wm_real tau_act;    /* activation time constant, s (0.01) */
+    wm_real tau_deact;  /* deactivation time constant, s (0.01; Geyer uses one tau) */
+    wm_real s_min;      /* lower clip of the stimulation (0.01) */
+    wm_real a_min;      /* least activation in the force balance (0.01) */
+} wm_muscle_shape_t;
+
+/* The constants of DESIGN.md (seed 004 Table C-1 text, eps_ref printed there; w, c, N, K and
+   tau from Geyer & Herr 2010 and the seed author's parameter files). */
+WM_API wm_muscle_shape_t wm_muscle_shape_default(void);
+WM_API wm_status wm_muscle_shape_check(const wm_muscle_shape_t *s);
+
+/* One muscle's physiological parameters (seed 004 Table C-3). */
+typedef struct wm_muscle_t {
+    wm_real f_max;      /* maximum isometric force, N, > 0 */
+    wm_real v_max;      /* maximum shortening velocity, l_opt/s, > 0 */
+    wm_real l_opt;      /* optimal CE length, m, > 0 */
+    wm_real l_slack;    /* tendon slack length, m, > 0 */
+    wm_real ft_pct;     /* fast-twitch fibres, %, 0..100 */
+} wm_muscle_t;
+
+WM_API wm_status wm_muscle_check(const wm_muscle_t *m);
+
+/* ---- normalised curves; each returns the value and (if d != NULL) its derivative ---- */
+WM_API wm_real wm_muscle_fl(const wm_muscle_shape_t *s, wm_real l, wm_real *d);
+WM_API wm_real wm_muscle_fv(const wm_muscle_shape_t *s, wm_real v, wm_real *d);
+/* Inverse of f_v for f >= 0 (f < 0 is read as 0, giving v = -1), with the continuation
+   beyond N of ROBUSTNESS; *d = dv/df. */
+WM_API wm_real wm_muscle_fv_inverse(const wm_muscle_shape_t *s, wm_real f, wm_real *d);
+WM_API wm_real wm_muscle_fpe(const wm_muscle_shape_t *s, wm_real l, wm_real *d);
+WM_API wm_real wm_muscle_fbe(const wm_muscle_shape_t *s, wm_real l, wm_real *d);
+WM_API wm_real wm_muscle_fse(const wm_muscle_shape_t *s, wm_real e, wm_real *d);
+
+/* ---- MTU dynamics ---- */
+typedef struct wm_muscle_rate {
+    wm_real l_ce_dot;   /* CE velocity, m/s (> 0 lengthening) */
+    wm_real f_mtu;      /* MTU (= tendon) force, N, >= 0 */
+    wm_real f_ce;       /* active CE force F_max a f_l f_v, N */
+    wm_real v;          /* normalised CE velocity */
+    wm_real f_l, f_v;   /* curve values at this state */
+    wm_real l;          /* normalised CE length */
+} wm_muscle_rate;
+
+/* The state derivative of one MTU: from l_MTU (m), l_CE (m, > 0) and activation a (clipped
+   to [a_min, 1]) to l_CE' and the forces. WM_EINVAL (NULL), WM_ENONFINITE, WM_EDOMAIN
+   (l_CE <= 0). */
+WM_API wm_status wm_muscle_derivative(const wm_muscle_t *m, const wm_muscle_shape_t *s,
+                                      wm_real l_mtu, wm_real l_ce, wm_real a,
+                                      wm_muscle_rate *out);
+
+/* Static equilibrium: the l_CE at which the force balance holds with v_CE = 0 (f_v = 1) for
+   this l_MTU and activation, by bisection over a bracket that always holds a sign change:
+   from l_CE -> 0 (the buffer element and a stretched tendon push) to the larger of tendon
+   slack and the buffer's edge (1 - w) l_opt (the CE pulls). Needs l_MTU > l_slack
+   (else WM_EDOMAIN: a slack MTU has no unique l_CE). */
+WM_API wm_status wm_muscle_equilibrium(const wm_muscle_t *m, const wm_muscle_shape_t *s,
+                                       wm_real l_mtu, wm_real a, wm_real *l_ce);
+
+/* Activation dynamics (seed 004 C-5): a' = (s - a)/tau, s clipped to [s_min, 1]; tau is
+   tau_act while s > a and tau_deact otherwise. */
+WM_API wm_real wm_muscle_activation_rate(const wm_muscle_shape_t *sh, wm_real a, wm_real s);
+
+/* ---- geometry (seed 004 Table C-2; DESIGN.md "Muscle") ---- */
+typedef enum wm_arm_kind {
+    WM_ARM_NONE = 0,      /* the muscle does not span this joint */
+    WM_ARM_CONSTANT = 1,  /* r = r0 */
+    WM_ARM_VARIABLE = 2   /* r(phi) = r_max cos(s (phi - phi_max)), s from r(phi_min) = r_min */
+} wm_arm_kind;
+
+typedef struct wm_muscle_arm_t {
+    wm_arm_kind kind;
+    wm_real r0;          /* constant moment arm, m */
+    wm_real r_max;       /* variable arm at phi_max, m */
+    wm_real r_min;       /* variable arm at phi_min, m */
+    wm_real phi_max;     /* rad */
+    wm_real phi_min;     /* rad */
+    wm_real phi_ref;     /* angle at which l_MTU = l_opt + l_slack, rad */
+    wm_real rho;         /* length-change factor (seed prints percent: 70 -> 0.70) */
+    int d;               /* +1: the MTU lengthens as phi grows; -1: it shortens */
+} wm_muscle_arm_t;
+
+#define WM_MUSCLE_JOINTS 3 /* hip, knee, ankle */
+enum { WM_JOINT_HIP = 0, WM_JOINT_KNEE = 1, WM_JOINT_ANKLE = 2 };
+
+typedef struct wm_muscle_geometry_t {
+    wm_muscle_arm_t joint[WM_MUSCLE_JOINTS]; /* HAB and HAD span the hip in abduction */
+} wm_muscle_geometry_t;
+
+/* Length change of the MTU over one joint from phi_ref (m); *arm = -d(dl)/d(phi) (m). */
+WM_API wm_real wm_muscle_arm_length(const wm_muscle_arm_t *j, wm_real phi, wm_real *arm);
+/* l_MTU = l_slack + l_opt + sum of the joints' length changes; arm[i] (may be NULL) gets each
+   joint's moment arm (0 for joints the muscle does not span). */
+WM_API wm_real wm_muscle_mtu_length(const wm_muscle_t *m, const wm_muscle_geometry_t *g,
+                                    const wm_real phi[WM_MUSCLE_JOINTS],
+                                    wm_real arm[WM_MUSCLE_JOINTS]);
+/* tau[i] = arm[i] F_MTU: the torques the MTU applies to the joints (+phi sense). */
+WM_API void wm_muscle_joint_torques(const wm_real arm[WM_MUSCLE_JOINTS], wm_real f_mtu,
+                                    wm_real tau[WM_MUSCLE_JOINTS]);
+WM_API wm_status wm_muscle_geometry_check(const wm_muscle_geometry_t *g);
+
+/* ---- seed 004 tables ---- */
+typedef enum wm_muscle_id {
+    /* healthy leg */
+    WM_MUSCLE_HAB = 0, WM_MUSCLE_HAD, WM_MUSCLE_HFL, WM_MUSCLE_GLU, WM_MUSCLE_HAM,
+    WM_MUSCLE_RF, WM_MUSCLE_VAS, WM_MUSCLE_BFSH, WM_MUSCLE_GAS, WM_MUSCLE_SOL, WM_MUSCLE_TA,
+    /* amputated leg: hip muscles only; HAM and RF become mono-articular (seed 004 II-B) */
+    WM_MUSCLE_AMP_HAB, WM_MUSCLE_AMP_HAD, WM_MUSCLE_AMP_HFL, WM_MUSCLE_AMP_GLU,
+    WM_MUSCLE_AMP_HAM, WM_MUSCLE_AMP_RF,
+    WM_MUSCLE_COUNT
+} wm_muscle_id;
+
+/* Table C-3 (F_max, v_max, l_opt, l_slack, FT); NULL for an id out of range. */
+WM_API const wm_muscle_t *wm_muscle_params(wm_muscle_id id);
+/* Table C-2 attachments (with our sign d per joint, from each muscle's action); the amputated
+   muscles keep their hip attachment only. NULL for an id out of range. */
+WM_API const wm_muscle_geometry_t *wm_muscle_geometry(wm_muscle_id id);
+WM_API const char *wm_muscle_name(wm_muscle_id id);
+
+/* ---- metabolic rate (seed 004 C-6..C-13; Umberger et al. 2003, Umberger 2010) ---- */
+typedef struct wm_metabolic {
+    wm_real h_am;   /* activation and maintenance heat rate, W */
+    wm_real h_sl;   /* shortening / lengthening heat rate, W */
+    wm_real w_ce;   /* positive mechanical work rate of the CE, W */
+    wm_real total;  /* sum, W, >= 0 */
+} wm_metabolic;
+
+/* Muscle mass from F_max and l_opt: F_max / 0.25 MPa * 1059.7 kg/m^3 * l_opt (kg). */
+WM_API wm_real wm_muscle_mass(const wm_muscle_t *m);
+/* The rates for excitation u, activation a and a state from wm_muscle_derivative. The
+   effective activation is A = u if u > a, else (u + a)/2; the fast-twitch fibres' v_max is the
+   muscle's v_max and the slow ones' v_max / 2.5 (as OpenSim's Umberger2010 probe). */
+WM_API wm_metabolic wm_muscle_metabolic_rate(const wm_muscle_t *m, wm_real u, wm_real a,
+                                             const wm_muscle_rate *r);
+/* Sum of n muscles' rates. */
+WM_API wm_metabolic wm_muscle_metabolic_total(const wm_metabolic *rates, size_t n);
+
+/* =============================================================================================
+   Implementation
+   =========================================================================================== */
+
+WM_API wm_muscle_shape_t wm_muscle_shape_default(void)
+{
+    wm_muscle_shape_t s;
+    s.w = WM_R(0.56);
+    s.c = WM_R(-2.995732273553991); /* ln(0.05) */
+    s.N = WM_R(1.5);
+    s.K = WM_R(5.0);
+    s.eps_ref = WM_R(0.04);
+    s.tau_act = WM_R(0.01);
+    s.tau_deact = WM_R(0.01);
+    s.s_min = WM_R(0.01);
+    s.a_min = WM_R(0.01);
+    return s;
+}
+
+WM_API wm_status wm_muscle_shape_check(const wm_muscle_shape_t *s)
+{
+    if (!s) return WM_EINVAL;
+    if (!wm_isfinite(s->w) || !wm_isfinite(s->c) || !wm_isfinite(s->N) || !wm_isfinite(s->K) ||
+        !wm_isfinite(s->eps_ref) || !wm_isfinite(s->tau_act) || !wm_isfinite(s->tau_deact) ||
+        !wm_isfinite(s->s_min) || !wm_isfinite(s->a_min))
+        return WM_ENONFINITE;
+    if (s->w <= WM_R(0.0) || s->w >= WM_R(1.0) || s->c >= WM_R(0.0) || s->N <= WM_R(1.0) ||
+        s->K <= WM_R(0.0) || s->eps_ref <= WM_R(0.0) || s->tau_act <= WM_R(0.0) ||
+        s->tau_deact <= WM_R(0.0) || s->s_min < WM_R(0.0) || s->s_min > WM_R(1.0) ||
+        s->a_min <= WM_R(0.0) || s->a_min > WM_R(1.0))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_status wm_muscle_check(const wm_muscle_t *m)
+{
+    if (!m) return WM_EINVAL;
+    if (!wm_isfinite(m->f_max) || !wm_isfinite(m->v_max) || !wm_isfinite(m->l_opt) ||
+        !wm_isfinite(m->l_slack) || !wm_isfinite(m->ft_pct))
+        return WM_ENONFINITE;
+    if (m->f_max <= WM_R(0.0) || m->v_max <= WM_R(0.0) || m->l_opt <= WM_R(0.0) ||
+        m->l_slack <= WM_R(0.0) || m->ft_pct < WM_R(0.0) || m->ft_pct > WM_R(100.0))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+static inline void wm_set_(wm_real *p, wm_real v)
+{
+    if (p) *p = v;
+}
+
+WM_API wm_real wm_muscle_fl(const wm_muscle_shape_t *s, wm_real l, wm_real *d)
+{
+    wm_real u = (l - WM_R(1.0)) / s->w, au = wm_fabs(u);
+    wm_real f = wm_exp(s->c * au * au * au); /* seed 004 eq C-3 */
+    wm_set_(d, f * s->c * WM_R(3.0) * au * u / s->w);
+    return f;
+}
+
+WM_API wm_real wm_muscle_fv(const wm_muscle_shape_t *s, wm_real v, wm_real *d)
+{
+    if (v < WM_R(0.0)) {
+        wm_real q = WM_R(1.0) - s->K * v; /* seed 004 eq C-4, concentric (DESIGN errata 4) */
+        wm_set_(d, (WM_R(1.0) + s->K) / (q * q));
+        return (WM_R(1.0) + v) / q;
+    } else {
+        wm_real q = WM_R(7.56) * s->K * v + WM_R(1.0); /* eccentric branch */
+        wm_set_(d, (s->N - WM_R(1.0)) * (WM_R(1.0) + WM_R(7.56) * s->K) / (q * q));
+        return s->N + (s->N - WM_R(1.0)) * (v - WM_R(1.0)) / q;
+    }
+}
+
+WM_API wm_real wm_muscle_fv_inverse(const wm_muscle_shape_t *s, wm_real f, wm_real *d)
+{
+    const wm_real k7 = WM_R(7.56) * s->K, n1 = s->N - WM_R(1.0);
+    if (f < WM_R(0.0)) f = WM_R(0.0);
+    if (f <= WM_R(1.0)) { /* exact inverse of (1 + v)/(1 - K v) */
+        wm_real q = WM_R(1.0) + s->K * f;
+        wm_set_(d, (WM_R(1.0) + s->K) / (q * q));
+        return (f - WM_R(1.0)) / q;
+    }
+    if (f <= s->N) { /* exact inverse of the eccentric branch: t = (f - N)/(N - 1) */
+        wm_real t = (f - s->N) / n1, q = WM_R(1.0) - k7 * t;
+        wm_set_(d, (WM_R(1.0) + k7) / (q * q * n1));
+        return (WM_R(1.0) + t) / q;
+    }
+    /* beyond N: the tangent at (N, v = 1), slope (1 + 7.56 K)/(N - 1) (our continuation) */
+    wm_set_(d, (WM_R(1.0) + k7) / n1);
+    return WM_R(1.0) + (f - s->N) * (WM_R(1.0) + k7) / n1;
+}
+
+WM_API wm_real wm_muscle_fpe(const wm_muscle_shape_t *s, wm_real l, wm_real *d)
+{
+    wm_real u = (l - WM_R(1.0)) / s->w; /* seed 004 eq C-2, F_PE */
+    if (u <= WM_R(0.0)) {
+        wm_set_(d, WM_R(0.0));
+        return WM_R(0.0);
+    }
+    wm_set_(d, WM_R(2.0) * u / s->w);
+    return u * u;
+}
+
+WM_API wm_real wm_muscle_fbe(const wm_muscle_shape_t *s, wm_real l, wm_real *d)
+{
+    wm_real h = WM_R(0.5) * s->w, u = (l - (WM_R(1.0) - s->w)) / h; /* Geyer et al. 2003 */
+    if (u >= WM_R(0.0)) {
+        wm_set_(d, WM_R(0.0));
+        return WM_R(0.0);
+    }
+    wm_set_(d, WM_R(2.0) * u / h);
+    return u * u;
+}
+
+WM_API wm_real wm_muscle_fse(const wm_muscle_shape_t *s, wm_real e, wm_real *d)
+{
+    wm_real u = e / s->eps_ref; /* seed 004 eq C-2, F_SE */
+    if (u <= WM_R(0.0)) {
+        wm_set_(d, WM_R(0.0));
+        return WM_R(0.0);
+    }
+    wm_set_(d, WM_R(2.0) * u / s->eps_ref);
+    return u * u;
+}
+
+static inline wm_real wm_clamp_(wm_real x, wm_real lo, wm_real hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
+WM_API wm_status wm_muscle_derivative(const wm_muscle_t *m, const wm_muscle_shape_t *s,
+                                      wm_real l_mtu, wm_real l_ce, wm_real a,
+                                      wm_muscle_rate *out)
+{
+    wm_real l, e, fse, fbe, fpe, fl, denom, fv, v, a_eff;
+    if (!m || !s || !out) return WM_EINVAL;
+    if (!wm_isfinite(l_mtu) || !wm_isfinite(l_ce) || !wm_isfinite(a)) return WM_ENONFINITE;
+    if (!(l_ce > WM_R(0.0))) return WM_EDOMAIN;
+    a_eff = wm_clamp_(a, s->a_min, WM_R(1.0));
+    l = l_ce / m->l_opt;
+    e = (l_mtu - l_ce - m->l_slack) / m->l_slack;
+    fse = wm_muscle_fse(s, e, NULL);
+    fbe = wm_muscle_fbe(s, l, NULL);
+    fpe = wm_muscle_fpe(s, l, NULL);
+    fl = wm_muscle_fl(s, l, NULL);
+    /* DESIGN "Muscle": F_SE = F_max (f_v (a f_l + f_PE) - f_BE), solved for f_v */
+    denom = a_eff * fl + fpe;
+    if (denom < WM_MUSCLE_MIN_DENOM) denom = WM_MUSCLE_MIN_DENOM;
+    fv = (fse + fbe) / denom;
+    v = wm_muscle_fv_inverse(s, fv, NULL);
+    out->l_ce_dot = v * m->v_max * m->l_opt;
+    out->f_mtu = m->f_max * fse;
+    out->f_ce = m->f_max * a_eff * fl * fv;
+    out->v = v;
+    out->f_l = fl;
+    out->f_v = fv;
+    out->l = l;
+    return WM_OK;
+}
+
+/* Force balance at v = 0 in units of F_max: f_SE + f_BE - (a f_l + f_PE). */
+static inline wm_real wm_muscle_balance_(const wm_muscle_t *m, const wm_muscle_shape_t *s,
+                                         wm_real l_mtu, wm_real l_ce, wm_real a)
+{
+    wm_real l = l_ce / m->l_opt, e = (l_mtu - l_ce - m->l_slack) / m->l_slack;
+    return wm_muscle_fse(s, e, NULL) + wm_muscle_fbe(s, l, NULL) -
+           (a * wm_muscle_fl(s, l, NULL) + wm_muscle_fpe(s, l, NULL));
+}
+
+WM_API wm_status wm_muscle_equilibrium(const wm_muscle_t *m, const wm_muscle_shape_t *s,
+                                       wm_real l_mtu, wm_real a, wm_real *l_ce)
+{
+    wm_real lo, hi, a_eff;
+    int i;
+    if (!m || !s || !l_ce) return WM_EINVAL;
+    if (!wm_isfinite(l_mtu) || !wm_isfinite(a)) return WM_ENONFINITE;
+    if (!(l_mtu > m->l_slack)) return WM_EDOMAIN;
+    a_eff = wm_clamp_(a, s->a_min, WM_R(1.0));
+    /* at l_CE -> 0 the balance is >= f_BE(0) > 0; at hi the tendon is slack and no buffer acts */
+    lo = WM_R(0.0);
+    hi = l_mtu - m->l_slack;
+    if (hi < (WM_R(1.0) - s->w) * m->l_opt) hi = (WM_R(1.0) - s->w) * m->l_opt;
+    for (i = 0; i < WM_MUSCLE_EQ_MAX_ITER; ++i) {
+        wm_real mid = WM_R(0.5) * (lo + hi);
+        if (!(mid > lo && mid < hi)) break; /* the bracket is down to adjacent numbers */
+        if (wm_muscle_balance_(m, s, l_mtu, mid, a_eff) > WM_R(0.0))
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *l_ce = WM_R(0.5) * (lo + hi);
+    return WM_OK;
+}
+
+WM_API wm_real wm_muscle_activation_rate(const wm_muscle_shape_t *sh, wm_real a, wm_real s)
+{
+    wm_real sc = wm_clamp_(s, sh->s_min, WM_R(1.0));
+    return (sc - a) / (sc > a ? sh->tau_act : sh->tau_deact); /* seed 004 eq C-5 */
+}
+
+WM_API wm_real wm_muscle_arm_length(const wm_muscle_arm_t *j, wm_real phi, wm_real *arm)
+{
+    const wm_real sign = WM_R(j->d > 0 ? 1.0 : -1.0);
+    if (j->kind == WM_ARM_CONSTANT) {
+        wm_set_(arm, -sign * j->rho * j->r0);
+        return sign * j->rho * j->r0 * (phi - j->phi_ref); /* Geyer & Herr 2010 */
+    }
+    if (j->kind == WM_ARM_VARIABLE) {
+        /* Song & Geyer 2015: r(phi) = r_max cos(s (phi - phi_max)), r(phi_min) = r_min */
+        wm_real sc = wm_acos(j->r_min / j->r_max) / (j->phi_min - j->phi_max);
+        wm_real r = j->r_max * wm_cos(sc * (phi - j->phi_max));
+        wm_set_(arm, -sign * j->rho * r);
+        return sign * j->rho * j->r_max *
+               (wm_sin(sc * (phi - j->phi_max)) - wm_sin(sc * (j->phi_ref - j->phi_max))) / sc;
+    }
+    wm_set_(arm, WM_R(0.0));
+    return WM_R(0.0);
+}
+
+WM_API wm_real wm_muscle_mtu_length(const wm_muscle_t *m, const wm_muscle_geometry_t *g,
+                                    const wm_real phi[WM_MUSCLE_JOINTS],
+                                    wm_real arm[WM_MUSCLE_JOINTS])
+{
+    wm_real l = m->l_slack + m->l_opt; /* DESIGN "Muscle": l_MTU = l_slack + l_opt + sum dl */
+    int i;
+    for (i = 0; i < WM_MUSCLE_JOINTS; ++i)
+        l += wm_muscle_arm_length(&g->joint[i], phi[i], arm ? &arm[i] : NULL);
+    return l;
+}
+
+WM_API void wm_muscle_joint_torques(const wm_real arm[WM_MUSCLE_JOINTS], wm_real f_mtu,
+                                    wm_real tau[WM_MUSCLE_JOINTS])
+{
+    int i;
+    for (i = 0; i < WM_MUSCLE_JOINTS; ++i) tau[i] = arm[i] * f_mtu; /* virtual work */
+}
+
+WM_API wm_status wm_muscle_geometry_check(const wm_muscle_geometry_t *g)
+{
+    int i;
+    if (!g) return WM_EINVAL;
+    for (i = 0; i < WM_MUSCLE_JOINTS; ++i) {
+        const wm_muscle_arm_t *j = &g->joint[i];
+        if (j->kind == WM_ARM_NONE) continue;
+        if (!wm_isfinite(j->r0) || !wm_isfinite(j->r_max) || !wm_isfinite(j->r_min) ||
+            !wm_isfinite(j->phi_max) || !wm_isfinite(j->phi_min) || !wm_isfinite(j->phi_ref) ||
+            !wm_isfinite(j->rho))
+            return WM_ENONFINITE;
+        if ((j->d != 1 && j->d != -1) || j->rho <= WM_R(0.0)) return WM_EDOMAIN;
+        if (j->kind == WM_ARM_CONSTANT && j->r0 <= WM_R(0.0)) return WM_EDOMAIN;
+        if (j->kind == WM_ARM_VARIABLE &&
+            (!(j->r_max > WM_R(0.0)) || !(j->r_min > WM_R(0.0)) || j->r_min > j->r_max ||
+             j->phi_min == j->phi_max))
+            return WM_EDOMAIN;
+        if (j->kind != WM_ARM_CONSTANT && j->kind != WM_ARM_VARIABLE) return WM_EDOMAIN;
+    }
+    return WM_OK;
+}
+
+/* ---- tables ---- */
+/* seed 004 Table C-3: F_max (kN), v_max (l_opt/s), l_opt (cm), l_slack (cm), FT (%) */
+#define WM_MTU_(fmax_kn, vmax, lopt_cm, lslack_cm, ft) \
+    { WM_R(fmax_kn * 1000.0), WM_R(vmax), WM_R(lopt_cm * 0.01), WM_R(lslack_cm * 0.01), WM_R(ft) }
+
+WM_API const wm_muscle_t *wm_muscle_params(wm_muscle_id id)
+{
+    static const wm_muscle_t table[WM_MUSCLE_COUNT] = {
+        WM_MTU_(3.0, 12, 9, 7, 85),        /* HAB */
+        WM_MTU_(4.5, 12, 10, 18, 58),      /* HAD */
+        WM_MTU_(2.0, 12, 11, 10, 50.8),    /* HFL */
+        WM_MTU_(1.5, 12, 11, 13, 47.6),    /* GLU */
+        WM_MTU_(3.0, 12, 10, 31, 65.6),    /* HAM */
+        WM_MTU_(1.2, 12, 8, 35, 62.2),     /* RF */
+        WM_MTU_(6.0, 12, 8, 23, 56.3),     /* VAS */
+        WM_MTU_(0.35, 12, 12, 10, 33.1),   /* BFSH */
+        WM_MTU_(1.5, 12, 5, 40, 49),       /* GAS */
+        WM_MTU_(4.0, 6, 4, 26, 11),        /* SOL */
+        WM_MTU_(0.8, 12, 6, 24, 26.6),     /* TA */
+        WM_MTU_(2.4, 12, 9, 7, 85),        /* amputated HAB */
+        WM_MTU_(2.7, 12, 10, 18, 58),      /* amputated HAD */
+        WM_MTU_(1.3, 12, 11, 10, 50.8),    /* amputated HFL */
+        WM_MTU_(0.9, 12, 11, 13, 47.6),    /* amputated GLU */
+        WM_MTU_(1.8, 12, 7.58, 23.5, 65.6),/* amputated HAM */
+        WM_MTU_(0.78, 12, 6.06, 26.53, 62.2) /* amputated RF */
+    };
+    return (unsigned)id < (unsigned)WM_MUSCLE_COUNT ? &table[id] : NULL;
+}
+#undef WM_MTU_
+
+/* seed 004 Table C-2, cm and deg as printed; rho printed in percent. d: our signs. */
+#define WM_ARM0_ { WM_ARM_NONE, 0, 0, 0, 0, 0, 0, 0, 0 }
+#define WM_ARMC_(r0_cm, ref_deg, rho_pct, d) \
+    { WM_ARM_CONSTANT, WM_R(r0_cm * 0.01), 0, 0, 0, 0, WM_R(ref_deg * 0.017453292519943295), \
+      WM_R(rho_pct * 0.01), d }
+#define WM_ARMV_(rmax_cm, rmin_cm, max_deg, min_deg, ref_deg, rho_pct, d)                     \
+    { WM_ARM_VARIABLE, 0, WM_R(rmax_cm * 0.01), WM_R(rmin_cm * 0.01),                         \
+      WM_R(max_deg * 0.017453292519943295), WM_R(min_deg * 0.017453292519943295),             \
+      WM_R(ref_deg * 0.017453292519943295), WM_R(rho_pct * 0.01), d }
+
+WM_API const wm_muscle_geometry_t *wm_muscle_geometry(wm_muscle_id id)
+{
+    /* Signs d from each muscle's action in the App. A-1 convention (hip extension, hip
+       abduction, knee flexion, ankle plantarflexion positive): an extensor of the hip, a
+       flexor of the knee, an abductor or a plantarflexor shortens as its angle grows (-1). */
+    static const wm_muscle_geometry_t table[WM_MUSCLE_COUNT] = {
+        {{WM_ARMC_(6, 10, 70, -1), WM_ARM0_, WM_ARM0_}},             /* HAB (hip abduction) */
+        {{WM_ARMC_(3, 15, 100, +1), WM_ARM0_, WM_ARM0_}},            /* HAD (hip abduction) */
+        {{WM_ARMC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* HFL */
+        {{WM_ARMC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* GLU */
+        {{WM_ARMC_(8, -30, 50, -1), WM_ARMC_(5, 0, 50, -1), WM_ARM0_}}, /* HAM */
+        {{WM_ARMC_(8, -10, 30, +1), WM_ARMV_(6, 4, 15, 135, 55, 50, +1), WM_ARM0_}}, /* RF */
+        {{WM_ARM0_, WM_ARMV_(6, 4, 15, 135, 60, 60, +1), WM_ARM0_}}, /* VAS */
+        {{WM_ARM0_, WM_ARMC_(4, 20, 70, -1), WM_ARM0_}},             /* BFSH */
+        {{WM_ARM0_, WM_ARMV_(5, 2, 40, 135, 15, 70, -1), WM_ARMV_(6, 2, 10, 90, -10, 70, -1)}},
+                                                                     /* GAS */
+        {{WM_ARM0_, WM_ARM0_, WM_ARMV_(6, 2, 10, 90, 0, 50, -1)}},   /* SOL */
+        {{WM_ARM0_, WM_ARM0_, WM_ARMV_(4, 1, -10, 90, 20, 70, +1)}}, /* TA */
+        {{WM_ARMC_(6, 10, 70, -1), WM_ARM0_, WM_ARM0_}},             /* amputated HAB */
+        {{WM_ARMC_(3, 15, 100, +1), WM_ARM0_, WM_ARM0_}},            /* amputated HAD */
+        {{WM_ARMC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* amputated HFL */
+        {{WM_ARMC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated GLU */
+        {{WM_ARMC_(8, -30, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated HAM */
+        {{WM_ARMC_(8, -10, 30, +1), WM_ARM0_, WM_ARM0_}}             /* amputated RF */
+    };
+    return (unsigned)id < (unsigned)WM_MUSCLE_COUNT ? &table[id] : NULL;
+}
+#undef WM_ARM0_
+#undef WM_ARMC_
+#undef WM_ARMV_
+
+WM_API const char *wm_muscle_name(wm_muscle_id id)
+{
+    static const char *const names[WM_MUSCLE_COUNT] = {
+        "HAB", "HAD", "HFL", "GLU", "HAM", "RF", "VAS", "BFSH", "GAS", "SOL", "TA",
+        "HAB_amp", "HAD_amp", "HFL_amp", "GLU_amp", "HAM_amp", "RF_amp"};
+    return (unsigned)id < (unsigned)WM_MUSCLE_COUNT ? names[id] : "?";
+}
+
+/* ---- metabolics ---- */
+WM_API wm_real wm_muscle_mass(const wm_muscle_t *m)
+{
+    /* specific tension 0.25 MPa, density 1059.7 kg/m^3 (Umberger et al. 2003; DESIGN) */
+    return m->f_max / WM_R(0.25e6) * WM_R(1059.7) * m->l_opt;
+}
+
+WM_API wm_metabolic wm_muscle_metabolic_rate(const wm_muscle_t *m, wm_real u, wm_real a,
+                                             const wm_muscle_rate *r)
+{
+    const wm_real S = WM_R(1.5);                       /* aerobic scaling, seed C-13 */
+    const wm_real f_ft = m->ft_pct / WM_R(100.0);
+    const wm_real v_max_ft = m->v_max, v_max_st = m->v_max / WM_R(2.5); /* seed C-12 note */
+    const wm_real alpha_st = WM_R(100.0) / v_max_st;  /* seed C-11: 4 * 25 W/kg */
+    const wm_real alpha_ft = WM_R(153.0) / v_max_ft;  /* seed C-12 */
+    const wm_real alpha_l = WM_R(0.3) * alpha_st;     /* seed C-13 */
+    const wm_real h_am = WM_R(1.28) * m->ft_pct + WM_R(25.0); /* seed C-8, FT in % (Umberger) */
+    const wm_real mass = wm_muscle_mass(m);
+    const wm_real v_bar = r->v * m->v_max;            /* v_CE / l_opt, l_opt/s */
+    const wm_real v_ce = v_bar * m->l_opt;
+    const wm_real uc = wm_clamp_(u, WM_R(0.0), WM_R(1.0)), ac = wm_clamp_(a, WM_R(0.0), WM_R(1.0));
+    const wm_real A = uc > ac ? uc : WM_R(0.5) * (uc + ac);
+    /* beyond l_opt the heat rates scale with the isometric force F_iso = f_l (seed C-13) */
+    const int stretched = r->l > WM_R(1.0);
+    const wm_real am_scale = stretched ? WM_R(0.4) + WM_R(0.6) * r->f_l : WM_R(1.0);
+    const wm_real sl_scale = stretched ? r->f_l : WM_R(1.0);
+    wm_real am, sl, w;
+    wm_metabolic out;
+    am = S * wm_pow(A, WM_R(0.6)) * h_am * am_scale; /* seed C-13, A_AM = A^0.6 */
+    if (v_bar <= WM_R(0.0)) /* shortening heat, seed C-10, A_S = A^2 */
+        sl = (-alpha_st * v_bar * (WM_R(1.0) - f_ft) - alpha_ft * v_bar * f_ft) * A * A * S;
+    else /* lengthening heat */
+        sl = alpha_l * v_bar * A * S;
+    sl *= sl_scale;
+    w = -r->f_ce * v_ce / mass; /* seed C-9: only positive CE work */
+    if (w < WM_R(0.0)) w = WM_R(0.0);
+    out.h_am = am * mass;
+    out.h_sl = sl * mass;
+    out.w_ce = w * mass;
+    out.total = out.h_am + out.h_sl + out.w_ce;
+    return out;
+}
+
+WM_API wm_metabolic wm_muscle_metabolic_total(const wm_metabolic *rates, size_t n)
+{
+    wm_metabolic t;
+    size_t i;
+    t.h_am = t.h_sl = t.w_ce = t.total = WM_R(0.0);
+    for (i = 0; rates && i < n; ++i) {
+        t.h_am += rates[i].h_am;
+        t.h_sl += rates[i].h_sl;
+        t.w_ce += rates[i].w_ce;
+        t.total += rates[i].total;
+    }
+    return t;
+}
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* WM_MUSCLE_H */

@@ -17,7 +17,7 @@ static const char *check_section_ = "";
 #define TOL(d, f) (d)
 #endif
 
-static void check_report_(int ok, const char *what, const char *file, int line)
+static inline void check_report_(int ok, const char *what, const char *file, int line)
 {
     if (ok) {
         ++check_passed_;
@@ -27,7 +27,7 @@ static void check_report_(int ok, const char *what, const char *file, int line)
     printf("FAIL %s:%d [%s] %s\n", file, line, check_section_, what);
 }
 
-static void check_near_(double a, double b, double tol, const char *ea, const char *eb,
+static inline void check_near_(double a, double b, double tol, const char *ea, const char *eb,
                         const char *file, int line)
 {
     int ok = isfinite(a) && isfinite(b) && fabs(a - b) <= tol;
@@ -36,7 +36,7 @@ static void check_near_(double a, double b, double tol, const char *ea, const ch
                     eb, b, fabs(a - b), tol);
 }
 
-static void check_rel_(double a, double b, double rel, const char *ea, const char *eb,
+static inline void check_rel_(double a, double b, double rel, const char *ea, const char *eb,
                        const char *file, int line)
 {
     double scale = fabs(b) > 0.0 ? fabs(b) : 1.0;
@@ -69,7 +69,7 @@ static void check_rel_(double a, double b, double rel, const char *ea, const cha
                     "finite difference of " #EXPR, #DERIV, __FILE__, __LINE__);               \
     } while (0)
 
-static int check_summary_(void)
+static inline int check_summary_(void)
 {
     printf("%d passed, %d failed\n", check_passed_, check_failed_);
     return check_failed_ ? 1 : 0;
