@@ -82,6 +82,28 @@ if want m4f; then
     fi
 fi
 
+# Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.
+if want examples; then
+    ex_pass=0
+    ex_fail=0
+    for src in examples/*.c; do
+        e=$(basename "$src" .c)
+        if $MAKE -s "build/examples/$e" >"build/example-$e.build.log" 2>&1 &&
+            timeout 600 "./build/examples/$e" "build/examples/$e.csv" >"build/example-$e.log" 2>&1 &&
+            tail -n 1 "build/example-$e.log" | grep -Eq '^[A-Za-z0-9_]+ = ' &&
+            ! grep -Eqi '(^|[^a-z])(nan|inf)([^a-z]|$)' "build/example-$e.log"; then
+            ex_pass=$((ex_pass + 1))
+        else
+            echo "example $e: FAILED"
+            tail -n 20 "build/example-$e.log" "build/example-$e.build.log" 2>/dev/null
+            ex_fail=$((ex_fail + 1))
+        fi
+    done
+    echo "examples: $ex_pass passed, $ex_fail failed"
+    total_pass=$((total_pass + ex_pass))
+    total_fail=$((total_fail + ex_fail))
+fi
+
 if [ "${WM_REQUIRE_ALL:-0}" = 1 ] && [ "$skips" -ne 0 ]; then
     echo "WM_REQUIRE_ALL=1: $skips build(s) skipped"
     total_fail=$((total_fail + skips))
