@@ -1,13 +1,1351 @@
-/* prosthesis.h - walkmech module: knees and legs: the 3R60 hydraulic elements and knee, the All-Terrain knee's friction and extension assist, soft joint limits, a planar serial leg hanging from a prescribed hip with forward and inverse dynamics, motion profiles and gait metrics (issue 4).
+/* prosthesis.h - walkmech module: knees and the leg they swing in.
 
-   Part of walkmech 0.1.0 (MIT license, see walkmech.h). Include walkmech.h's configuration
-   macros (WM_FLOAT, WM_API, the math wrappers) before this file as for the core; this module
-   includes walkmech.h itself and no other module.
+   Part of walkmech 0.1.0 (MIT license, see walkmech.h). Configure as for walkmech.h (WM_FLOAT,
+   WM_API, math wrappers) before including; this module includes walkmech.h and no other module.
 
-   STATUS: this module's API is being built; until then it adds nothing to the core. */
+   WHAT IT HOLDS
+     - a planar serial leg of up to four rigid segments hanging from a hip point whose position,
+       velocity and acceleration are prescribed (seed 001 sec 6, eqs 1-15): kinematics, point
+       Jacobians, mass matrix, Coriolis/centrifugal, gravity and hip-acceleration terms,
+       generalised forces of joint torques and of a force at any body point, inverse and forward
+       dynamics (any coordinates may be prescribed, e.g. the thigh of a test platform), energy;
+     - the Otto Bock 3R60's hydraulic elements (seed 004 Table B-1) and a knee-level reduced model;
+     - the All-Terrain knee's variable friction and extension assist (seed 003 ch 5);
+     - soft joint limits (seed 004 Table A-2, seed 001's 0-70 deg knee);
+     - motion profiles: keyframes (seed 001's event-based motion) and fitted Fourier series;
+     - gait metrics: MAE, RMSE, SI, ASI, stride resampling and segmentation, Zeni toe-off,
+       cadence, cyclogram, seed 004's gait parameters and cost of transport, natural frequencies
+       (D-14..D-23), segment distance (E-1..E-8) and a rough-terrain generator (E-2).
+
+   CONVENTIONS
+     Sagittal plane x forward, z up, angles counter-clockwise (walkmech.h). The leg's generalised
+     coordinates are ABSOLUTE segment angles theta_i, measured counter-clockwise from the
+     downward vertical (seed 001 eqs 1-4: a point r along segment i sits at
+     (r sin theta, -r cos theta) from its proximal joint). Segment i's local frame coincides
+     with the world frame when theta_i = 0: its axis points down (-z), forward is +x.
+       thigh angle   = theta_1 (hip flexion when the pelvis is upright)
+       knee flexion  = theta_1 - theta_2   (positive when the shank swings back)
+       ankle angle   = theta_3 - theta_2 + pi/2 for a foot whose local +x points to the toe
+     A joint torque tau_j (j = 0 at the hip) acts counter-clockwise on segment j and clockwise on
+     segment j - 1 (or on the prescribed pelvis for j = 0). Knee models here return torques in
+     the KNEE-FLEXION sense (positive flexes); the joint torque of the leg is its negative.
+
+   API (prefixes)
+     wm_leg_*        planar leg dynamics
+     wm_r3r60_*      3R60 hydraulic elements and knee
+     wm_atk_*        All-Terrain knee
+     wm_limit_*      soft joint limits
+     wm_profile_*    keyframe motion profiles; wm_fourier_fit (Fourier series from samples)
+     wm_gait_*       gait metrics
+     wm_pendulum_*   natural frequency and parallel-axis combination (seed 004 D-14..D-23)
+     wm_segment_distance, wm_rng_*, wm_terrain_*   seed 004 App. E
+*/
 #ifndef WM_PROSTHESIS_H
 #define WM_PROSTHESIS_H
 
 #include "walkmech.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* =============================================================================================
+   Planar leg
+   =========================================================================================== */
+#define WM_LEG_MAX_SEGMENTS 4
+
+typedef struct wm_segment_t {
+    wm_real mass;      /* kg, > 0 */
+    wm_real inertia;   /* about the centre of mass, kg m^2, >= 0 */
+    wm_vec2 com;       /* centre of mass in the segment frame (origin: proximal joint), m */
+    wm_vec2 distal;    /* the next segment's joint in the segment frame, m */
+} wm_segment_t;
+
+typedef struct wm_leg_t {
+    int n;                                 /* segments, 1 .. WM_LEG_MAX_SEGMENTS */
+    wm_segment_t seg[WM_LEG_MAX_SEGMENTS]; /* from the hip down */
+    wm_real gravity;                       /* m/s^2, acting along -z (9.81) */
+} wm_leg_t;
+
+/* The prescribed hip point at one instant. */
+typedef struct wm_hip_t {
+    wm_vec2 p, v, a;   /* position (m), velocity (m/s), acceleration (m/s^2) */
+} wm_hip_t;
+
+WM_API wm_status wm_leg_check(const wm_leg_t *leg);
+/* Position of a point at `local` in segment s's frame; *v_out (may be NULL) its velocity. */
+WM_API wm_vec2 wm_leg_point(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                            const wm_real *qd, int s, wm_vec2 local, wm_vec2 *v_out);
+/* Position of joint j (0 = hip, j = the proximal joint of segment j; j = n is the distal end
+   of the last segment). */
+WM_API wm_vec2 wm_leg_joint(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q, int j);
+/* Point Jacobian: J[k] = d(point)/d(theta_k) for k < n (zero for k > s) (seed 001 eq 14). */
+WM_API void wm_leg_point_jacobian(const wm_leg_t *leg, const wm_real *q, int s, wm_vec2 local,
+                                  wm_vec2 J[WM_LEG_MAX_SEGMENTS]);
+/* Mass matrix M (row-major n x n) of the Lagrangian of seed 001 eqs 9-12. */
+WM_API void wm_leg_mass_matrix(const wm_leg_t *leg, const wm_real *q, wm_real *M);
+/* Bias h = Coriolis/centrifugal + gravity + hip-acceleration terms: M qdd + h = Q. */
+WM_API void wm_leg_bias(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                        const wm_real *qd, wm_real *h);
+/* Generalised forces: adds joint torques tau[0..n-1] (see CONVENTIONS; seed 001 eq 13). */
+WM_API void wm_leg_add_joint_torques(const wm_leg_t *leg, const wm_real *tau, wm_real *Q);
+/* Adds J^T F for a force F (N, world frame) at `local` on segment s (seed 001 eqs 13-14). */
+WM_API void wm_leg_add_point_force(const wm_leg_t *leg, const wm_real *q, int s, wm_vec2 local,
+                                   wm_vec2 F, wm_real *Q);
+/* Inverse dynamics (seed 001 eq 15): Q = M qdd + h. */
+WM_API wm_status wm_leg_inverse_dynamics(const wm_leg_t *leg, const wm_hip_t *hip,
+                                         const wm_real *q, const wm_real *qd,
+                                         const wm_real *qdd, wm_real *Q);
+/* Forward dynamics. Coordinates with prescribed[k] != 0 (prescribed may be NULL: none) follow
+   the given qdd[k]; the others are solved from M qdd = Q - h by Cholesky. On return qdd holds
+   every acceleration and Q_out (may be NULL) the generalised forces that hold the prescribed
+   coordinates on their path (the free ones are returned as given). WM_ESINGULAR if the free
+   block of M is not positive definite. */
+WM_API wm_status wm_leg_forward_dynamics(const wm_leg_t *leg, const wm_hip_t *hip,
+                                         const wm_real *q, const wm_real *qd, const wm_real *Q,
+                                         const int *prescribed, wm_real *qdd, wm_real *Q_out);
+/* Kinetic and potential energy (J), potential zero at z = 0. */
+WM_API wm_real wm_leg_energy(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                             const wm_real *qd);
+/* Knee flexion (theta_1 - theta_2) from absolute angles. */
+WM_API wm_real wm_leg_knee_flexion(const wm_real *q);
+
+/* Torque of a spring acting along the line between point `top` in the thigh (knee) frame and
+   `bottom` in the shank frame, both relative to the knee axis, at knee flexion kappa
+   (seed 003 sec 5.1.1: "the spring force ... applied along the vector of the extension assist
+   arm"). The shank frame is fixed; the thigh frame is turned by +kappa relative to it. Returns
+   the line length (m); *dl_dkappa (may be NULL) its derivative (m/rad): a tension-positive force
+   F gives the knee-flexion torque -F dl/dkappa. */
+WM_API wm_real wm_two_point_length(wm_vec2 top, wm_vec2 bottom, wm_real kappa,
+                                   wm_real *dl_dkappa);
+
+/* =============================================================================================
+   Soft joint limits
+   =========================================================================================== */
+/* Beyond a limit a stop torque pushes back: tau = -k (q - hi) - c qd above hi and
+   tau = k (lo - q) - c qd below lo; the damping acts only while penetrating and never pulls
+   the joint further in (the torque keeps the sign that pushes out). */
+typedef struct wm_limit_t {
+    int has_lo, has_hi;   /* which limits exist */
+    wm_real lo, hi;       /* rad */
+    wm_real k;            /* N m/rad, >= 0 */
+    wm_real c;            /* N m s/rad, >= 0 */
+} wm_limit_t;
+
+typedef enum wm_limit_preset {
+    WM_LIMIT_TEST_PLATFORM_KNEE = 0, /* seed 001 sec 4(c): knee flexion 0..70 deg */
+    WM_LIMIT_SEED004_HIP_FLEXION,    /* Table A-2: min -50 deg, no max */
+    WM_LIMIT_SEED004_HIP_ABDUCTION,  /* Table A-2: -15 .. 50 deg */
+    WM_LIMIT_SEED004_KNEE_FLEXION,   /* Table A-2: min 1 deg, no max */
+    WM_LIMIT_SEED004_ANKLE           /* Table A-2: -40 .. 20 deg */
+} wm_limit_preset;
+
+WM_API wm_status wm_limit_check(const wm_limit_t *p);
+/* Angles as printed; k = 100 N m/rad and c = 2 N m s/rad are our assumption (the seeds print
+   no stop stiffness), in the range of Song & Geyer's soft limits. */
+WM_API wm_limit_t wm_limit_preset_get(wm_limit_preset which);
+/* The stop torque on the joint (+q sense), df_dx and df_dv its partial derivatives. */
+WM_API wm_force wm_limit_torque(const wm_limit_t *p, wm_real q, wm_real qd);
+
+/* =============================================================================================
+   3R60 (seed 004 App. B)
+   =========================================================================================== */
+/* One hydraulic element, seed 004 eq B-1: F = k (x - x0) + damping(x'), tension-positive. */
+typedef struct wm_r3r60_element_t {
+    wm_real k;                   /* N/m */
+    wm_real x0;                  /* slack length, m */
+    wm_coulomb_viscous_t damp;   /* Table B-1 c = a/|x'| + b, regularised (walkmech.h) */
+} wm_r3r60_element_t;
+
+/* Table B-1. Link 5 (stance) and link 8 (swing). The author's parameter file says the damping
+   was fitted to bench data at piston speeds of 5-200 mm/min (8.3e-5 .. 3.3e-3 m/s). Inside that
+   range c stays positive; the swing element's negative b makes its force fall with speed and
+   reverse above a/|b| (0.043 m/s compression, 0.017 m/s extension): as printed the law injects
+   energy there (DESIGN errata 3). passive_clamp = 1 holds the damping force at zero instead.
+   The sign regularisation width is 1e-5 m/s, our choice: a tenth of the fit range's low end. */
+WM_API wm_r3r60_element_t wm_r3r60_stance_element(int passive_clamp);
+WM_API wm_r3r60_element_t wm_r3r60_swing_element(int passive_clamp);
+WM_API wm_status wm_r3r60_element_check(const wm_r3r60_element_t *e);
+/* Force (N) at length x (m) and lengthening velocity xd (m/s): df_dx = k, df_dv = damping slope. */
+WM_API wm_force wm_r3r60_element_force(const wm_r3r60_element_t *e, wm_real x, wm_real xd);
+
+/* Knee-level reduced model (OUR ASSUMPTION: the seed prints the links, Table B-2, but not the
+   linkage topology). Two degrees of freedom as in the 3R60: the knee flexion kappa, resisted by
+   the swing element, and the stance flexion sigma of the stance-phase linkage, resisted by the
+   stance element. Each element runs between a point on the upper part and one on the lower part
+   (wm_two_point_length), chosen so that both elements sit at their slack length with the knee
+   straight and shorten (compress) as it flexes. Knee friction 0.00235 N m s/deg (the author's
+   parameter file) acts on kappa. */
+typedef struct wm_r3r60_t {
+    wm_r3r60_element_t stance, swing;
+    wm_vec2 swing_top, swing_bottom;   /* swing element attachments, m (knee frames) */
+    wm_vec2 stance_top, stance_bottom; /* stance element attachments, m (stance-pivot frames) */
+    wm_real friction;                  /* viscous knee friction, N m s/rad */
+} wm_r3r60_t;
+
+typedef struct wm_r3r60_out {
+    wm_real x_swing, xd_swing;     /* swing element length (m) and velocity (m/s) */
+    wm_real x_stance, xd_stance;   /* stance element length and velocity */
+    wm_real f_swing, f_stance;     /* element forces, N (tension-positive) */
+    wm_real tau_knee;              /* torque on kappa, knee-flexion sense, N m */
+    wm_real tau_stance;            /* torque on sigma, stance-flexion sense, N m */
+} wm_r3r60_out;
+
+WM_API wm_r3r60_t wm_r3r60_default(int passive_clamp);
+WM_API wm_status wm_r3r60_check(const wm_r3r60_t *p);
+WM_API wm_r3r60_out wm_r3r60_knee(const wm_r3r60_t *p, wm_real kappa, wm_real kappa_dot,
+                                  wm_real sigma, wm_real sigma_dot);
+
+/* =============================================================================================
+   All-Terrain knee (seed 003 ch 5)
+   =========================================================================================== */
+/* Variable friction controller: a Fourier profile of friction torque over knee flexion
+   (seed 003 sec 5.2.2: the normalised, averaged bench profile) resisting the motion, plus a
+   uniform Coulomb friction with stiction (the Simulink stiction actuator, sec 5.2.2). Extension
+   assist: a tension spring between a point on the knee top and one on the bottom (sec 5.1.1). */
+typedef struct wm_atk_t {
+    wm_fourier_t profile;          /* friction magnitude over flexion (rad) -> N m */
+    wm_real profile_v_eps;         /* sign regularisation of the profile torque, rad/s */
+    wm_stiction_t uniform;         /* uniform Coulomb + stiction, N m */
+    wm_spring_t assist;            /* extension assist (tension only), N/m */
+    wm_vec2 assist_top, assist_bottom; /* attachments relative to the knee axis, m */
+} wm_atk_t;
+
+typedef enum wm_atk_spring { WM_ATK_SPRING_8KN = 0, WM_ATK_SPRING_11KN, WM_ATK_SPRING_14KN } wm_atk_spring;
+
+/* The seed prints neither the Fourier coefficients nor the spring geometry: the profile
+   (0.3 N m mean; 0.22 N m at full extension rising to 0.35 N m at 70 deg), the uniform friction
+   (0.2 N m kinetic, 0.25 N m static) and the attachment geometry are OUR ILLUSTRATIVE CHOICES;
+   the spring rates 8, 11 and 14 kN/m are those of Table 5-1. */
+WM_API wm_atk_t wm_atk_default(wm_atk_spring spring);
+WM_API wm_status wm_atk_check(const wm_atk_t *p);
+
+typedef struct wm_atk_out {
+    wm_real tau_profile;   /* variable friction, N m (knee-flexion sense) */
+    wm_real tau_uniform;   /* uniform friction, N m */
+    wm_real tau_assist;    /* extension assist, N m */
+    wm_real tau;           /* total, N m */
+    wm_real spring_length; /* m */
+} wm_atk_out;
+
+/* Knee torque at flexion kappa and rate kappa_dot; tau_applied is the rest of the model's torque
+   on the knee (for the stiction's stick test); st is the stiction state (in/out). */
+WM_API wm_atk_out wm_atk_torque(const wm_atk_t *p, wm_stiction_state *st, wm_real kappa,
+                                wm_real kappa_dot, wm_real tau_applied);
+
+/* =============================================================================================
+   Motion profiles
+   =========================================================================================== */
+typedef enum wm_profile_mode {
+    WM_PROFILE_LINEAR = 0,   /* straight segments (velocity jumps at keyframes) */
+    WM_PROFILE_SMOOTHSTEP,   /* each segment a cubic ease with zero end velocities (a motor
+                                move from keyframe to keyframe, as event-based motion does) */
+    WM_PROFILE_CATMULL_ROM   /* C1 cubic through the keyframes (slopes from the neighbours) */
+} wm_profile_mode;
+
+/* Keyframes t[0] < t[1] < ... with values y[i]; arrays stay owned by the caller. Before t[0]
+   and after t[n-1] the profile holds the end values (or, when periodic, wraps with period
+   t[n-1] - t[0] and y[n-1] == y[0]). */
+typedef struct wm_profile_t {
+    const wm_real *t, *y;
+    int n;                  /* >= 2 */
+    wm_profile_mode mode;
+    int periodic;
+} wm_profile_t;
+
+WM_API wm_status wm_profile_check(const wm_profile_t *p);
+/* Value at time tm; *yd, *ydd (may be NULL) its first and second time derivatives. */
+WM_API wm_real wm_profile_eval(const wm_profile_t *p, wm_real tm, wm_real *yd, wm_real *ydd);
+
+/* Fourier series of n_terms harmonics fitted to n uniform samples y[0..n-1] spanning one period
+   (sample i at time i * period / n; the sample at one full period is not repeated). For such
+   samples the discrete Fourier sums are the least-squares fit (seed 003 fits hip paths with a
+   Fourier series). Needs n > 2 n_terms. The result is in time: w = 2 pi / period. */
+WM_API wm_status wm_fourier_fit(const wm_real *y, int n, wm_real period, int n_terms,
+                                wm_fourier_t *out);
+
+/* =============================================================================================
+   Gait metrics
+   =========================================================================================== */
+typedef struct wm_error_stats {
+    wm_real mae;    /* mean |e| (seed 001 eq 17) */
+    wm_real rmse;   /* sqrt(mean e^2) */
+    wm_real max;    /* largest e */
+    wm_real min;    /* smallest e */
+} wm_error_stats;
+
+/* e(t) = reference - simulated (seed 001 eq 16) over n > 0 paired samples. */
+WM_API wm_status wm_gait_error(const wm_real *reference, const wm_real *simulated, int n,
+                               wm_error_stats *out);
+/* Symmetry index, seed 003 eq 2: |L - R| / (0.5 (L + R)) * 100 (%, unsigned). */
+WM_API wm_status wm_gait_si(wm_real left, wm_real right, wm_real *si);
+/* Absolute symmetry index, seed 004 eq 4: (L - R) / (0.5 (L + R)) * 100 (%, signed). */
+WM_API wm_status wm_gait_asi(wm_real left, wm_real right, wm_real *asi);
+
+/* Resample one stride [t0, t1] of a series x(t) (t increasing) onto n_out points at
+   0, 1/(n_out - 1), ..., 1 of the stride (n_out = 201 for 0.5 %, 51 for 2 %), with a C1 cubic
+   (Catmull-Rom) through the samples. */
+WM_API wm_status wm_gait_resample(const wm_real *t, const wm_real *x, int n, wm_real t0,
+                                  wm_real t1, wm_real *out, int n_out);
+/* Heel strikes and toe-offs from a vertical ground reaction force: the indices where fz rises
+   above (heel strike) or falls to or below (toe-off) the threshold. Return the count found
+   (at most max). */
+WM_API int wm_gait_heel_strikes(const wm_real *fz, int n, wm_real threshold, int *idx, int max);
+WM_API int wm_gait_toe_offs(const wm_real *fz, int n, wm_real threshold, int *idx, int max);
+/* Toe-off by Zeni et al. (2008), seed 003 eq 1: the sample in [i0, i1] where
+   x_marker - x_sacrum is smallest (the marker furthest behind the pelvis). Heel strike by the
+   same method is the largest; see wm_gait_zeni_heel_strike. Returns the index, -1 if empty. */
+WM_API int wm_gait_zeni_toe_off(const wm_real *x_marker, const wm_real *x_sacrum, int i0, int i1);
+WM_API int wm_gait_zeni_heel_strike(const wm_real *x_marker, const wm_real *x_sacrum, int i0,
+                                    int i1);
+/* Cadence in steps per minute from n >= 2 heel-strike times of one leg (two steps a stride). */
+WM_API wm_status wm_gait_cadence(const wm_real *hs_times, int n, wm_real *steps_per_min);
+
+/* Hip-knee cyclogram (Goswami 1998): the closed curve of (hip, knee) angles over a stride; its
+   enclosed area (shoelace formula, rad^2, positive when traversed counter-clockwise) and
+   perimeter (rad). */
+typedef struct wm_cyclogram {
+    wm_real area, perimeter;
+} wm_cyclogram;
+WM_API wm_status wm_gait_cyclogram(const wm_real *hip, const wm_real *knee, int n,
+                                   wm_cyclogram *out);
+
+/* Seed 004 Tables II-III gait parameters from one leg's heel strikes and toe-offs and the other
+   leg's heel strikes (times in s): per stride i (hs[i] to hs[i+1]) stance = to_i - hs[i],
+   swing = hs[i+1] - to_i, step time = the other leg's next heel strike - hs[i], double stance =
+   the other leg's toe-off after hs[i] - hs[i] (omitted where absent). Means over strides. */
+typedef struct wm_gait_timing {
+    wm_real stance, swing, stride, step, double_stance; /* s */
+    int strides;
+} wm_gait_timing;
+WM_API wm_status wm_gait_timing_compute(const wm_real *hs, int n_hs, const wm_real *to, int n_to,
+                                        const wm_real *other_hs, int n_other_hs,
+                                        const wm_real *other_to, int n_other_to,
+                                        wm_gait_timing *out);
+
+/* Ground impulses over samples [i0, i1] (trapezoid rule), per kg of body mass (N s/kg, seed 004
+   Table III): braking = integral of the negative part of fx, propelling = of the positive part,
+   vertical = integral of fz. */
+typedef struct wm_impulses {
+    wm_real braking, propelling, vertical;
+} wm_impulses;
+WM_API wm_status wm_gait_impulses(const wm_real *t, const wm_real *fx, const wm_real *fz, int i0,
+                                  int i1, wm_real body_mass, wm_impulses *out);
+/* Largest value of a series over [i0, i1] (e.g. peak ankle power in stance, Table III). */
+WM_API wm_real wm_gait_peak(const wm_real *x, int i0, int i1);
+
+/* Cost of transport, seed 004 eq 3 first term: E_m / (m |(dx, dy)|) (J/(kg m)). */
+WM_API wm_status wm_gait_cost_of_transport(wm_real energy, wm_real mass, wm_real dx, wm_real dy,
+                                           wm_real *cot);
+/* Seed 004 eq 3, read as J = alpha CoT + beta |v_avg - v_ref| + gamma sum(tau_st)
+   + delta (T_sim / t_end - 1) + epsilon |dH|max (the time term vanishes when the run reaches
+   its end). */
+typedef struct wm_gait_cost_terms {
+    wm_real cot, v_avg, v_ref, stop_torque_sum, t_sim, t_end, dh_max;
+} wm_gait_cost_terms;
+typedef struct wm_gait_cost_weights {
+    wm_real alpha, beta, gamma, delta, epsilon;
+} wm_gait_cost_weights;
+WM_API wm_status wm_gait_cost(const wm_gait_cost_weights *w, const wm_gait_cost_terms *c,
+                              wm_real *j);
+
+/* =============================================================================================
+   Pendulum natural frequency (seed 004 D-14..D-23)
+   =========================================================================================== */
+typedef struct wm_body_t {
+    wm_real mass;     /* kg */
+    wm_real inertia;  /* about its own centre of mass, kg m^2 */
+    wm_real d;        /* distance of its centre of mass from the pivot, m */
+} wm_body_t;
+
+/* The bodies combined about one pivot (parallel-axis theorem, D-15, D-18, D-21): total mass,
+   centre-of-mass distance (D-16, D-19, D-22) and inertia about the pivot. Bodies must lie on
+   one line through the pivot (as the seed's shank-foot does). */
+WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n);
+/* omega_n = sqrt(m g d / I) with I about the pivot (D-14), rad/s. */
+WM_API wm_status wm_pendulum_frequency(const wm_body_t *about_pivot, wm_real g, wm_real *omega);
+
+/* =============================================================================================
+   Seed 004 App. E: segment distance and rough terrain
+   =========================================================================================== */
+typedef struct wm_vec3 {
+    wm_real x, y, z;
+} wm_vec3;
+
+/* Shortest distance between segments a1-a2 and b1-b2 in 3-D by seed 004 eqs E-1..E-8 (closest
+   points of the two lines, each clamped to its segment). Parallel segments (|n| ~ 0), where
+   E-4 divides by zero, use the distance of a1 from segment b and of b1.. from segment a. The
+   printed method clamps each parameter on its own, which can overestimate the distance when
+   both clamp; *c1, *c2 (may be NULL) get the points used. */
+WM_API wm_real wm_segment_distance(wm_vec3 a1, wm_vec3 a2, wm_vec3 b1, wm_vec3 b2, wm_vec3 *c1,
+                                   wm_vec3 *c2);
+
+/* A seeded, platform-independent generator (xorshift32, Marsaglia 2003). */
+typedef struct wm_rng {
+    unsigned long state; /* low 32 bits used; never 0 */
+} wm_rng;
+WM_API wm_rng wm_rng_seed(unsigned long seed);
+WM_API unsigned long wm_rng_next(wm_rng *r);     /* uniform over [1, 2^32 - 1] */
+WM_API wm_real wm_rng_uniform(wm_rng *r);        /* uniform over (0, 1) */
+
+/* Rough terrain of seed 004 E-2: flat for `flat_length`, then one random height per tile of
+   `tile_length` (1 m in the seed), uniform in [-1, 1] and scaled so that the largest |height| is
+   max_change (1 cm in the seed; "the maximum height change is 1 cm" read as the largest
+   departure from the flat level). heights[0..n-1] are the tiles after the flat part. */
+WM_API wm_status wm_terrain_rough(unsigned long seed, int n, wm_real max_change, wm_real *heights);
+/* Ground height at x (m) for such a terrain (0 before flat_length and beyond the last tile). */
+WM_API wm_real wm_terrain_height(const wm_real *heights, int n, wm_real flat_length,
+                                 wm_real tile_length, wm_real x);
+
+/* =============================================================================================
+   Implementation
+   =========================================================================================== */
+
+/* ---- planar leg ---- */
+WM_API wm_status wm_leg_check(const wm_leg_t *leg)
+{
+    int i;
+    if (!leg) return WM_EINVAL;
+    if (leg->n < 1 || leg->n > WM_LEG_MAX_SEGMENTS) return WM_EDOMAIN;
+    if (!wm_isfinite(leg->gravity)) return WM_ENONFINITE;
+    for (i = 0; i < leg->n; ++i) {
+        const wm_segment_t *s = &leg->seg[i];
+        if (!wm_isfinite(s->mass) || !wm_isfinite(s->inertia) || !wm_isfinite(s->com.x) ||
+            !wm_isfinite(s->com.z) || !wm_isfinite(s->distal.x) || !wm_isfinite(s->distal.z))
+            return WM_ENONFINITE;
+        if (!(s->mass > WM_R(0.0)) || s->inertia < WM_R(0.0)) return WM_EDOMAIN;
+    }
+    return WM_OK;
+}
+
+/* perp(v) = v turned +90 deg: d/dtheta of R(theta) u is perp(R(theta) u). */
+static inline wm_vec2 wm_perp_(wm_vec2 v) { return wm_vec2_make(-v.z, v.x); }
+
+WM_API wm_vec2 wm_leg_joint(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q, int j)
+{
+    wm_vec2 p = hip->p;
+    int i;
+    for (i = 0; i < j && i < leg->n; ++i)
+        p = wm_vec2_add(p, wm_vec2_rotate(leg->seg[i].distal, q[i])); /* seed 001 eqs 1-4 */
+    return p;
+}
+
+WM_API wm_vec2 wm_leg_point(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                            const wm_real *qd, int s, wm_vec2 local, wm_vec2 *v_out)
+{
+    wm_vec2 p = hip->p, v = hip->v;
+    int i;
+    for (i = 0; i <= s; ++i) {
+        wm_vec2 r = wm_vec2_rotate(i < s ? leg->seg[i].distal : local, q[i]);
+        p = wm_vec2_add(p, r);
+        if (qd) v = wm_vec2_add(v, wm_vec2_scale(wm_perp_(r), qd[i])); /* seed 001 eqs 5-8 */
+    }
+    if (v_out) *v_out = v;
+    return p;
+}
+
+WM_API void wm_leg_point_jacobian(const wm_leg_t *leg, const wm_real *q, int s, wm_vec2 local,
+                                  wm_vec2 J[WM_LEG_MAX_SEGMENTS])
+{
+    int k;
+    for (k = 0; k < WM_LEG_MAX_SEGMENTS; ++k) {
+        if (k > s || k >= leg->n) {
+            J[k] = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+            continue;
+        }
+        J[k] = wm_perp_(wm_vec2_rotate(k < s ? leg->seg[k].distal : local, q[k])); /* eq 14 */
+    }
+}
+
+WM_API void wm_leg_mass_matrix(const wm_leg_t *leg, const wm_real *q, wm_real *M)
+{
+    const int n = leg->n;
+    wm_vec2 J[WM_LEG_MAX_SEGMENTS];
+    int i, j, k;
+    for (j = 0; j < n * n; ++j) M[j] = WM_R(0.0);
+    for (i = 0; i < n; ++i) {
+        /* M = sum_i m_i J_i^T J_i + diag(I_i): the kinetic energy of eq 9 as 0.5 qd^T M qd */
+        wm_leg_point_jacobian(leg, q, i, leg->seg[i].com, J);
+        for (j = 0; j <= i; ++j)
+            for (k = 0; k <= i; ++k) M[j * n + k] += leg->seg[i].mass * wm_vec2_dot(J[j], J[k]);
+        M[i * n + i] += leg->seg[i].inertia;
+    }
+}
+
+WM_API void wm_leg_bias(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                        const wm_real *qd, wm_real *h)
+{
+    const int n = leg->n;
+    wm_vec2 J[WM_LEG_MAX_SEGMENTS];
+    int i, j;
+    for (j = 0; j < n; ++j) h[j] = WM_R(0.0);
+    for (i = 0; i < n; ++i) {
+        /* acceleration of COM i at qdd = 0: hip acceleration + centripetal terms - gravity */
+        wm_vec2 a = wm_vec2_make(hip->a.x, hip->a.z + leg->gravity);
+        for (j = 0; j <= i; ++j) {
+            wm_vec2 r = wm_vec2_rotate(j < i ? leg->seg[j].distal : leg->seg[i].com, q[j]);
+            a = wm_vec2_sub(a, wm_vec2_scale(r, qd[j] * qd[j]));
+        }
+        wm_leg_point_jacobian(leg, q, i, leg->seg[i].com, J);
+        for (j = 0; j <= i; ++j) h[j] += leg->seg[i].mass * wm_vec2_dot(J[j], a); /* eq 12 */
+    }
+}
+
+WM_API void wm_leg_add_joint_torques(const wm_leg_t *leg, const wm_real *tau, wm_real *Q)
+{
+    int j;
+    for (j = 0; j < leg->n; ++j) {
+        Q[j] += tau[j]; /* seed 001 eq 13: [tau1 - tau2, tau2] */
+        if (j > 0) Q[j - 1] -= tau[j];
+    }
+}
+
+WM_API void wm_leg_add_point_force(const wm_leg_t *leg, const wm_real *q, int s, wm_vec2 local,
+                                   wm_vec2 F, wm_real *Q)
+{
+    wm_vec2 J[WM_LEG_MAX_SEGMENTS];
+    int k;
+    wm_leg_point_jacobian(leg, q, s, local, J);
+    for (k = 0; k <= s && k < leg->n; ++k) Q[k] += wm_vec2_dot(J[k], F); /* J^T F, eq 13 */
+}
+
+static inline int wm_leg_state_finite_(const wm_leg_t *leg, const wm_hip_t *hip,
+                                       const wm_real *q, const wm_real *qd)
+{
+    int i;
+    if (!wm_isfinite(hip->p.x) || !wm_isfinite(hip->p.z) || !wm_isfinite(hip->v.x) ||
+        !wm_isfinite(hip->v.z) || !wm_isfinite(hip->a.x) || !wm_isfinite(hip->a.z))
+        return 0;
+    for (i = 0; i < leg->n; ++i)
+        if (!wm_isfinite(q[i]) || !wm_isfinite(qd[i])) return 0;
+    return 1;
+}
+
+WM_API wm_status wm_leg_inverse_dynamics(const wm_leg_t *leg, const wm_hip_t *hip,
+                                         const wm_real *q, const wm_real *qd,
+                                         const wm_real *qdd, wm_real *Q)
+{
+    wm_real M[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS];
+    int i, j, n;
+    if (!leg || !hip || !q || !qd || !qdd || !Q) return WM_EINVAL;
+    if (leg->n < 1 || leg->n > WM_LEG_MAX_SEGMENTS) return WM_EDOMAIN;
+    if (!wm_leg_state_finite_(leg, hip, q, qd)) return WM_ENONFINITE;
+    n = leg->n;
+    wm_leg_mass_matrix(leg, q, M);
+    wm_leg_bias(leg, hip, q, qd, Q);
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) Q[i] += M[i * n + j] * qdd[j]; /* seed 001 eq 15 */
+    return WM_OK;
+}
+
+WM_API wm_status wm_leg_forward_dynamics(const wm_leg_t *leg, const wm_hip_t *hip,
+                                         const wm_real *q, const wm_real *qd, const wm_real *Q,
+                                         const int *prescribed, wm_real *qdd, wm_real *Q_out)
+{
+    wm_real M[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS], h[WM_LEG_MAX_SEGMENTS];
+    wm_real L[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS], b[WM_LEG_MAX_SEGMENTS];
+    int fr[WM_LEG_MAX_SEGMENTS], nf = 0, i, j, k, n;
+    if (!leg || !hip || !q || !qd || !Q || !qdd) return WM_EINVAL;
+    if (leg->n < 1 || leg->n > WM_LEG_MAX_SEGMENTS) return WM_EDOMAIN;
+    if (!wm_leg_state_finite_(leg, hip, q, qd)) return WM_ENONFINITE;
+    n = leg->n;
+    wm_leg_mass_matrix(leg, q, M);
+    wm_leg_bias(leg, hip, q, qd, h);
+    for (i = 0; i < n; ++i) {
+        if (!wm_isfinite(Q[i])) return WM_ENONFINITE;
+        if (prescribed && prescribed[i]) {
+            if (!wm_isfinite(qdd[i])) return WM_ENONFINITE;
+        } else {
+            fr[nf++] = i;
+        }
+    }
+    /* free block: M_ff qdd_f = Q_f - h_f - M_fp qdd_p */
+    for (i = 0; i < nf; ++i) {
+        b[i] = Q[fr[i]] - h[fr[i]];
+        for (j = 0; j < n; ++j)
+            if (prescribed && prescribed[j]) b[i] -= M[fr[i] * n + j] * qdd[j];
+        for (j = 0; j < nf; ++j) L[i * nf + j] = M[fr[i] * n + fr[j]];
+    }
+    /* Cholesky M_ff = L L^T in place (lower triangle), then two triangular solves */
+    for (j = 0; j < nf; ++j) {
+        wm_real d = L[j * nf + j];
+        for (k = 0; k < j; ++k) d -= L[j * nf + k] * L[j * nf + k];
+        if (!(d > WM_R(0.0))) return WM_ESINGULAR;
+        d = wm_sqrt(d);
+        L[j * nf + j] = d;
+        for (i = j + 1; i < nf; ++i) {
+            wm_real s = L[i * nf + j];
+            for (k = 0; k < j; ++k) s -= L[i * nf + k] * L[j * nf + k];
+            L[i * nf + j] = s / d;
+        }
+    }
+    for (i = 0; i < nf; ++i) {
+        for (k = 0; k < i; ++k) b[i] -= L[i * nf + k] * b[k];
+        b[i] /= L[i * nf + i];
+    }
+    for (i = nf - 1; i >= 0; --i) {
+        for (k = i + 1; k < nf; ++k) b[i] -= L[k * nf + i] * b[k];
+        b[i] /= L[i * nf + i];
+    }
+    for (i = 0; i < nf; ++i) qdd[fr[i]] = b[i];
+    if (Q_out) {
+        for (i = 0; i < n; ++i) {
+            Q_out[i] = h[i];
+            for (j = 0; j < n; ++j) Q_out[i] += M[i * n + j] * qdd[j];
+            if (!(prescribed && prescribed[i])) Q_out[i] = Q[i];
+        }
+    }
+    return WM_OK;
+}
+
+WM_API wm_real wm_leg_energy(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
+                             const wm_real *qd)
+{
+    wm_real e = WM_R(0.0);
+    int i;
+    for (i = 0; i < leg->n; ++i) {
+        wm_vec2 v, p = wm_leg_point(leg, hip, q, qd, i, leg->seg[i].com, &v);
+        /* seed 001 eqs 9-10 */
+        e += WM_R(0.5) * leg->seg[i].mass * wm_vec2_dot(v, v) +
+             WM_R(0.5) * leg->seg[i].inertia * qd[i] * qd[i] + leg->seg[i].mass * leg->gravity * p.z;
+    }
+    return e;
+}
+
+WM_API wm_real wm_leg_knee_flexion(const wm_real *q) { return q[0] - q[1]; }
+
+WM_API wm_real wm_two_point_length(wm_vec2 top, wm_vec2 bottom, wm_real kappa,
+                                   wm_real *dl_dkappa)
+{
+    wm_vec2 t = wm_vec2_rotate(top, kappa);
+    wm_vec2 d = wm_vec2_sub(t, bottom);
+    wm_real l = wm_vec2_norm(d);
+    /* dl/dkappa = (d . perp(t)) / l */
+    if (dl_dkappa) *dl_dkappa = l > WM_R(0.0) ? wm_vec2_dot(d, wm_perp_(t)) / l : WM_R(0.0);
+    return l;
+}
+
+/* ---- soft joint limits ---- */
+WM_API wm_status wm_limit_check(const wm_limit_t *p)
+{
+    if (!p) return WM_EINVAL;
+    if ((p->has_lo && !wm_isfinite(p->lo)) || (p->has_hi && !wm_isfinite(p->hi)) ||
+        !wm_isfinite(p->k) || !wm_isfinite(p->c))
+        return WM_ENONFINITE;
+    if (p->k < WM_R(0.0) || p->c < WM_R(0.0) || (p->has_lo && p->has_hi && !(p->lo < p->hi)))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_limit_t wm_limit_preset_get(wm_limit_preset which)
+{
+    wm_limit_t p;
+    p.k = WM_R(100.0);
+    p.c = WM_R(2.0);
+    p.has_lo = p.has_hi = 1;
+    p.lo = p.hi = WM_R(0.0);
+    switch (which) {
+    case WM_LIMIT_TEST_PLATFORM_KNEE: p.hi = WM_R(70.0) * WM_DEG; break; /* seed 001 4(c) */
+    case WM_LIMIT_SEED004_HIP_FLEXION:
+        p.lo = WM_R(-50.0) * WM_DEG; /* Table A-2 */
+        p.has_hi = 0;
+        break;
+    case WM_LIMIT_SEED004_HIP_ABDUCTION:
+        p.lo = WM_R(-15.0) * WM_DEG;
+        p.hi = WM_R(50.0) * WM_DEG;
+        break;
+    case WM_LIMIT_SEED004_KNEE_FLEXION:
+        p.lo = WM_R(1.0) * WM_DEG;
+        p.has_hi = 0;
+        break;
+    case WM_LIMIT_SEED004_ANKLE:
+        p.lo = WM_R(-40.0) * WM_DEG;
+        p.hi = WM_R(20.0) * WM_DEG;
+        break;
+    default: p.has_lo = p.has_hi = 0; break;
+    }
+    return p;
+}
+
+WM_API wm_force wm_limit_torque(const wm_limit_t *p, wm_real q, wm_real qd)
+{
+    wm_force r;
+    r.f = r.df_dx = r.df_dv = WM_R(0.0);
+    if (p->has_hi && q > p->hi) {
+        r.f = -p->k * (q - p->hi) - p->c * qd; /* spring-damper stop */
+        r.df_dx = -p->k;
+        r.df_dv = -p->c;
+        if (r.f > WM_R(0.0)) r.f = r.df_dx = r.df_dv = WM_R(0.0); /* never pulls further in */
+    } else if (p->has_lo && q < p->lo) {
+        r.f = p->k * (p->lo - q) - p->c * qd;
+        r.df_dx = -p->k;
+        r.df_dv = -p->c;
+        if (r.f < WM_R(0.0)) r.f = r.df_dx = r.df_dv = WM_R(0.0);
+    }
+    return r;
+}
+
+/* ---- 3R60 ---- */
+static inline wm_r3r60_element_t wm_r3r60_element_make_(wm_real k, wm_real x0, wm_real a_c,
+                                                        wm_real b_c, wm_real a_e, wm_real b_e,
+                                                        int clamp)
+{
+    wm_r3r60_element_t e;
+    e.k = k;
+    e.x0 = x0;
+    e.damp.a_comp = a_c;
+    e.damp.b_comp = b_c;
+    e.damp.a_ext = a_e;
+    e.damp.b_ext = b_e;
+    e.damp.v_eps = WM_R(1e-5);
+    e.damp.passive_clamp = clamp;
+    return e;
+}
+
+WM_API wm_r3r60_element_t wm_r3r60_stance_element(int passive_clamp)
+{
+    /* Table B-1 link 5: 89.25 mm, 130 kN/m, 2.1443/|x'| + 885.0653, 7.0819/|x'| + 65579 */
+    return wm_r3r60_element_make_(WM_R(130e3), WM_R(0.08925), WM_R(2.1443), WM_R(885.0653),
+                                  WM_R(7.0819), WM_R(65579.0), passive_clamp);
+}
+
+WM_API wm_r3r60_element_t wm_r3r60_swing_element(int passive_clamp)
+{
+    /* Table B-1 link 8: 89.6 mm, 18.75 kN/m, 213.5932/|x'| - 4927.5, 146.3288/|x'| - 8808.5 */
+    return wm_r3r60_element_make_(WM_R(18.75e3), WM_R(0.0896), WM_R(213.5932), WM_R(-4927.5),
+                                  WM_R(146.3288), WM_R(-8808.5), passive_clamp);
+}
+
+WM_API wm_status wm_r3r60_element_check(const wm_r3r60_element_t *e)
+{
+    if (!e) return WM_EINVAL;
+    if (!wm_isfinite(e->k) || !wm_isfinite(e->x0)) return WM_ENONFINITE;
+    if (e->k < WM_R(0.0) || !(e->x0 > WM_R(0.0))) return WM_EDOMAIN;
+    return wm_coulomb_viscous_check(&e->damp);
+}
+
+WM_API wm_force wm_r3r60_element_force(const wm_r3r60_element_t *e, wm_real x, wm_real xd)
+{
+    wm_force d = wm_damper_coulomb_viscous(&e->damp, xd);
+    d.f += e->k * (x - e->x0); /* seed 004 eq B-1 */
+    d.df_dx = e->k;
+    return d;
+}
+
+WM_API wm_r3r60_t wm_r3r60_default(int passive_clamp)
+{
+    wm_r3r60_t p;
+    p.stance = wm_r3r60_stance_element(passive_clamp);
+    p.swing = wm_r3r60_swing_element(passive_clamp);
+    /* Our geometry: each element's top point sits 15 mm behind its pivot and its bottom point
+       below, at the slack length with the joint straight; flexion turns the top point down and
+       forward, shortening the element (moment arm 15 mm at full extension). */
+    p.swing_top = wm_vec2_make(WM_R(-0.015), WM_R(0.0));
+    p.swing_bottom = wm_vec2_make(WM_R(-0.015), WM_R(-0.0896));
+    p.stance_top = wm_vec2_make(WM_R(-0.015), WM_R(0.0));
+    p.stance_bottom = wm_vec2_make(WM_R(-0.015), WM_R(-0.08925));
+    p.friction = WM_R(0.00235) / WM_DEG; /* author's parameter file: 0.00235 N m s/deg */
+    return p;
+}
+
+WM_API wm_status wm_r3r60_check(const wm_r3r60_t *p)
+{
+    wm_status s;
+    if (!p) return WM_EINVAL;
+    if ((s = wm_r3r60_element_check(&p->stance)) != WM_OK) return s;
+    if ((s = wm_r3r60_element_check(&p->swing)) != WM_OK) return s;
+    if (!wm_isfinite(p->friction) || !wm_isfinite(p->swing_top.x) || !wm_isfinite(p->swing_top.z) ||
+        !wm_isfinite(p->swing_bottom.x) || !wm_isfinite(p->swing_bottom.z) ||
+        !wm_isfinite(p->stance_top.x) || !wm_isfinite(p->stance_top.z) ||
+        !wm_isfinite(p->stance_bottom.x) || !wm_isfinite(p->stance_bottom.z))
+        return WM_ENONFINITE;
+    if (p->friction < WM_R(0.0)) return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_r3r60_out wm_r3r60_knee(const wm_r3r60_t *p, wm_real kappa, wm_real kappa_dot,
+                                  wm_real sigma, wm_real sigma_dot)
+{
+    wm_r3r60_out o;
+    wm_real dsw, dst;
+    o.x_swing = wm_two_point_length(p->swing_top, p->swing_bottom, kappa, &dsw);
+    o.xd_swing = dsw * kappa_dot;
+    o.x_stance = wm_two_point_length(p->stance_top, p->stance_bottom, sigma, &dst);
+    o.xd_stance = dst * sigma_dot;
+    o.f_swing = wm_r3r60_element_force(&p->swing, o.x_swing, o.xd_swing).f;
+    o.f_stance = wm_r3r60_element_force(&p->stance, o.x_stance, o.xd_stance).f;
+    /* virtual work: a tension-positive force F on a length l(kappa) gives -F dl/dkappa */
+    o.tau_knee = -o.f_swing * dsw - p->friction * kappa_dot;
+    o.tau_stance = -o.f_stance * dst;
+    return o;
+}
+
+/* ---- All-Terrain knee ---- */
+WM_API wm_atk_t wm_atk_default(wm_atk_spring spring)
+{
+    static const wm_real rates[3] = {WM_R(8e3), WM_R(11e3), WM_R(14e3)}; /* Table 5-1 */
+    wm_atk_t p;
+    int k;
+    p.profile.n = 2;
+    p.profile.a0 = WM_R(0.3);                    /* N m, illustrative */
+    p.profile.w = WM_R(1.0);                     /* one period per 2 pi rad of flexion */
+    for (k = 0; k < WM_FOURIER_MAX_TERMS; ++k) p.profile.a[k] = p.profile.b[k] = WM_R(0.0);
+    p.profile.a[0] = WM_R(-0.1);                 /* low near extension, higher in mid-flexion */
+    p.profile.b[0] = WM_R(0.08);
+    p.profile.a[1] = WM_R(0.02);
+    p.profile.b[1] = WM_R(0.03);
+    p.profile_v_eps = WM_R(0.05);                /* rad/s */
+    p.uniform.f_static = WM_R(0.25);
+    p.uniform.f_kinetic = WM_R(0.2);
+    p.uniform.c = WM_R(0.0);
+    p.uniform.v_stick = WM_R(1e-3);
+    p.assist.k = rates[(unsigned)spring < 3u ? (unsigned)spring : 1u];
+    p.assist_top = wm_vec2_make(WM_R(0.012), WM_R(0.01)); /* in front of and above the axis */
+    p.assist_bottom = wm_vec2_make(WM_R(0.0), WM_R(-0.06));
+    /* free length 2 mm shorter than at full extension: the spring holds the knee straight */
+    p.assist.x0 = wm_two_point_length(p.assist_top, p.assist_bottom, WM_R(0.0), NULL) - WM_R(0.002);
+    p.assist.preload = WM_R(0.0);
+    p.assist.mode = WM_SPRING_TENSION_ONLY;
+    return p;
+}
+
+WM_API wm_status wm_atk_check(const wm_atk_t *p)
+{
+    wm_status s;
+    if (!p) return WM_EINVAL;
+    if ((s = wm_fourier_check(&p->profile)) != WM_OK) return s;
+    if ((s = wm_stiction_check(&p->uniform)) != WM_OK) return s;
+    if ((s = wm_spring_check(&p->assist)) != WM_OK) return s;
+    if (!wm_isfinite(p->profile_v_eps) || !wm_isfinite(p->assist_top.x) ||
+        !wm_isfinite(p->assist_top.z) || !wm_isfinite(p->assist_bottom.x) ||
+        !wm_isfinite(p->assist_bottom.z))
+        return WM_ENONFINITE;
+    if (!(p->profile_v_eps > WM_R(0.0))) return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_atk_out wm_atk_torque(const wm_atk_t *p, wm_stiction_state *st, wm_real kappa,
+                                wm_real kappa_dot, wm_real tau_applied)
+{
+    wm_atk_out o;
+    wm_real dl, level = wm_fourier_eval(&p->profile, kappa, NULL, NULL);
+    wm_force spring;
+    if (level < WM_R(0.0)) level = WM_R(0.0); /* a friction magnitude */
+    /* seed 003 sec 5.2.2: VFC profile resisting the motion + uniform Coulomb stiction */
+    o.tau_profile = -level * wm_sign_smooth(kappa_dot, p->profile_v_eps, NULL);
+    o.spring_length = wm_two_point_length(p->assist_top, p->assist_bottom, kappa, &dl);
+    spring = wm_spring_linear(&p->assist, o.spring_length);
+    o.tau_assist = -spring.f * dl; /* seed 003 sec 5.1.1, along the assist arm */
+    o.tau_uniform =
+        -wm_friction_stiction(&p->uniform, st, kappa_dot, tau_applied + o.tau_profile + o.tau_assist).f;
+    o.tau = o.tau_profile + o.tau_uniform + o.tau_assist;
+    return o;
+}
+
+/* ---- motion profiles ---- */
+WM_API wm_status wm_profile_check(const wm_profile_t *p)
+{
+    int i;
+    if (!p || !p->t || !p->y) return WM_EINVAL;
+    if (p->n < 2 || (p->mode != WM_PROFILE_LINEAR && p->mode != WM_PROFILE_SMOOTHSTEP &&
+                     p->mode != WM_PROFILE_CATMULL_ROM))
+        return WM_EDOMAIN;
+    for (i = 0; i < p->n; ++i) {
+        if (!wm_isfinite(p->t[i]) || !wm_isfinite(p->y[i])) return WM_ENONFINITE;
+        if (i > 0 && !(p->t[i] > p->t[i - 1])) return WM_EDOMAIN;
+    }
+    return WM_OK;
+}
+
+/* Slope at keyframe i for Catmull-Rom (one-sided at open ends, wrapped when periodic). */
+static inline wm_real wm_profile_slope_(const wm_profile_t *p, int i)
+{
+    const int n = p->n;
+    if (i > 0 && i < n - 1) return (p->y[i + 1] - p->y[i - 1]) / (p->t[i + 1] - p->t[i - 1]);
+    if (p->periodic) { /* the neighbours across the seam */
+        wm_real span = p->t[n - 1] - p->t[0];
+        return (p->y[1] - p->y[n - 2]) / (p->t[1] - p->t[n - 2] + span);
+    }
+    return i == 0 ? (p->y[1] - p->y[0]) / (p->t[1] - p->t[0])
+                  : (p->y[n - 1] - p->y[n - 2]) / (p->t[n - 1] - p->t[n - 2]);
+}
+
+/* Cubic Hermite on [0, 1] with end values y0, y1 and end slopes m0, m1 (per unit of s). */
+static inline wm_real wm_hermite_(wm_real s, wm_real y0, wm_real y1, wm_real m0, wm_real m1,
+                                  wm_real *d1, wm_real *d2)
+{
+    const wm_real s2 = s * s, s3 = s2 * s;
+    if (d1)
+        *d1 = (WM_R(6.0) * s2 - WM_R(6.0) * s) * y0 + (WM_R(3.0) * s2 - WM_R(4.0) * s + WM_R(1.0)) * m0 +
+              (WM_R(-6.0) * s2 + WM_R(6.0) * s) * y1 + (WM_R(3.0) * s2 - WM_R(2.0) * s) * m1;
+    if (d2)
+        *d2 = (WM_R(12.0) * s - WM_R(6.0)) * y0 + (WM_R(6.0) * s - WM_R(4.0)) * m0 +
+              (WM_R(-12.0) * s + WM_R(6.0)) * y1 + (WM_R(6.0) * s - WM_R(2.0)) * m1;
+    return (WM_R(2.0) * s3 - WM_R(3.0) * s2 + WM_R(1.0)) * y0 + (s3 - WM_R(2.0) * s2 + s) * m0 +
+           (WM_R(-2.0) * s3 + WM_R(3.0) * s2) * y1 + (s3 - s2) * m1;
+}
+
+WM_API wm_real wm_profile_eval(const wm_profile_t *p, wm_real tm, wm_real *yd, wm_real *ydd)
+{
+    const int n = p->n;
+    const wm_real t0 = p->t[0], t1 = p->t[n - 1];
+    wm_real s, dt, m0 = WM_R(0.0), m1 = WM_R(0.0), d1, d2, y;
+    int lo = 0, hi = n - 1;
+    if (p->periodic) { /* wrap into [t0, t1) */
+        tm = t0 + wm_fmod(tm - t0, t1 - t0);
+        if (tm < t0) tm += t1 - t0;
+        if (!(tm < t1)) tm = t0;
+    } else if (tm <= t0 || tm >= t1) { /* hold the end values */
+        if (yd) *yd = WM_R(0.0);
+        if (ydd) *ydd = WM_R(0.0);
+        return tm <= t0 ? p->y[0] : p->y[n - 1];
+    }
+    while (hi - lo > 1) { /* bisection for the segment holding tm */
+        int mid = (lo + hi) / 2;
+        if (p->t[mid] <= tm) lo = mid;
+        else hi = mid;
+    }
+    dt = p->t[hi] - p->t[lo];
+    s = (tm - p->t[lo]) / dt;
+    if (p->mode == WM_PROFILE_LINEAR) {
+        if (yd) *yd = (p->y[hi] - p->y[lo]) / dt;
+        if (ydd) *ydd = WM_R(0.0);
+        return p->y[lo] + s * (p->y[hi] - p->y[lo]);
+    }
+    if (p->mode == WM_PROFILE_CATMULL_ROM) {
+        m0 = wm_profile_slope_(p, lo) * dt;
+        m1 = wm_profile_slope_(p, hi) * dt;
+    }
+    y = wm_hermite_(s, p->y[lo], p->y[hi], m0, m1, &d1, &d2); /* smoothstep when m0 = m1 = 0 */
+    if (yd) *yd = d1 / dt;
+    if (ydd) *ydd = d2 / (dt * dt);
+    return y;
+}
+
+WM_API wm_status wm_fourier_fit(const wm_real *y, int n, wm_real period, int n_terms,
+                                wm_fourier_t *out)
+{
+    int i, k;
+    if (!y || !out) return WM_EINVAL;
+    if (n_terms < 0 || n_terms > WM_FOURIER_MAX_TERMS || n <= 2 * n_terms) return WM_EDOMAIN;
+    if (!wm_isfinite(period) || !(period > WM_R(0.0))) return WM_EDOMAIN;
+    out->n = n_terms;
+    out->w = WM_R(2.0) * WM_PI / period;
+    out->a0 = WM_R(0.0);
+    for (k = 0; k < WM_FOURIER_MAX_TERMS; ++k) out->a[k] = out->b[k] = WM_R(0.0);
+    for (i = 0; i < n; ++i) {
+        if (!wm_isfinite(y[i])) return WM_ENONFINITE;
+        out->a0 += y[i];
+    }
+    out->a0 /= (wm_real)n;
+    for (k = 1; k <= n_terms; ++k) {
+        /* discrete Fourier sums: a_k = 2/n sum y cos(2 pi k i / n), b_k likewise with sin */
+        wm_real a = WM_R(0.0), b = WM_R(0.0);
+        for (i = 0; i < n; ++i) {
+            wm_real ph = WM_R(2.0) * WM_PI * (wm_real)((long)k * i % n) / (wm_real)n;
+            a += y[i] * wm_cos(ph);
+            b += y[i] * wm_sin(ph);
+        }
+        /* at the Nyquist harmonic (2k = n) the cosine sum counts twice */
+        out->a[k - 1] = (2 * k == n ? WM_R(1.0) : WM_R(2.0)) * a / (wm_real)n;
+        out->b[k - 1] = WM_R(2.0) * b / (wm_real)n;
+    }
+    return WM_OK;
+}
+
+/* ---- gait metrics ---- */
+WM_API wm_status wm_gait_error(const wm_real *reference, const wm_real *simulated, int n,
+                               wm_error_stats *out)
+{
+    double sa = 0.0, s2 = 0.0; /* accumulated in double: long series in the float build */
+    int i;
+    if (!reference || !simulated || !out) return WM_EINVAL;
+    out->mae = out->rmse = out->max = out->min = WM_R(0.0);
+    if (n <= 0) return WM_EDOMAIN;
+    out->max = out->min = reference[0] - simulated[0];
+    for (i = 0; i < n; ++i) {
+        wm_real e = reference[i] - simulated[i]; /* seed 001 eq 16 */
+        if (!wm_isfinite(e)) return WM_ENONFINITE;
+        sa += (double)wm_fabs(e);
+        s2 += (double)e * (double)e;
+        if (e > out->max) out->max = e;
+        if (e < out->min) out->min = e;
+    }
+    out->mae = (wm_real)(sa / n);          /* seed 001 eq 17 */
+    out->rmse = wm_sqrt((wm_real)(s2 / n));
+    return WM_OK;
+}
+
+static inline wm_status wm_symmetry_(wm_real l, wm_real r, wm_real *out, int absolute)
+{
+    wm_real mean = WM_R(0.5) * (l + r), d = l - r;
+    if (!out) return WM_EINVAL;
+    if (!wm_isfinite(l) || !wm_isfinite(r)) return WM_ENONFINITE;
+    if (mean == WM_R(0.0)) return WM_ESINGULAR;
+    *out = (absolute ? wm_fabs(d) : d) / mean * WM_R(100.0);
+    return WM_OK;
+}
+
+WM_API wm_status wm_gait_si(wm_real left, wm_real right, wm_real *si)
+{
+    return wm_symmetry_(left, right, si, 1); /* seed 003 eq 2 */
+}
+
+WM_API wm_status wm_gait_asi(wm_real left, wm_real right, wm_real *asi)
+{
+    return wm_symmetry_(left, right, asi, 0); /* seed 004 eq 4 */
+}
+
+WM_API wm_status wm_gait_resample(const wm_real *t, const wm_real *x, int n, wm_real t0,
+                                  wm_real t1, wm_real *out, int n_out)
+{
+    wm_profile_t prof;
+    wm_status st;
+    int i;
+    if (!out) return WM_EINVAL;
+    prof.t = t;
+    prof.y = x;
+    prof.n = n;
+    prof.mode = WM_PROFILE_CATMULL_ROM;
+    prof.periodic = 0;
+    if ((st = wm_profile_check(&prof)) != WM_OK) return st;
+    if (n_out < 2 || !wm_isfinite(t0) || !wm_isfinite(t1) || !(t1 > t0) || t0 < t[0] ||
+        t1 > t[n - 1])
+        return WM_EDOMAIN;
+    for (i = 0; i < n_out; ++i)
+        out[i] = wm_profile_eval(&prof, t0 + (t1 - t0) * (wm_real)i / (wm_real)(n_out - 1), NULL, NULL);
+    return WM_OK;
+}
+
+static inline int wm_crossings_(const wm_real *fz, int n, wm_real thr, int rising, int *idx,
+                                int max)
+{
+    int i, c = 0;
+    if (!fz || !idx) return 0;
+    for (i = 1; i < n && c < max; ++i) {
+        int up = fz[i - 1] <= thr && fz[i] > thr, down = fz[i - 1] > thr && fz[i] <= thr;
+        if (rising ? up : down) idx[c++] = i;
+    }
+    return c;
+}
+
+WM_API int wm_gait_heel_strikes(const wm_real *fz, int n, wm_real threshold, int *idx, int max)
+{
+    return wm_crossings_(fz, n, threshold, 1, idx, max);
+}
+
+WM_API int wm_gait_toe_offs(const wm_real *fz, int n, wm_real threshold, int *idx, int max)
+{
+    return wm_crossings_(fz, n, threshold, 0, idx, max);
+}
+
+static inline int wm_extreme_offset_(const wm_real *a, const wm_real *b, int i0, int i1, int sgn)
+{
+    int i, best = -1;
+    wm_real bv = WM_R(0.0);
+    if (!a || !b || i0 < 0 || i1 < i0) return -1;
+    for (i = i0; i <= i1; ++i) {
+        wm_real v = WM_R(sgn) * (a[i] - b[i]);
+        if (best < 0 || v > bv) {
+            best = i;
+            bv = v;
+        }
+    }
+    return best;
+}
+
+WM_API int wm_gait_zeni_toe_off(const wm_real *x_marker, const wm_real *x_sacrum, int i0, int i1)
+{
+    return wm_extreme_offset_(x_marker, x_sacrum, i0, i1, -1); /* seed 003 eq 1: min */
+}
+
+WM_API int wm_gait_zeni_heel_strike(const wm_real *x_marker, const wm_real *x_sacrum, int i0,
+                                    int i1)
+{
+    return wm_extreme_offset_(x_marker, x_sacrum, i0, i1, 1); /* Zeni et al. 2008: max */
+}
+
+WM_API wm_status wm_gait_cadence(const wm_real *hs_times, int n, wm_real *steps_per_min)
+{
+    wm_real span;
+    if (!hs_times || !steps_per_min) return WM_EINVAL;
+    if (n < 2) return WM_EDOMAIN;
+    span = hs_times[n - 1] - hs_times[0];
+    if (!wm_isfinite(span)) return WM_ENONFINITE;
+    if (!(span > WM_R(0.0))) return WM_EDOMAIN;
+    *steps_per_min = WM_R(120.0) * (wm_real)(n - 1) / span; /* 2 steps per stride, 60 s/min */
+    return WM_OK;
+}
+
+WM_API wm_status wm_gait_cyclogram(const wm_real *hip, const wm_real *knee, int n,
+                                   wm_cyclogram *out)
+{
+    int i;
+    if (!hip || !knee || !out) return WM_EINVAL;
+    if (n < 3) return WM_EDOMAIN;
+    out->area = out->perimeter = WM_R(0.0);
+    for (i = 0; i < n; ++i) {
+        int j = (i + 1) % n;
+        wm_real dx = hip[j] - hip[i], dy = knee[j] - knee[i];
+        out->area += WM_R(0.5) * (hip[i] * knee[j] - hip[j] * knee[i]); /* shoelace */
+        out->perimeter += wm_sqrt(dx * dx + dy * dy);
+    }
+    if (!wm_isfinite(out->area) || !wm_isfinite(out->perimeter)) return WM_ENONFINITE;
+    return WM_OK;
+}
+
+/* First value of sorted v[0..n-1] strictly after t; -1 when none. */
+static inline int wm_next_after_(const wm_real *v, int n, wm_real t)
+{
+    int i;
+    for (i = 0; v && i < n; ++i)
+        if (v[i] > t) return i;
+    return -1;
+}
+
+WM_API wm_status wm_gait_timing_compute(const wm_real *hs, int n_hs, const wm_real *to, int n_to,
+                                        const wm_real *other_hs, int n_other_hs,
+                                        const wm_real *other_to, int n_other_to,
+                                        wm_gait_timing *out)
+{
+    double st = 0.0, sw = 0.0, sd = 0.0, sp = 0.0, ds = 0.0;
+    int i, n = 0, n_step = 0, n_ds = 0;
+    if (!hs || !to || !out) return WM_EINVAL;
+    out->stance = out->swing = out->stride = out->step = out->double_stance = WM_R(0.0);
+    out->strides = 0;
+    if (n_hs < 2) return WM_EDOMAIN;
+    for (i = 0; i + 1 < n_hs; ++i) {
+        int k = wm_next_after_(to, n_to, hs[i]), o;
+        if (k < 0 || !(to[k] < hs[i + 1])) continue; /* a stride needs its toe-off */
+        st += (double)(to[k] - hs[i]);
+        sw += (double)(hs[i + 1] - to[k]);
+        sd += (double)(hs[i + 1] - hs[i]);
+        ++n;
+        o = wm_next_after_(other_hs, n_other_hs, hs[i]);
+        if (o >= 0 && other_hs[o] < hs[i + 1]) {
+            sp += (double)(other_hs[o] - hs[i]);
+            ++n_step;
+        }
+        o = wm_next_after_(other_to, n_other_to, hs[i]);
+        if (o >= 0 && other_to[o] < to[k]) {
+            ds += (double)(other_to[o] - hs[i]);
+            ++n_ds;
+        }
+    }
+    if (n == 0) return WM_EDOMAIN;
+    out->strides = n;
+    out->stance = (wm_real)(st / n);
+    out->swing = (wm_real)(sw / n);
+    out->stride = (wm_real)(sd / n);
+    out->step = n_step ? (wm_real)(sp / n_step) : WM_R(0.0);
+    out->double_stance = n_ds ? (wm_real)(ds / n_ds) : WM_R(0.0);
+    return WM_OK;
+}
+
+WM_API wm_status wm_gait_impulses(const wm_real *t, const wm_real *fx, const wm_real *fz, int i0,
+                                  int i1, wm_real body_mass, wm_impulses *out)
+{
+    double br = 0.0, pr = 0.0, vz = 0.0;
+    int i;
+    if (!t || !fx || !fz || !out) return WM_EINVAL;
+    out->braking = out->propelling = out->vertical = WM_R(0.0);
+    if (i0 < 0 || i1 <= i0 || !(body_mass > WM_R(0.0))) return WM_EDOMAIN;
+    for (i = i0; i < i1; ++i) {
+        double h = (double)(t[i + 1] - t[i]);
+        double a = (double)fx[i], b = (double)fx[i + 1];
+        /* trapezoids of the negative and positive parts */
+        br += 0.5 * h * ((a < 0.0 ? a : 0.0) + (b < 0.0 ? b : 0.0));
+        pr += 0.5 * h * ((a > 0.0 ? a : 0.0) + (b > 0.0 ? b : 0.0));
+        vz += 0.5 * h * ((double)fz[i] + (double)fz[i + 1]);
+    }
+    out->braking = (wm_real)(br / (double)body_mass);
+    out->propelling = (wm_real)(pr / (double)body_mass);
+    out->vertical = (wm_real)(vz / (double)body_mass);
+    if (!wm_isfinite(out->braking) || !wm_isfinite(out->propelling) || !wm_isfinite(out->vertical))
+        return WM_ENONFINITE;
+    return WM_OK;
+}
+
+WM_API wm_real wm_gait_peak(const wm_real *x, int i0, int i1)
+{
+    wm_real m = x[i0];
+    int i;
+    for (i = i0 + 1; i <= i1; ++i)
+        if (x[i] > m) m = x[i];
+    return m;
+}
+
+WM_API wm_status wm_gait_cost_of_transport(wm_real energy, wm_real mass, wm_real dx, wm_real dy,
+                                           wm_real *cot)
+{
+    wm_real dist = wm_sqrt(dx * dx + dy * dy);
+    if (!cot) return WM_EINVAL;
+    if (!wm_isfinite(energy) || !wm_isfinite(mass) || !wm_isfinite(dist)) return WM_ENONFINITE;
+    if (!(mass > WM_R(0.0)) || !(dist > WM_R(0.0))) return WM_ESINGULAR;
+    *cot = energy / (mass * dist); /* seed 004 eq 3, CoT */
+    return WM_OK;
+}
+
+WM_API wm_status wm_gait_cost(const wm_gait_cost_weights *w, const wm_gait_cost_terms *c,
+                              wm_real *j)
+{
+    if (!w || !c || !j) return WM_EINVAL;
+    if (!(c->t_end > WM_R(0.0))) return WM_ESINGULAR;
+    *j = w->alpha * c->cot + w->beta * wm_fabs(c->v_avg - c->v_ref) + w->gamma * c->stop_torque_sum +
+         w->delta * (c->t_sim / c->t_end - WM_R(1.0)) + w->epsilon * c->dh_max; /* seed 004 eq 3 */
+    return wm_isfinite(*j) ? WM_OK : WM_ENONFINITE;
+}
+
+/* ---- natural frequency ---- */
+WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n)
+{
+    wm_body_t r;
+    wm_real md = WM_R(0.0);
+    int i;
+    r.mass = r.inertia = r.d = WM_R(0.0);
+    for (i = 0; bodies && i < n; ++i) {
+        r.mass += bodies[i].mass;
+        md += bodies[i].mass * bodies[i].d;                                     /* D-16 */
+        r.inertia += bodies[i].inertia + bodies[i].mass * bodies[i].d * bodies[i].d; /* D-15 */
+    }
+    r.d = r.mass > WM_R(0.0) ? md / r.mass : WM_R(0.0);
+    return r;
+}
+
+WM_API wm_status wm_pendulum_frequency(const wm_body_t *b, wm_real g, wm_real *omega)
+{
+    if (!b || !omega) return WM_EINVAL;
+    if (!wm_isfinite(b->mass) || !wm_isfinite(b->d) || !wm_isfinite(b->inertia) || !wm_isfinite(g))
+        return WM_ENONFINITE;
+    if (!(b->inertia > WM_R(0.0)) || b->mass * g * b->d < WM_R(0.0)) return WM_EDOMAIN;
+    *omega = wm_sqrt(b->mass * g * b->d / b->inertia); /* seed 004 eq D-14 */
+    return WM_OK;
+}
+
+/* ---- segment distance ---- */
+static inline wm_vec3 wm_v3_(wm_real x, wm_real y, wm_real z)
+{
+    wm_vec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+static inline wm_vec3 wm_v3_sub_(wm_vec3 a, wm_vec3 b) { return wm_v3_(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline wm_vec3 wm_v3_axpy_(wm_vec3 a, wm_real t, wm_vec3 e)
+{
+    return wm_v3_(a.x + t * e.x, a.y + t * e.y, a.z + t * e.z);
+}
+static inline wm_real wm_v3_dot_(wm_vec3 a, wm_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline wm_vec3 wm_v3_cross_(wm_vec3 a, wm_vec3 b)
+{
+    return wm_v3_(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static inline wm_real wm_clamp01_(wm_real t) { return t < WM_R(0.0) ? WM_R(0.0) : (t > WM_R(1.0) ? WM_R(1.0) : t); }
+
+/* Closest point of segment p + t e (t in [0, 1]) to point x. */
+static inline wm_vec3 wm_v3_closest_on_(wm_vec3 p, wm_vec3 e, wm_vec3 x)
+{
+    wm_real ee = wm_v3_dot_(e, e);
+    return wm_v3_axpy_(p, ee > WM_R(0.0) ? wm_clamp01_(wm_v3_dot_(wm_v3_sub_(x, p), e) / ee) : WM_R(0.0), e);
+}
+
+WM_API wm_real wm_segment_distance(wm_vec3 a1, wm_vec3 a2, wm_vec3 b1, wm_vec3 b2, wm_vec3 *c1,
+                                   wm_vec3 *c2)
+{
+    const wm_vec3 e1 = wm_v3_sub_(a2, a1), e2 = wm_v3_sub_(b2, b1); /* E-1, E-2 */
+    const wm_vec3 nrm = wm_v3_cross_(e1, e2);                        /* E-3 */
+    const wm_real nn = wm_v3_dot_(nrm, nrm);
+    const wm_real scale = wm_v3_dot_(e1, e1) * wm_v3_dot_(e2, e2);
+    wm_vec3 p1, p2, d;
+    if (nn > WM_R(1e3) * WM_REAL_EPSILON * WM_REAL_EPSILON * scale && nn > WM_R(0.0)) {
+        wm_vec3 e2n = wm_v3_cross_(e2, nrm), e1n = wm_v3_cross_(e1, nrm);
+        wm_real t1 = wm_v3_dot_(wm_v3_sub_(b1, a1), e2n) / wm_v3_dot_(e1, e2n); /* E-4 */
+        wm_real t2 = wm_v3_dot_(wm_v3_sub_(a1, b1), e1n) / wm_v3_dot_(e2, e1n); /* E-6 */
+        p1 = wm_v3_axpy_(a1, wm_clamp01_(t1), e1); /* E-5 */
+        p2 = wm_v3_axpy_(b1, wm_clamp01_(t2), e2); /* E-7 */
+    } else {
+        /* parallel: the nearer of the end-point projections */
+        wm_vec3 q1 = wm_v3_closest_on_(b1, e2, a1), q2 = wm_v3_closest_on_(b1, e2, a2);
+        wm_vec3 da = wm_v3_sub_(a1, q1), db = wm_v3_sub_(a2, q2);
+        int first = wm_v3_dot_(da, da) <= wm_v3_dot_(db, db);
+        p1 = first ? a1 : a2;
+        p2 = first ? q1 : q2;
+        {
+            wm_vec3 r1 = wm_v3_closest_on_(a1, e1, b1), r2 = wm_v3_closest_on_(a1, e1, b2);
+            wm_vec3 dr1 = wm_v3_sub_(r1, b1), dr2 = wm_v3_sub_(r2, b2), dp = wm_v3_sub_(p1, p2);
+            wm_real best = wm_v3_dot_(dp, dp);
+            if (wm_v3_dot_(dr1, dr1) < best) {
+                p1 = r1;
+                p2 = b1;
+                best = wm_v3_dot_(dr1, dr1);
+            }
+            if (wm_v3_dot_(dr2, dr2) < best) {
+                p1 = r2;
+                p2 = b2;
+            }
+        }
+    }
+    if (c1) *c1 = p1;
+    if (c2) *c2 = p2;
+    d = wm_v3_sub_(p1, p2);
+    return wm_sqrt(wm_v3_dot_(d, d)); /* E-8 */
+}
+
+/* ---- PRNG and rough terrain ---- */
+WM_API wm_rng wm_rng_seed(unsigned long seed)
+{
+    wm_rng r;
+    r.state = seed & 0xFFFFFFFFul;
+    if (r.state == 0) r.state = 0x9E3779B9ul; /* xorshift has no zero state */
+    return r;
+}
+
+WM_API unsigned long wm_rng_next(wm_rng *r)
+{
+    unsigned long x = r->state & 0xFFFFFFFFul;
+    x ^= (x << 13) & 0xFFFFFFFFul; /* xorshift32 (13, 17, 5), Marsaglia 2003 */
+    x ^= x >> 17;
+    x ^= (x << 5) & 0xFFFFFFFFul;
+    r->state = x;
+    return x;
+}
+
+WM_API wm_real wm_rng_uniform(wm_rng *r)
+{
+    /* 24 bits: exactly representable in float, strictly inside (0, 1) */
+    return (WM_R((wm_real)(wm_rng_next(r) >> 8)) + WM_R(0.5)) / WM_R(16777216.0);
+}
+
+WM_API wm_status wm_terrain_rough(unsigned long seed, int n, wm_real max_change, wm_real *heights)
+{
+    wm_rng r = wm_rng_seed(seed);
+    wm_real m = WM_R(0.0);
+    int i;
+    if (!heights) return WM_EINVAL;
+    if (n < 1 || !wm_isfinite(max_change) || max_change < WM_R(0.0)) return WM_EDOMAIN;
+    for (i = 0; i < n; ++i) {
+        heights[i] = WM_R(2.0) * wm_rng_uniform(&r) - WM_R(1.0); /* seed 004 E-2 */
+        if (wm_fabs(heights[i]) > m) m = wm_fabs(heights[i]);
+    }
+    for (i = 0; i < n; ++i) heights[i] *= m > WM_R(0.0) ? max_change / m : WM_R(0.0);
+    return WM_OK;
+}
+
+WM_API wm_real wm_terrain_height(const wm_real *heights, int n, wm_real flat_length,
+                                 wm_real tile_length, wm_real x)
+{
+    wm_real u;
+    long k;
+    if (!heights || n < 1 || !(tile_length > WM_R(0.0)) || !(x >= flat_length)) return WM_R(0.0);
+    u = (x - flat_length) / tile_length;
+    if (!(u < (wm_real)n)) return WM_R(0.0);
+    k = (long)u;
+    return heights[k];
+}
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* WM_PROSTHESIS_H */

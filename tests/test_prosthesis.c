@@ -1,0 +1,650 @@
+/* Tests of prosthesis.h: leg dynamics against identities (inverse then forward dynamics, energy
+   conservation, a locked knee's pendulum period, Jacobians by finite differences), the knees at
+   hand-computed points from the seeds' tables, and every metric on hand-made series. */
+#include "../prosthesis.h"
+#include "check.h"
+
+/* A three-segment leg of our own numbers (thigh, shank, foot with a forward COM). */
+static wm_leg_t test_leg(int n)
+{
+    wm_leg_t leg;
+    leg.n = n;
+    leg.gravity = WM_R(9.81);
+    leg.seg[0].mass = WM_R(8.5);
+    leg.seg[0].inertia = WM_R(0.15);
+    leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
+    leg.seg[1].mass = WM_R(3.5);
+    leg.seg[1].inertia = WM_R(0.05);
+    leg.seg[1].com = wm_vec2_make(WM_R(0.01), WM_R(-0.2));
+    leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
+    leg.seg[2].mass = WM_R(1.25);
+    leg.seg[2].inertia = WM_R(0.005);
+    leg.seg[2].com = wm_vec2_make(WM_R(0.06), WM_R(-0.04));
+    leg.seg[2].distal = wm_vec2_make(WM_R(0.16), WM_R(-0.06));
+    leg.seg[3].mass = WM_R(0.2);
+    leg.seg[3].inertia = WM_R(0.0002);
+    leg.seg[3].com = wm_vec2_make(WM_R(0.02), WM_R(0.0));
+    leg.seg[3].distal = wm_vec2_make(WM_R(0.04), WM_R(0.0));
+    return leg;
+}
+
+static wm_hip_t hip_at(wm_real x, wm_real z, wm_real ax, wm_real az)
+{
+    wm_hip_t h;
+    h.p = wm_vec2_make(x, z);
+    h.v = wm_vec2_make(WM_R(1.2), WM_R(-0.1));
+    h.a = wm_vec2_make(ax, az);
+    return h;
+}
+
+static void test_leg_dynamics(void)
+{
+    int n, trial, k, j;
+    SECTION("leg: inverse then forward dynamics");
+    {
+        /* random states: forward dynamics of the inverse-dynamics forces returns qdd */
+        wm_rng r = wm_rng_seed(12345);
+        double worst = 0.0, worst_p = 0.0;
+        int all_ok = 1;
+        for (n = 1; n <= 4; ++n)
+            for (trial = 0; trial < 25; ++trial) {
+                wm_leg_t leg = test_leg(n);
+                wm_hip_t hip = hip_at(WM_R(0.3), WM_R(0.9), WM_R(2.0) * wm_rng_uniform(&r) - WM_R(1.0),
+                                      WM_R(4.0) * wm_rng_uniform(&r) - WM_R(2.0));
+                wm_real q[4], qd[4], qdd[4], Q[4], qdd2[4], Q2[4];
+                int presc[4] = {1, 0, 0, 0};
+                for (k = 0; k < 4; ++k) {
+                    q[k] = WM_R(2.0) * wm_rng_uniform(&r) - WM_R(1.0);
+                    qd[k] = WM_R(6.0) * wm_rng_uniform(&r) - WM_R(3.0);
+                    qdd[k] = WM_R(40.0) * wm_rng_uniform(&r) - WM_R(20.0);
+                }
+                all_ok &= wm_leg_inverse_dynamics(&leg, &hip, q, qd, qdd, Q) == WM_OK;
+                all_ok &= wm_leg_forward_dynamics(&leg, &hip, q, qd, Q, NULL, qdd2, NULL) == WM_OK;
+                for (k = 0; k < n; ++k) {
+                    double e = fabs((double)(qdd2[k] - qdd[k]));
+                    if (e > worst) worst = e;
+                }
+                /* prescribing the thigh: the others follow, the thigh's force is recovered */
+                for (k = 0; k < 4; ++k) qdd2[k] = k == 0 ? qdd[0] : WM_R(0.0);
+                for (k = 0; k < 4; ++k) Q2[k] = k == 0 ? WM_R(0.0) : Q[k];
+                all_ok &= wm_leg_forward_dynamics(&leg, &hip, q, qd, Q2, presc, qdd2, Q2) == WM_OK;
+                for (k = 0; k < n; ++k) {
+                    double e = fabs((double)(qdd2[k] - qdd[k]));
+                    if (e > worst_p) worst_p = e;
+                }
+                if (n == 1) continue;
+                if (fabs((double)(Q2[0] - Q[0])) > TOL(1e-9, 2e-2)) worst_p = 1.0;
+            }
+        CHECK(all_ok);
+        CHECK(worst < TOL(1e-9, 5e-3));
+        CHECK(worst_p < TOL(1e-9, 5e-3));
+    }
+
+    SECTION("leg: seed 001 two-link closed form");
+    {
+        /* two uniform links, hip fixed, at rest: M11 = m1 r1^2 + I1 + m2 L1^2,
+           M12 = m2 L1 r2 cos(t1 - t2), M22 = m2 r2^2 + I2; gravity h = (m1 r1 + m2 L1) g sin t1,
+           m2 r2 g sin t2 (seed 001 eqs 1-15 worked by hand) */
+        wm_leg_t leg = test_leg(2);
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0));
+        wm_real q[2] = {WM_R(0.4), WM_R(-0.3)}, qd[2] = {WM_R(0.0), WM_R(0.0)}, M[4], h[2];
+        leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+        wm_leg_mass_matrix(&leg, q, M);
+        wm_leg_bias(&leg, &hip, q, qd, h);
+        CHECK_NEAR(M[0], 8.5 * 0.04 + 0.15 + 3.5 * 0.2116, TOL(1e-12, 1e-5));
+        CHECK_NEAR(M[1], 3.5 * 0.46 * 0.2 * cos(0.7), TOL(1e-12, 1e-5));
+        CHECK_NEAR(M[2], M[1], 0.0);
+        CHECK_NEAR(M[3], 3.5 * 0.04 + 0.05, TOL(1e-12, 1e-5));
+        CHECK_NEAR(h[0], (8.5 * 0.2 + 3.5 * 0.46) * 9.81 * sin(0.4), TOL(1e-11, 1e-4));
+        CHECK_NEAR(h[1], 3.5 * 0.2 * 9.81 * sin(-0.3), TOL(1e-11, 1e-4));
+        /* moving: centrifugal coupling m2 L1 r2 sin(t1 - t2) qd2^2 on the thigh */
+        qd[1] = WM_R(2.0);
+        wm_leg_bias(&leg, &hip, q, qd, h);
+        CHECK_NEAR(h[0], (8.5 * 0.2 + 3.5 * 0.46) * 9.81 * sin(0.4) + 3.5 * 0.46 * 0.2 * sin(0.7) * 4.0,
+                   TOL(1e-11, 1e-4));
+        /* joint torques: Q = (tau1 - tau2, tau2) (eq 13) */
+        {
+            wm_real tau[2] = {WM_R(5.0), WM_R(2.0)}, Q[2] = {WM_R(0.0), WM_R(0.0)};
+            wm_leg_add_joint_torques(&leg, tau, Q);
+            CHECK_NEAR(Q[0], 3.0, 0.0);
+            CHECK_NEAR(Q[1], 2.0, 0.0);
+        }
+    }
+
+    SECTION("leg: Jacobians against finite differences");
+    {
+        wm_leg_t leg = test_leg(4);
+        wm_hip_t hip = hip_at(WM_R(0.1), WM_R(1.0), WM_R(0.0), WM_R(0.0));
+        wm_real q[4] = {WM_R(0.3), WM_R(-0.4), WM_R(1.2), WM_R(0.2)};
+        wm_vec2 J[4], local = wm_vec2_make(WM_R(0.03), WM_R(-0.02));
+        int ok = 1;
+        for (j = 0; j < 4; ++j) {
+            wm_leg_point_jacobian(&leg, q, j, local, J);
+            for (k = 0; k < 4; ++k) {
+                const wm_real hstep = TOL(WM_R(1e-6), WM_R(1e-3));
+                wm_real qq[4] = {q[0], q[1], q[2], q[3]};
+                wm_vec2 pp, pm;
+                qq[k] += hstep;
+                pp = wm_leg_point(&leg, &hip, qq, NULL, j, local, NULL);
+                qq[k] -= WM_R(2.0) * hstep;
+                pm = wm_leg_point(&leg, &hip, qq, NULL, j, local, NULL);
+                if (fabs((double)(pp.x - pm.x) / (2.0 * (double)hstep) - (double)J[k].x) > TOL(1e-8, 2e-3) ||
+                    fabs((double)(pp.z - pm.z) / (2.0 * (double)hstep) - (double)J[k].z) > TOL(1e-8, 2e-3))
+                    ok = 0;
+            }
+        }
+        CHECK(ok);
+        /* a point force's generalised force is J^T F: a 10 N push at the ankle along +x on a
+           hanging leg gives Q = (10 * 0.46, 10 * 0.46) for theta = 0 */
+        {
+            wm_real q0[2] = {WM_R(0.0), WM_R(0.0)}, Q[2] = {WM_R(0.0), WM_R(0.0)};
+            wm_leg_t l2 = test_leg(2);
+            wm_leg_add_point_force(&l2, q0, 1, l2.seg[1].distal, wm_vec2_make(WM_R(10.0), WM_R(0.0)), Q);
+            CHECK_NEAR(Q[0], 4.6, TOL(1e-12, 1e-5));
+            CHECK_NEAR(Q[1], 4.6, TOL(1e-12, 1e-5));
+        }
+    }
+
+    SECTION("leg: energy conservation over 10 s");
+    {
+        /* fixed hip, no damping: total energy constant (RK4 error ~ h^4) */
+        wm_leg_t leg = test_leg(3);
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(1.0), WM_R(0.0), WM_R(0.0));
+        wm_real y[6] = {WM_R(0.5), WM_R(-0.2), WM_R(1.4), WM_R(0.0), WM_R(1.0), WM_R(-1.0)};
+        wm_real dy[6], y1[6], k1[6], k2[6], k3[6], k4[6], Q[3] = {WM_R(0.0), WM_R(0.0), WM_R(0.0)};
+        const wm_real h = WM_R(1e-3);
+        double e0, e1;
+        int step, i, ok = 1;
+        hip.v = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        e0 = (double)wm_leg_energy(&leg, &hip, y, y + 3);
+        for (step = 0; step < 10000; ++step) {
+            /* RK4 by hand on (q, qd) so that the test does not lean on wm_rk4 */
+            wm_real *ks[4] = {k1, k2, k3, k4};
+            const wm_real c[4] = {WM_R(0.0), WM_R(0.5), WM_R(0.5), WM_R(1.0)};
+            int s;
+            for (s = 0; s < 4; ++s) {
+                for (i = 0; i < 6; ++i) y1[i] = y[i] + (s ? c[s] * h * ks[s - 1][i] : WM_R(0.0));
+                ok &= wm_leg_forward_dynamics(&leg, &hip, y1, y1 + 3, Q, NULL, dy + 3, NULL) == WM_OK;
+                for (i = 0; i < 3; ++i) dy[i] = y1[3 + i];
+                for (i = 0; i < 6; ++i) ks[s][i] = dy[i];
+            }
+            for (i = 0; i < 6; ++i)
+                y[i] += h / WM_R(6.0) * (k1[i] + WM_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+        }
+        e1 = (double)wm_leg_energy(&leg, &hip, y, y + 3);
+        CHECK(ok);
+        CHECK_REL(e1, e0, TOL(1e-6, 2e-3));
+    }
+
+    SECTION("leg: locked knee swings as a compound pendulum");
+    {
+        /* thigh + shank held straight by a stiff knee spring (1e5 N m/rad): the small-angle
+           period is 2 pi sqrt(I_O / (m g d)) with, by the parallel-axis theorem,
+           I_O = 0.15 + 8.5 0.2^2 + 0.05 + 3.5 (0.46 + 0.2)^2 = 2.0646 kg m^2 (shank COM on the
+           axis) and m d = 8.5 0.2 + 3.5 0.66 = 4.01 kg m: T = 1.43947 s */
+        wm_leg_t leg = test_leg(2);
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0));
+        wm_real q[2] = {WM_R(0.02), WM_R(0.02)}, qd[2] = {WM_R(0.0), WM_R(0.0)}, qdd[2];
+        const double T = 2.0 * 3.14159265358979 * sqrt(2.0646 / (4.01 * 9.81));
+        const wm_real h = WM_R(2e-5);
+        double t = 0.0, first = -1.0, last = -1.0;
+        int crossings = 0, step;
+        hip.v = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+        for (step = 0; step < 400000 && crossings < 5; ++step) {
+            /* semi-implicit Euler is enough for a period measurement */
+            wm_real tau[2], Q[2] = {WM_R(0.0), WM_R(0.0)}, kap = wm_leg_knee_flexion(q);
+            wm_real prev = q[0];
+            tau[0] = WM_R(0.0);
+            tau[1] = WM_R(1e5) * kap + WM_R(50.0) * (qd[0] - qd[1]); /* knee torque on shank */
+            wm_leg_add_joint_torques(&leg, tau, Q);
+            (void)wm_leg_forward_dynamics(&leg, &hip, q, qd, Q, NULL, qdd, NULL);
+            qd[0] += h * qdd[0];
+            qd[1] += h * qdd[1];
+            q[0] += h * qd[0];
+            q[1] += h * qd[1];
+            t += (double)h;
+            if (prev > WM_R(0.0) && q[0] <= WM_R(0.0)) {
+                if (first < 0.0) first = t;
+                last = t;
+                ++crossings;
+            }
+        }
+        CHECK_EQ_INT(crossings, 5);
+        CHECK_REL((last - first) / 4.0, T, 2e-3); /* descending crossings: one per period */
+    }
+
+    SECTION("leg: bad input");
+    {
+        wm_leg_t leg = test_leg(2);
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0));
+        wm_real q[2] = {WM_R(0.0), (wm_real)NAN}, qd[2] = {WM_R(0.0), WM_R(0.0)}, qdd[2], Q[2];
+        CHECK_EQ_INT(wm_leg_check(&leg), WM_OK);
+        CHECK_EQ_INT(wm_leg_inverse_dynamics(&leg, &hip, q, qd, qd, Q), WM_ENONFINITE);
+        q[1] = WM_R(0.0);
+        leg.seg[1].mass = WM_R(0.0);
+        CHECK_EQ_INT(wm_leg_check(&leg), WM_EDOMAIN);
+        leg.seg[1].inertia = WM_R(0.0);
+        leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        Q[0] = Q[1] = WM_R(0.0);
+        /* a massless, inertia-free shank: the free block of M is singular */
+        CHECK_EQ_INT(wm_leg_forward_dynamics(&leg, &hip, q, qd, Q, NULL, qdd, NULL), WM_ESINGULAR);
+        leg.n = 5;
+        CHECK_EQ_INT(wm_leg_check(&leg), WM_EDOMAIN);
+    }
+}
+
+static void test_knees(void)
+{
+    SECTION("3R60 elements (seed 004 Table B-1)");
+    {
+        wm_r3r60_element_t st = wm_r3r60_stance_element(0), sw = wm_r3r60_swing_element(0);
+        wm_r3r60_t knee = wm_r3r60_default(0);
+        wm_r3r60_out o;
+        CHECK_EQ_INT(wm_r3r60_element_check(&st), WM_OK);
+        CHECK_EQ_INT(wm_r3r60_check(&knee), WM_OK);
+        /* stance element compressed 1 mm, compressing at 2 mm/s (120 mm/min, in the fit range):
+           130e3 (-0.001) - 2.1443 - 885.0653 * 0.002 = -130 - 2.1443 - 1.7701 = -133.9144 N */
+        CHECK_NEAR(wm_r3r60_element_force(&st, WM_R(0.08825), WM_R(-0.002)).f, -133.9144,
+                   TOL(2e-3, 2e-2));
+        /* swing element stretched 0.5 mm, extending at 1 mm/s:
+           18.75e3 * 0.0005 + 146.3288 - 8.8085 = 9.375 + 137.5203 = 146.8953 N */
+        CHECK_NEAR(wm_r3r60_element_force(&sw, WM_R(0.0901), WM_R(0.001)).f, 146.8953,
+                   TOL(2e-2, 5e-2));
+        CHECK_NEAR(wm_r3r60_element_force(&sw, WM_R(0.0901), WM_R(0.001)).df_dx, 18750.0, 0.0);
+        /* knee straight and still: both elements at slack, no torque */
+        o = wm_r3r60_knee(&knee, WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(o.x_swing, 0.0896, TOL(1e-12, 1e-7));
+        CHECK_NEAR(o.x_stance, 0.08925, TOL(1e-12, 1e-7));
+        CHECK_NEAR(o.tau_knee, 0.0, 1e-9);
+        /* flexing at 1 rad/s from straight: the swing element compresses at 15 mm/s (moment arm
+           15 mm); knee torque = -F dl/dkappa - friction: F = -213.5932 s - 4927.5 (-0.015)
+           with s ~ -1 -> -139.68 N; tau = -(-139.68)(-0.015) - 0.13465 = -2.2299 N m */
+        o = wm_r3r60_knee(&knee, WM_R(0.0), WM_R(1.0), WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(o.xd_swing, -0.015, TOL(1e-12, 1e-7));
+        CHECK_NEAR(o.f_swing, -213.5932 + 4927.5 * 0.015, TOL(1e-4, 1e-2));
+        CHECK_NEAR(o.tau_knee, -(213.5932 - 4927.5 * 0.015) * 0.015 - 0.00235 / 0.017453292519943295,
+                   TOL(1e-5, 1e-3));
+        /* passive reading of the swing element: above 0.0433 m/s the printed law pushes */
+        CHECK(wm_r3r60_element_force(&sw, WM_R(0.0896), WM_R(-0.1)).f > WM_R(0.0));
+        sw = wm_r3r60_swing_element(1);
+        CHECK_NEAR(wm_r3r60_element_force(&sw, WM_R(0.0896), WM_R(-0.1)).f, 0.0, 0.0);
+        /* element length derivative is the moment arm by finite difference */
+        {
+            wm_real dl;
+            (void)wm_two_point_length(knee.swing_top, knee.swing_bottom, WM_R(0.6), &dl);
+            CHECK_DERIV(wm_two_point_length(knee.swing_top, knee.swing_bottom, k, NULL), k, WM_R(0.6),
+                        WM_R(1e-4), dl, TOL(1e-8, 1e-3));
+        }
+    }
+
+    SECTION("All-Terrain knee (seed 003 ch 5)");
+    {
+        wm_atk_t at = wm_atk_default(WM_ATK_SPRING_11KN);
+        wm_stiction_state st = {WM_SLIP, WM_R(0.0)};
+        wm_atk_out o;
+        wm_real l0, dl;
+        CHECK_EQ_INT(wm_atk_check(&at), WM_OK);
+        CHECK_NEAR(wm_atk_default(WM_ATK_SPRING_8KN).assist.k, 8000.0, 0.0);
+        CHECK_NEAR(wm_atk_default(WM_ATK_SPRING_14KN).assist.k, 14000.0, 0.0);
+        /* profile at 0: 0.3 - 0.1 + 0.02 = 0.22 N m; flexing fast it resists: about -0.22 */
+        o = wm_atk_torque(&at, &st, WM_R(0.0), WM_R(5.0), WM_R(0.0));
+        CHECK_NEAR(o.tau_profile, -0.22 * 5.0 / sqrt(25.0 + 0.0025), TOL(1e-9, 1e-5));
+        CHECK_NEAR(o.tau_uniform, -0.2, TOL(1e-12, 1e-6)); /* slipping: kinetic level */
+        /* assist at full extension: stretched 2 mm beyond its free length: F = 11000 * 0.002 =
+           22 N, moment arm from the geometry: top (0.012, 0.01), bottom (0, -0.06) */
+        l0 = wm_two_point_length(at.assist_top, at.assist_bottom, WM_R(0.0), &dl);
+        CHECK_NEAR(l0, sqrt(0.012 * 0.012 + 0.07 * 0.07), TOL(1e-12, 1e-7));
+        /* dl/dkappa = d . perp(top) / l = (0.012, 0.07) . (-0.01, 0.012) / l */
+        CHECK_NEAR(dl, (0.012 * -0.01 + 0.07 * 0.012) / sqrt(0.012 * 0.012 + 0.07 * 0.07), TOL(1e-12, 1e-7));
+        CHECK_NEAR(o.tau_assist, -22.0 * (double)dl, TOL(1e-10, 1e-5));
+        CHECK(o.tau_assist < WM_R(0.0)); /* it extends the knee */
+        /* continuity of the torque in the angle (the profile and the spring are smooth) */
+        {
+            wm_stiction_state s1 = {WM_SLIP, WM_R(1.0)}, s2 = {WM_SLIP, WM_R(1.0)};
+            wm_real a = WM_R(0.7), e = WM_R(1e-6);
+            wm_atk_out o1 = wm_atk_torque(&at, &s1, a - e, WM_R(1.0), WM_R(0.0));
+            wm_atk_out o2 = wm_atk_torque(&at, &s2, a + e, WM_R(1.0), WM_R(0.0));
+            CHECK_NEAR(o1.tau, o2.tau, TOL(1e-5, 1e-4)); /* slope ~1 N m/rad over 2e-6 rad */
+        }
+        /* at rest with a small applied torque the stiction holds: uniform friction balances it */
+        st.mode = WM_STICK;
+        st.v_prev = WM_R(0.0);
+        o = wm_atk_torque(&at, &st, WM_R(0.5), WM_R(0.0), WM_R(0.1));
+        CHECK_NEAR(o.tau, 0.0 - 0.1, TOL(1e-12, 1e-6)); /* everything on the knee cancels */
+        at.profile_v_eps = WM_R(0.0);
+        CHECK_EQ_INT(wm_atk_check(&at), WM_EDOMAIN);
+    }
+
+    SECTION("soft joint limits");
+    {
+        wm_limit_t lim = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
+        wm_force f;
+        CHECK_EQ_INT(wm_limit_check(&lim), WM_OK);
+        CHECK_NEAR(lim.hi, 70.0 * 0.017453292519943295, TOL(1e-15, 1e-7));
+        CHECK_NEAR(wm_limit_torque(&lim, WM_R(0.5), WM_R(3.0)).f, 0.0, 0.0); /* inside */
+        /* 0.1 rad past 70 deg moving further at 1 rad/s: -100 0.1 - 2 1 = -12 N m */
+        f = wm_limit_torque(&lim, lim.hi + WM_R(0.1), WM_R(1.0));
+        CHECK_NEAR(f.f, -12.0, TOL(1e-12, 1e-5));
+        CHECK_NEAR(f.df_dx, -100.0, 0.0);
+        /* leaving fast: the damping would pull it in; the torque is held at zero instead */
+        CHECK_NEAR(wm_limit_torque(&lim, lim.hi + WM_R(0.01), WM_R(-5.0)).f, 0.0, 0.0);
+        /* below 0: pushes up */
+        CHECK_NEAR(wm_limit_torque(&lim, WM_R(-0.05), WM_R(0.0)).f, 5.0, TOL(1e-12, 1e-5));
+        lim = wm_limit_preset_get(WM_LIMIT_SEED004_KNEE_FLEXION);
+        CHECK(!lim.has_hi && lim.has_lo);
+        CHECK_NEAR(lim.lo, 0.017453292519943295, TOL(1e-15, 1e-8));
+        lim = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
+        CHECK_NEAR(lim.lo, -40.0 * 0.017453292519943295, TOL(1e-14, 1e-6));
+        lim.lo = lim.hi + WM_R(1.0);
+        CHECK_EQ_INT(wm_limit_check(&lim), WM_EDOMAIN);
+    }
+}
+
+static wm_real profile_rate(const wm_profile_t *p, wm_real t)
+{
+    wm_real d;
+    (void)wm_profile_eval(p, t, &d, NULL);
+    return d;
+}
+
+static void test_profiles(void)
+{
+    static const wm_real kt[4] = {WM_R(0.0), WM_R(0.5), WM_R(1.0), WM_R(2.0)};
+    static const wm_real ky[4] = {WM_R(0.0), WM_R(1.0), WM_R(0.0), WM_R(0.0)};
+    wm_profile_t p;
+    wm_real yd, ydd;
+    SECTION("keyframe profiles");
+    p.t = kt;
+    p.y = ky;
+    p.n = 4;
+    p.mode = WM_PROFILE_LINEAR;
+    p.periodic = 0;
+    CHECK_EQ_INT(wm_profile_check(&p), WM_OK);
+    CHECK_NEAR(wm_profile_eval(&p, WM_R(0.25), &yd, NULL), 0.5, TOL(1e-15, 1e-7));
+    CHECK_NEAR(yd, 2.0, TOL(1e-14, 1e-6));
+    CHECK_NEAR(wm_profile_eval(&p, WM_R(5.0), &yd, NULL), 0.0, 0.0); /* holds the end */
+    p.mode = WM_PROFILE_SMOOTHSTEP;
+    /* smoothstep 3 s^2 - 2 s^3 at s = 0.5 is 0.5; slope 6 s (1 - s)/dt = 1.5/0.5 = 3 */
+    CHECK_NEAR(wm_profile_eval(&p, WM_R(0.25), &yd, &ydd), 0.5, TOL(1e-15, 1e-7));
+    CHECK_NEAR(yd, 3.0, TOL(1e-13, 1e-5));
+    CHECK_NEAR(ydd, 0.0, TOL(1e-12, 1e-4));
+    CHECK_NEAR(wm_profile_eval(&p, WM_R(0.5), &yd, NULL), 1.0, TOL(1e-15, 1e-7));
+    CHECK_NEAR(yd, 0.0, TOL(1e-13, 1e-5)); /* zero velocity at the keyframe */
+    p.mode = WM_PROFILE_CATMULL_ROM;
+    /* the slope at keyframe 1 is (0 - 0)/(1 - 0) = 0, at keyframe 2 (0 - 1)/1.5 */
+    (void)wm_profile_eval(&p, WM_R(1.0), &yd, NULL);
+    CHECK_NEAR(yd, -1.0 / 1.5, TOL(1e-12, 1e-5));
+    {
+        wm_real d1, d2;
+        (void)wm_profile_eval(&p, WM_R(0.7), &d1, &d2);
+        CHECK_DERIV(wm_profile_eval(&p, x, NULL, NULL), x, WM_R(0.7), WM_R(1e-5), d1, TOL(1e-7, 1e-2));
+        CHECK_DERIV(profile_rate(&p, x), x, WM_R(0.7), WM_R(1e-5), d2, TOL(1e-6, 5e-2));
+    }
+    /* periodic: one period later the same value and slope */
+    p.periodic = 1;
+    {
+        static const wm_real py[4] = {WM_R(0.0), WM_R(1.0), WM_R(-1.0), WM_R(0.0)};
+        wm_real y1, y2, s1, s2;
+        p.y = py;
+        y1 = wm_profile_eval(&p, WM_R(0.3), &s1, NULL);
+        y2 = wm_profile_eval(&p, WM_R(4.3), &s2, NULL);
+        CHECK_NEAR(y1, y2, TOL(1e-12, 1e-5));
+        CHECK_NEAR(s1, s2, TOL(1e-10, 1e-4));
+        y2 = wm_profile_eval(&p, WM_R(-1.7), NULL, NULL);
+        CHECK_NEAR(y1, y2, TOL(1e-12, 1e-5));
+    }
+    {
+        static const wm_real bad_t[3] = {WM_R(0.0), WM_R(1.0), WM_R(1.0)};
+        p.t = bad_t;
+        p.n = 3;
+        CHECK_EQ_INT(wm_profile_check(&p), WM_EDOMAIN); /* times must increase */
+    }
+
+    SECTION("Fourier fit");
+    {
+        /* samples of 1 + 0.5 cos(w t) - 0.25 sin(3 w t) over one period are fitted exactly */
+        wm_real y[40];
+        wm_fourier_t f;
+        int i;
+        for (i = 0; i < 40; ++i) {
+            double ph = 2.0 * 3.14159265358979323846 * i / 40.0;
+            y[i] = (wm_real)(1.0 + 0.5 * cos(ph) - 0.25 * sin(3.0 * ph));
+        }
+        CHECK_EQ_INT(wm_fourier_fit(y, 40, WM_R(0.8), 5, &f), WM_OK);
+        CHECK_NEAR(f.a0, 1.0, TOL(1e-14, 1e-6));
+        CHECK_NEAR(f.a[0], 0.5, TOL(1e-14, 1e-6));
+        CHECK_NEAR(f.b[2], -0.25, TOL(1e-14, 1e-6));
+        CHECK_NEAR(f.a[1], 0.0, TOL(1e-14, 1e-6));
+        CHECK_NEAR(f.w, 2.0 * 3.14159265358979323846 / 0.8, TOL(1e-12, 1e-5));
+        /* the derivative in time: d/dt at t = 0 is -0.25 * 3 w */
+        {
+            wm_real d1;
+            (void)wm_fourier_eval(&f, WM_R(0.0), &d1, NULL);
+            CHECK_NEAR(d1, -0.75 * 2.0 * 3.14159265358979323846 / 0.8, TOL(1e-12, 1e-4));
+        }
+        CHECK_EQ_INT(wm_fourier_fit(y, 10, WM_R(0.8), 5, &f), WM_EDOMAIN); /* n > 2 terms */
+    }
+}
+
+static void test_metrics(void)
+{
+    int i;
+    SECTION("MAE, RMSE, SI, ASI");
+    {
+        /* e = ref - sim = (1, -1, 2, -2): MAE 1.5, RMSE sqrt(10/4), max 2, min -2 */
+        const wm_real ref[4] = {WM_R(1.0), WM_R(2.0), WM_R(3.0), WM_R(4.0)};
+        const wm_real sim[4] = {WM_R(0.0), WM_R(3.0), WM_R(1.0), WM_R(6.0)};
+        wm_error_stats e;
+        wm_real v;
+        CHECK_EQ_INT(wm_gait_error(ref, sim, 4, &e), WM_OK);
+        CHECK_NEAR(e.mae, 1.5, TOL(1e-15, 1e-7));
+        CHECK_NEAR(e.rmse, sqrt(2.5), TOL(1e-15, 1e-6));
+        CHECK_NEAR(e.max, 2.0, 0.0);
+        CHECK_NEAR(e.min, -2.0, 0.0);
+        CHECK_EQ_INT(wm_gait_error(ref, sim, 0, &e), WM_EDOMAIN);
+        /* L = 0.6, R = 0.4: SI = |0.2| / 0.5 * 100 = 40 %; ASI = +40 %; swapped, ASI = -40 % */
+        CHECK_EQ_INT(wm_gait_si(WM_R(0.4), WM_R(0.6), &v), WM_OK);
+        CHECK_NEAR(v, 40.0, TOL(1e-12, 1e-4));
+        CHECK_EQ_INT(wm_gait_asi(WM_R(0.6), WM_R(0.4), &v), WM_OK);
+        CHECK_NEAR(v, 40.0, TOL(1e-12, 1e-4));
+        CHECK_EQ_INT(wm_gait_asi(WM_R(0.4), WM_R(0.6), &v), WM_OK);
+        CHECK_NEAR(v, -40.0, TOL(1e-12, 1e-4));
+        CHECK_EQ_INT(wm_gait_si(WM_R(1.0), WM_R(-1.0), &v), WM_ESINGULAR);
+    }
+
+    SECTION("stride resampling");
+    {
+        /* a sinusoid sampled at 1 kHz over 1.23 s, resampled from 0.1 s to 1.087 s onto the 2 %
+           grid: each point within 1e-6 of the exact value */
+        static wm_real t[1231], x[1231];
+        wm_real out[51];
+        double worst = 0.0;
+        for (i = 0; i < 1231; ++i) {
+            t[i] = WM_R(0.001) * (wm_real)i;
+            x[i] = (wm_real)sin(2.0 * 3.14159265358979323846 * 1.013 * (double)t[i]);
+        }
+        CHECK_EQ_INT(wm_gait_resample(t, x, 1231, WM_R(0.1), WM_R(1.087), out, 51), WM_OK);
+        for (i = 0; i < 51; ++i) {
+            double ti = (double)(WM_R(0.1) + (WM_R(1.087) - WM_R(0.1)) * (wm_real)i / WM_R(50.0));
+            double e = fabs((double)out[i] - sin(2.0 * 3.14159265358979323846 * 1.013 * ti));
+            if (e > worst) worst = e;
+        }
+        CHECK(worst < TOL(1e-6, 2e-6));
+        CHECK_EQ_INT(wm_gait_resample(t, x, 1231, WM_R(0.1), WM_R(2.0), out, 51), WM_EDOMAIN);
+    }
+
+    SECTION("events: heel strikes, toe-offs, Zeni, cadence");
+    {
+        /* a force that is on for 6 samples and off for 4, four times */
+        wm_real fz[40], marker[10], sacrum[10], hs_t[3] = {WM_R(0.2), WM_R(1.3), WM_R(2.4)}, cad;
+        int hs[8], to[8], nh, nt;
+        for (i = 0; i < 40; ++i) fz[i] = (i % 10) >= 1 && (i % 10) <= 6 ? WM_R(600.0) : WM_R(0.0);
+        nh = wm_gait_heel_strikes(fz, 40, WM_R(20.0), hs, 8);
+        nt = wm_gait_toe_offs(fz, 40, WM_R(20.0), to, 8);
+        CHECK_EQ_INT(nh, 4);
+        CHECK_EQ_INT(hs[0], 1);
+        CHECK_EQ_INT(hs[3], 31);
+        CHECK_EQ_INT(nt, 4);
+        CHECK_EQ_INT(to[0], 7);
+        for (i = 0; i < 10; ++i) {
+            marker[i] = WM_R(0.1) * (wm_real)i - WM_R(0.3) * (wm_real)(i == 6);
+            sacrum[i] = WM_R(0.1) * (wm_real)i + WM_R(0.2) * (wm_real)(i == 2);
+        }
+        CHECK_EQ_INT(wm_gait_zeni_toe_off(marker, sacrum, 0, 9), 6);   /* -0.3 at 6 */
+        CHECK_EQ_INT(wm_gait_zeni_heel_strike(marker, sacrum, 3, 9), 3); /* ties: the first */
+        /* strides of 1.1 s: 120 / 1.1 = 109.09 steps/min */
+        CHECK_EQ_INT(wm_gait_cadence(hs_t, 3, &cad), WM_OK);
+        CHECK_NEAR(cad, 120.0 / 1.1, TOL(1e-10, 1e-3));
+    }
+
+    SECTION("cyclogram");
+    {
+        /* the unit square traversed counter-clockwise: area 1, perimeter 4; a circle sampled
+           at 400 points: area pi r^2 to the polygon's (n/2) sin(2 pi/n) r^2 */
+        const wm_real hx[4] = {WM_R(0.0), WM_R(1.0), WM_R(1.0), WM_R(0.0)};
+        const wm_real ky[4] = {WM_R(0.0), WM_R(0.0), WM_R(1.0), WM_R(1.0)};
+        static wm_real cx[400], cy[400];
+        wm_cyclogram c;
+        CHECK_EQ_INT(wm_gait_cyclogram(hx, ky, 4, &c), WM_OK);
+        CHECK_NEAR(c.area, 1.0, TOL(1e-15, 1e-7));
+        CHECK_NEAR(c.perimeter, 4.0, TOL(1e-15, 1e-6));
+        for (i = 0; i < 400; ++i) {
+            cx[i] = (wm_real)(0.5 * cos(2.0 * 3.14159265358979323846 * i / 400.0));
+            cy[i] = (wm_real)(0.5 * sin(2.0 * 3.14159265358979323846 * i / 400.0));
+        }
+        CHECK_EQ_INT(wm_gait_cyclogram(cx, cy, 400, &c), WM_OK);
+        CHECK_NEAR(c.area, 200.0 * sin(2.0 * 3.14159265358979323846 / 400.0) * 0.25, TOL(1e-12, 1e-5));
+    }
+
+    SECTION("gait timing, impulses, cost of transport");
+    {
+        /* right HS 0, 1.1, 2.2; TO 0.66, 1.76; left HS 0.55, 1.65; left TO 0.11, 1.21:
+           stance 0.66, swing 0.44, stride 1.1, step 0.55, double stance 0.11 */
+        const wm_real hs[3] = {WM_R(0.0), WM_R(1.1), WM_R(2.2)}, to[2] = {WM_R(0.66), WM_R(1.76)};
+        const wm_real ohs[2] = {WM_R(0.55), WM_R(1.65)}, oto[2] = {WM_R(0.11), WM_R(1.21)};
+        wm_gait_timing g;
+        wm_real t[11], fx[11], fz[11], cot, j;
+        wm_impulses imp;
+        wm_gait_cost_weights w = {WM_R(1.0), WM_R(2.0), WM_R(0.5), WM_R(3.0), WM_R(0.0)};
+        wm_gait_cost_terms ct;
+        CHECK_EQ_INT(wm_gait_timing_compute(hs, 3, to, 2, ohs, 2, oto, 2, &g), WM_OK);
+        CHECK_EQ_INT(g.strides, 2);
+        CHECK_NEAR(g.stance, 0.66, TOL(1e-12, 1e-6));
+        CHECK_NEAR(g.swing, 0.44, TOL(1e-12, 1e-6));
+        CHECK_NEAR(g.stride, 1.1, TOL(1e-12, 1e-6));
+        CHECK_NEAR(g.step, 0.55, TOL(1e-12, 1e-6));
+        CHECK_NEAR(g.double_stance, 0.11, TOL(1e-12, 1e-6));
+        /* fx from -100 to +100 N linearly over 1 s, fz 700 N, body 70 kg: braking
+           -100 * 0.5 / 2 / 70 = -0.357143, propelling +0.357143, vertical 10 N s/kg */
+        for (i = 0; i <= 10; ++i) {
+            t[i] = WM_R(0.1) * (wm_real)i;
+            fx[i] = WM_R(-100.0) + WM_R(20.0) * (wm_real)i;
+            fz[i] = WM_R(700.0);
+        }
+        CHECK_EQ_INT(wm_gait_impulses(t, fx, fz, 0, 10, WM_R(70.0), &imp), WM_OK);
+        CHECK_NEAR(imp.braking, -25.0 / 70.0, TOL(1e-12, 1e-5));
+        CHECK_NEAR(imp.propelling, 25.0 / 70.0, TOL(1e-12, 1e-5));
+        CHECK_NEAR(imp.vertical, 10.0, TOL(1e-12, 1e-5));
+        CHECK_NEAR(wm_gait_peak(fx, 0, 10), 100.0, TOL(1e-12, 1e-4));
+        /* 2800 J over 10 m by 70 kg: 4 J/(kg m) */
+        CHECK_EQ_INT(wm_gait_cost_of_transport(WM_R(2800.0), WM_R(70.0), WM_R(6.0), WM_R(8.0), &cot), WM_OK);
+        CHECK_NEAR(cot, 4.0, TOL(1e-12, 1e-5));
+        CHECK_EQ_INT(wm_gait_cost_of_transport(WM_R(1.0), WM_R(70.0), WM_R(0.0), WM_R(0.0), &cot),
+                     WM_ESINGULAR);
+        /* J = 1 * 4 + 2 * |1.1 - 1.2| + 0.5 * 10 + 3 * (20/10 - 1) = 4 + 0.2 + 5 + 3 = 12.2 */
+        ct.cot = WM_R(4.0);
+        ct.v_avg = WM_R(1.1);
+        ct.v_ref = WM_R(1.2);
+        ct.stop_torque_sum = WM_R(10.0);
+        ct.t_sim = WM_R(20.0);
+        ct.t_end = WM_R(10.0);
+        ct.dh_max = WM_R(7.0);
+        CHECK_EQ_INT(wm_gait_cost(&w, &ct, &j), WM_OK);
+        CHECK_NEAR(j, 12.2, TOL(1e-12, 1e-5));
+    }
+
+    SECTION("natural frequencies (seed 004 D-14..D-23)");
+    {
+        /* Table A-1 data; the foot at 0.46 m (DESIGN errata 7); CMG 1 kg at 0.25 m with
+           I_C,gamma0,y = sin^2(70) 1.2e-3 + cos^2(70) 6.02e-4 */
+        const wm_body_t healthy[2] = {{WM_R(3.5), WM_R(0.05), WM_R(0.2)}, {WM_R(1.25), WM_R(0.005), WM_R(0.46)}};
+        const wm_body_t prosthetic[3] = {{WM_R(0.2), WM_R(0.002), WM_R(0.2)},
+                                         {WM_R(0.55), WM_R(0.0016667), WM_R(0.46)},
+                                         {WM_R(1.0), WM_R(0.0), WM_R(0.25)}};
+        const double s70 = sin(70.0 * 0.017453292519943295), c70 = cos(70.0 * 0.017453292519943295);
+        wm_body_t b;
+        wm_body_t with_cmg[3];
+        wm_real w;
+        b = wm_pendulum_combine(healthy, 2);
+        CHECK_NEAR(b.inertia, 0.4595, TOL(1e-12, 1e-6));     /* D-15 (0.46 printed) */
+        CHECK_NEAR(b.d, 1.275 / 4.75, TOL(1e-12, 1e-6));     /* D-16 (0.27 printed) */
+        CHECK_EQ_INT(wm_pendulum_frequency(&b, WM_R(9.81), &w), WM_OK);
+        CHECK_NEAR(w, 5.22, 0.005);                          /* D-17 */
+        b = wm_pendulum_combine(prosthetic, 2);
+        CHECK_EQ_INT(wm_pendulum_frequency(&b, WM_R(9.81), &w), WM_OK);
+        CHECK_NEAR(w, 4.74, 0.005);                          /* D-20 */
+        with_cmg[0] = prosthetic[0];
+        with_cmg[1] = prosthetic[1];
+        with_cmg[2] = prosthetic[2];
+        with_cmg[2].inertia = (wm_real)(s70 * s70 * 1.2e-3 + c70 * c70 * 6.02e-4);
+        b = wm_pendulum_combine(with_cmg, 3);
+        CHECK_EQ_INT(wm_pendulum_frequency(&b, WM_R(9.81), &w), WM_OK);
+        CHECK_NEAR(w, 5.27, 0.005);                          /* D-23 */
+        CHECK_NEAR(b.d, (0.04 + 0.253 + 0.25) / 1.75, TOL(1e-12, 1e-6)); /* D-22 */
+        b.inertia = WM_R(0.0);
+        CHECK_EQ_INT(wm_pendulum_frequency(&b, WM_R(9.81), &w), WM_EDOMAIN);
+    }
+
+    SECTION("segment distance (seed 004 E-1..E-8)");
+    {
+        wm_vec3 a1 = {WM_R(0.0), WM_R(0.0), WM_R(0.0)}, a2 = {WM_R(1.0), WM_R(0.0), WM_R(0.0)};
+        wm_vec3 b1 = {WM_R(0.5), WM_R(-1.0), WM_R(0.3)}, b2 = {WM_R(0.5), WM_R(1.0), WM_R(0.3)};
+        wm_vec3 c1, c2;
+        /* crossing skew segments 0.3 apart, closest at (0.5, 0, 0) and (0.5, 0, 0.3) */
+        CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, &c1, &c2), 0.3, TOL(1e-14, 1e-6));
+        CHECK_NEAR(c1.x, 0.5, TOL(1e-14, 1e-6));
+        CHECK_NEAR(c2.z, 0.3, TOL(1e-14, 1e-6));
+        /* the other segment moved beyond a2: the closest point clamps to the end (1, 0, 0) and
+           the distance is |(2, 0, 0.3) - (1, 0, 0)| = sqrt(1.09) */
+        b1.x = b2.x = WM_R(2.0);
+        CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), sqrt(1.09), TOL(1e-14, 1e-6));
+        /* parallel segments 0.2 apart with overlap */
+        b1 = wm_v3_(WM_R(0.5), WM_R(0.2), WM_R(0.0));
+        b2 = wm_v3_(WM_R(3.0), WM_R(0.2), WM_R(0.0));
+        CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), 0.2, TOL(1e-14, 1e-6));
+        /* parallel, end to end: (1, 0, 0) to (1.5, 0, 0) */
+        b1 = wm_v3_(WM_R(1.5), WM_R(0.0), WM_R(0.0));
+        b2 = wm_v3_(WM_R(2.5), WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), 0.5, TOL(1e-14, 1e-6));
+    }
+
+    SECTION("rough terrain (seed 004 E-2)");
+    {
+        wm_real h1[50], h2[50], mx = WM_R(0.0);
+        wm_rng r = wm_rng_seed(1);
+        /* xorshift32 (13, 17, 5) from 1: 270369, then 67634689 (hand-stepped) */
+        CHECK_EQ_INT((long)wm_rng_next(&r), 270369L);
+        CHECK_EQ_INT((long)wm_rng_next(&r), 67634689L);
+        CHECK_EQ_INT(wm_terrain_rough(42, 50, WM_R(0.01), h1), WM_OK);
+        CHECK_EQ_INT(wm_terrain_rough(42, 50, WM_R(0.01), h2), WM_OK);
+        for (i = 0; i < 50; ++i) {
+            CHECK(h1[i] == h2[i]);
+            if (wm_fabs(h1[i]) > mx) mx = wm_fabs(h1[i]);
+        }
+        CHECK_NEAR(mx, 0.01, TOL(1e-15, 1e-8)); /* scaled: the largest departure is 1 cm */
+        CHECK_NEAR(wm_terrain_height(h1, 50, WM_R(10.0), WM_R(1.0), WM_R(5.0)), 0.0, 0.0);
+        CHECK_NEAR(wm_terrain_height(h1, 50, WM_R(10.0), WM_R(1.0), WM_R(12.5)), h1[2], 0.0);
+        CHECK_NEAR(wm_terrain_height(h1, 50, WM_R(10.0), WM_R(1.0), WM_R(70.0)), 0.0, 0.0);
+    }
+}
+
+int main(void)
+{
+    test_leg_dynamics();
+    test_knees();
+    test_profiles();
+    test_metrics();
+    return CHECK_DONE();
+}
