@@ -13,7 +13,7 @@ PREFIX   ?= /usr/local
 HEADERS  := walkmech.h prosthesis.h muscle.h cmg.h
 TESTS    := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
 EXAMPLES := $(patsubst examples/%.c,%,$(wildcard examples/*.c))
-FLAGSHIP ?= heel_drop
+FLAGSHIP ?= test_platform
 
 STD      := -std=c99
 WARN     := -Wall -Wextra -Wpedantic -Werror

@@ -1,0 +1,289 @@
+/* test_platform.c - seed 001's virtual test platform for a prosthetic knee.
+
+   As on the platform (seed 001 secs 3-6), the hip is moved up and down and the thigh is swung
+   by prescribed motions, and a passive single-axis knee with an axial spring and a 0-70 deg
+   limit (sec 4(c)) lets the shank follow. The motions are those of Winter (2009) Appendix A,
+   frames 28-97 (heel contact to heel contact, 69 frames at 69.9 Hz = 0.987 s): the greater
+   trochanter's height and the thigh's absolute angle, each fitted with an 8-harmonic Fourier
+   series (prosthesis.h wm_fourier_fit, as seed 003 fits hip paths) so that the prescribed
+   accelerations are smooth. The leg is the prosthesis.h chain with the thigh prescribed; the
+   core RK4 integrates the shank with event location at the limits.
+
+   Our assumptions (the seed prints no masses, lengths or spring): thigh 0.46 m (seed 004
+   Table A-1); the shank-foot is seed 004's prosthetic shank and foot combined (0.75 kg, centre
+   of mass 0.39 m below the knee, 0.128 kg m^2 about it, D-18/D-19); the axial spring runs from
+   a point 4 cm in front of the axis on the knee's upper part to one 20 cm below the axis on the
+   shank (moment arm 4 cm straight), tension-only and slack with the knee straight, so that
+   flexion stretches it; the 0-70 deg limit is the soft stop of prosthesis.h. No ground contact: the platform's treadmill reaction
+   is not modelled, so the shank swings through the whole stride. The spring rate is CHOSEN by
+   bisection so that the maximum flexion is 46 deg, the paper's value (seed 001 abstract); the
+   MAE against Winter's knee is then whatever it comes out as.
+
+   Usage: test_platform [out.csv [data/winter2009_appA_frames.csv]]
+   Ends with summary lines `name = value unit`. */
+#include <stdio.h>
+
+#include "prosthesis.h"
+#include "winter.h"
+
+#define STRIDE_FIRST 28 /* heel contact frames (Winter 2009 App. A) */
+#define STRIDE_LAST 97
+#define FRAME_RATE 69.9
+
+typedef struct platform {
+    wm_leg_t leg;
+    wm_fourier_t hip_z, thigh; /* of time within the stride, s */
+    wm_spring_t spring;
+    wm_vec2 top, bottom;       /* spring attachments about the knee axis */
+    wm_limit_t limit;
+    const double *grf;         /* vertical GRF over the stride, N, 51 samples (2 %) */
+    wm_real period, stance_end; /* s */
+    wm_real alignment;         /* load line in front of the knee axis at heel contact, m */
+    wm_real lever_toe_off;     /* ... and at toe-off (negative: behind), m */
+} platform;
+
+/* The platform's stance load (seed 001 sec 5(a), Fig 12): Winter's vertical GRF at the foot. */
+static wm_real ground_force(const platform *p, wm_real t)
+{
+    wm_real u = wm_fmod(t, p->period) / p->period * WM_R(50.0);
+    int i = (int)u;
+    if (i >= 50 || wm_fmod(t, p->period) > p->stance_end) return WM_R(0.0);
+    return (wm_real)(p->grf[i] + (double)(u - (wm_real)i) * (p->grf[i + 1] - p->grf[i]));
+}
+
+static void prescribed(const platform *p, wm_real t, wm_hip_t *hip, wm_real *th, wm_real *thd,
+                       wm_real *thdd)
+{
+    wm_real zd, zdd;
+    hip->p = wm_vec2_make(WM_R(0.0), wm_fourier_eval(&p->hip_z, t, &zd, &zdd));
+    hip->v = wm_vec2_make(WM_R(0.0), zd);
+    hip->a = wm_vec2_make(WM_R(0.0), zdd);
+    *th = wm_fourier_eval(&p->thigh, t, thd, thdd);
+}
+
+/* Lever of the stance load about the knee axis (> 0: in front, extending): the centre of
+   pressure rolls from heel to toe while the knee moves forward over the foot, so the load line
+   runs from `alignment` in front of the axis at heel contact to `lever_toe_off` at toe-off,
+   linearly in time (our assumption: 3 cm in front, then through the axis; a lever behind the
+   axis flexes the knee before toe-off, which moves the flexion peak earlier than Winter's). */
+static wm_real load_lever(const platform *p, wm_real t)
+{
+    wm_real s = wm_fmod(t, p->period) / p->stance_end;
+    return p->alignment + (p->lever_toe_off - p->alignment) * (s < WM_R(1.0) ? s : WM_R(1.0));
+}
+
+/* Knee torque in the flexion sense at time t: axial spring, the soft 0-70 deg stop and, in
+   stance, the extension moment of the load line passing `alignment` in front of the axis. */
+static wm_real knee_torque(const platform *p, wm_real t, wm_real kappa, wm_real kappa_dot,
+                           wm_real *len)
+{
+    wm_real dl, l = wm_two_point_length(p->top, p->bottom, kappa, &dl);
+    if (len) *len = l;
+    return -wm_spring_linear(&p->spring, l).f * dl + wm_limit_torque(&p->limit, kappa, kappa_dot).f -
+           ground_force(p, t) * load_lever(p, t);
+}
+
+/* y = (shank angle, shank angular velocity) */
+static wm_status platform_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    const platform *p = (const platform *)ctx;
+    wm_hip_t hip;
+    wm_real q[2], qd[2], qdd[2], tau[2], Q[2] = {WM_R(0.0), WM_R(0.0)};
+    const int presc[2] = {1, 0};
+    wm_status st;
+    prescribed(p, t, &hip, &q[0], &qd[0], &qdd[0]);
+    q[1] = y[0];
+    qd[1] = y[1];
+    tau[0] = WM_R(0.0);
+    tau[1] = -knee_torque(p, t, q[0] - q[1], qd[0] - qd[1], NULL); /* flexion torque acts CW on the shank */
+    wm_leg_add_joint_torques(&p->leg, tau, Q);
+    st = wm_leg_forward_dynamics(&p->leg, &hip, q, qd, Q, presc, qdd, NULL);
+    dy[0] = y[1];
+    dy[1] = qdd[1];
+    return st;
+}
+
+/* The knee enters or leaves the 0-70 deg range where this changes sign. */
+static wm_real limit_guard(wm_real t, const wm_real *y, void *ctx)
+{
+    const platform *p = (const platform *)ctx;
+    wm_hip_t hip;
+    wm_real th, thd, thdd, kappa;
+    prescribed(p, t, &hip, &th, &thd, &thdd);
+    kappa = th - y[0];
+    return kappa * (p->limit.hi - kappa);
+}
+
+#define N_GRID 51 /* 2 % of stride */
+
+typedef struct run_result {
+    double knee[N_GRID], thigh[N_GRID]; /* deg, last stride on the 2 % grid */
+    double knee_max, thigh_min, thigh_max;
+    int ok;
+} run_result;
+
+/* Simulates `strides` strides from a straight, resting knee; records the last one. */
+static run_result simulate(platform *p, int strides, FILE *csv)
+{
+    run_result r;
+    wm_real y[2], work[WM_RK4_WORK_LEN(2)], t = WM_R(0.0), th, thd, thdd;
+    const wm_real period = WM_R((STRIDE_LAST - STRIDE_FIRST) / FRAME_RATE), h = WM_R(2e-4);
+    wm_rk4 s;
+    wm_hip_t hip;
+    int next = 0;
+    s.n = 2;
+    s.rhs = platform_rhs;
+    s.ctx = p;
+    s.work = work;
+    prescribed(p, WM_R(0.0), &hip, &th, &thd, &thdd);
+    y[0] = th; /* knee straight */
+    y[1] = thd;
+    r.ok = 1;
+    r.knee_max = -1e9;
+    r.thigh_min = 1e9;
+    r.thigh_max = -1e9;
+    while (next < N_GRID) {
+        const wm_real t_last = period * (wm_real)(strides - 1);
+        wm_real t_goal = t_last + period * (wm_real)next / (wm_real)(N_GRID - 1);
+        wm_real t_end;
+        wm_status st = WM_OK;
+        if (t < t_goal) {
+            wm_real step_to = t + h < t_goal ? t + h : t_goal;
+            st = wm_rk4_integrate(&s, t, step_to, h, y, NULL, limit_guard, WM_R(1e-9), &t_end);
+            if (st < 0) {
+                r.ok = 0;
+                return r;
+            }
+            t = t_end;
+        }
+        prescribed(p, t, &hip, &th, &thd, &thdd);
+        if (csv && t >= t_last - WM_R(1e-9) && st != WM_EVENT) {
+            wm_real len, kappa = th - y[0];
+            wm_real tau = knee_torque(p, t, kappa, thd - y[1], &len);
+            fprintf(csv, "%.5f,%.4f,%.4f,%.6f,%.4f,%.6f\n", (double)(t - t_last),
+                    (double)(th / WM_DEG), (double)(kappa / WM_DEG), (double)hip.p.z,
+                    (double)tau, (double)len);
+        }
+        if (t >= t_goal) {
+            double kappa = (double)((th - y[0]) / WM_DEG), thigh = (double)(th / WM_DEG);
+            r.knee[next] = kappa;
+            r.thigh[next] = thigh;
+            if (kappa > r.knee_max) r.knee_max = kappa;
+            if (thigh < r.thigh_min) r.thigh_min = thigh;
+            if (thigh > r.thigh_max) r.thigh_max = thigh;
+            ++next;
+        }
+    }
+    return r;
+}
+
+int main(int argc, char **argv)
+{
+    const char *data = argc > 2 ? argv[2] : "data/winter2009_appA_frames.csv";
+    const char *grf_data = "data/winter1991_natural_2pct.csv";
+    static winter_table w, w91;
+    double grf[51];
+    platform p;
+    wm_real hip_y[STRIDE_LAST - STRIDE_FIRST], thigh[STRIDE_LAST - STRIDE_FIRST];
+    const int n = STRIDE_LAST - STRIDE_FIRST;
+    const wm_real period = WM_R(n / FRAME_RATE);
+    double ref_knee[N_GRID], ref_thigh[N_GRID], lo = 0.0, hi = 2e6;
+    wm_real ek[N_GRID], sk[N_GRID], et[N_GRID], stt[N_GRID], tt[STRIDE_LAST - STRIDE_FIRST + 1];
+    wm_real kk[STRIDE_LAST - STRIDE_FIRST + 1], ta[STRIDE_LAST - STRIDE_FIRST + 1];
+    wm_error_stats ek_stats, et_stats;
+    run_result r;
+    FILE *csv;
+    int i, it;
+
+    if (winter_load(data, &w) != 0 || winter_load(grf_data, &w91) != 0) return 1;
+    for (i = 0; i < 51; ++i) grf[i] = w91.v[i][W91_GRF_Z] * 56.7; /* Winter 2009's subject */
+    p.grf = grf;
+    p.period = period;
+    p.stance_end = WM_R((70 - STRIDE_FIRST) / FRAME_RATE); /* toe-off, frame 70 */
+    for (i = 0; i < n; ++i) {
+        const double *row = w.v[STRIDE_FIRST - 1 + i];
+        hip_y[i] = (wm_real)row[W09_HIP_Y];
+        thigh[i] = (wm_real)((row[W09_THIGH] - 90.0) * 0.017453292519943295); /* from the down vertical */
+    }
+    /* Winter's knee and thigh over the stride (frames 28..97 inclusive), on the 2 % grid */
+    for (i = 0; i <= n; ++i) {
+        const double *row = w.v[STRIDE_FIRST - 1 + i];
+        tt[i] = (wm_real)i / (wm_real)FRAME_RATE;
+        kk[i] = (wm_real)row[W09_KNEE];
+        ta[i] = (wm_real)(row[W09_THIGH] - 90.0);
+    }
+    if (wm_gait_resample(tt, kk, n + 1, WM_R(0.0), tt[n], ek, N_GRID) != WM_OK ||
+        wm_gait_resample(tt, ta, n + 1, WM_R(0.0), tt[n], et, N_GRID) != WM_OK)
+        return 1;
+    for (i = 0; i < N_GRID; ++i) {
+        ref_knee[i] = (double)ek[i];
+        ref_thigh[i] = (double)et[i];
+    }
+
+    p.leg.n = 2;
+    p.leg.gravity = WM_R(9.81);
+    p.leg.seg[0].mass = WM_R(8.5); /* prescribed: its mass does not move the shank */
+    p.leg.seg[0].inertia = WM_R(0.15);
+    p.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    p.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
+    p.leg.seg[1].mass = WM_R(0.75);
+    p.leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.293) / WM_R(0.75)); /* D-19: 0.3907 m */
+    /* about its own COM: D-18's 0.128047 kg m^2 about the knee minus m d^2 */
+    p.leg.seg[1].inertia = WM_R(0.128047) - WM_R(0.75) * p.leg.seg[1].com.z * p.leg.seg[1].com.z;
+    p.leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
+    if (wm_leg_check(&p.leg) != WM_OK) return 1;
+    if (wm_fourier_fit(hip_y, n, period, 8, &p.hip_z) != WM_OK ||
+        wm_fourier_fit(thigh, n, period, 8, &p.thigh) != WM_OK)
+        return 1;
+    p.top = wm_vec2_make(WM_R(0.04), WM_R(0.0));
+    p.bottom = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    p.spring.x0 = wm_two_point_length(p.top, p.bottom, WM_R(0.0), NULL);
+    p.spring.preload = WM_R(0.0);
+    p.spring.mode = WM_SPRING_TENSION_ONLY;
+    p.limit = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
+    p.limit.k = WM_R(2000.0); /* a firm stop, our assumption */
+    p.limit.c = WM_R(10.0);
+    p.alignment = WM_R(0.03); /* a stable alignment of a single-axis knee, our assumption */
+    p.lever_toe_off = WM_R(0.0);
+
+    /* choose the spring: maximum flexion 46 deg (seed 001), by bisection on the rate */
+    for (it = 0; it < 40; ++it) {
+        double mid = 0.5 * (lo + hi);
+        p.spring.k = (wm_real)mid;
+        r = simulate(&p, 3, NULL);
+        if (!r.ok) return 1;
+        if (r.knee_max > 46.0) lo = mid;
+        else hi = mid;
+        if (hi - lo < 0.5) break;
+    }
+    p.spring.k = (wm_real)(0.5 * (lo + hi));
+    csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    if (csv) fprintf(csv, "t_s,thigh_deg,knee_flexion_deg,hip_z_m,knee_torque_Nm,spring_length_m\n");
+    r = simulate(&p, 3, csv);
+    if (csv) fclose(csv);
+    if (!r.ok) return 1;
+    for (i = 0; i < N_GRID; ++i) {
+        sk[i] = (wm_real)r.knee[i];
+        stt[i] = (wm_real)r.thigh[i];
+        ek[i] = (wm_real)ref_knee[i];
+        et[i] = (wm_real)ref_thigh[i];
+    }
+    (void)wm_gait_error(ek, sk, N_GRID, &ek_stats);
+    (void)wm_gait_error(et, stt, N_GRID, &et_stats);
+
+    printf("%6s %10s %10s %10s %10s\n", "% gait", "thigh", "Winter", "knee", "Winter");
+    for (i = 0; i < N_GRID; i += 5)
+        printf("%6d %10.2f %10.2f %10.2f %10.2f\n", 2 * i, r.thigh[i], ref_thigh[i], r.knee[i],
+               ref_knee[i]);
+    printf("knee_spring_k_N_per_m = %.1f N/m\n", (double)p.spring.k);
+    printf("thigh_min_deg = %.2f deg\n", r.thigh_min);
+    printf("thigh_max_deg = %.2f deg\n", r.thigh_max);
+    printf("knee_max_flexion_deg = %.2f deg\n", r.knee_max);
+    printf("mae_thigh_deg = %.3f deg\n", (double)et_stats.mae);
+    printf("mae_knee_deg = %.3f deg\n", (double)ek_stats.mae);
+    printf("knee_error_max_deg = %.2f deg\n", (double)ek_stats.max);
+    printf("knee_error_min_deg = %.2f deg\n", (double)ek_stats.min);
+    printf("paper_mae_thigh_deg = 2.727 deg\n");
+    printf("paper_mae_knee_deg = 8.338 deg\n");
+    return 0;
+}
