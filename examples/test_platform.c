@@ -24,26 +24,25 @@
 #include <stdio.h>
 
 #include "prosthesis.h"
+#include "swing_leg.h"
 #include "winter.h"
 
 #define STRIDE_FIRST 28 /* heel contact frames (Winter 2009 App. A) */
 #define STRIDE_LAST 97
 #define FRAME_RATE 69.9
 
-typedef struct platform {
-    wm_leg_t leg;
-    wm_fourier_t hip_z, thigh; /* of time within the stride, s */
+typedef struct knee_model {
     wm_spring_t spring;
-    wm_vec2 top, bottom;       /* spring attachments about the knee axis */
+    wm_vec2 top, bottom;        /* spring attachments about the knee axis */
     wm_limit_t limit;
-    const double *grf;         /* vertical GRF over the stride, N, 51 samples (2 %) */
+    const double *grf;          /* vertical GRF over the stride, N, 51 samples (2 %) */
     wm_real period, stance_end; /* s */
-    wm_real alignment;         /* load line in front of the knee axis at heel contact, m */
-    wm_real lever_toe_off;     /* ... and at toe-off (negative: behind), m */
-} platform;
+    wm_real alignment;          /* load line in front of the knee axis at heel contact, m */
+    wm_real lever_toe_off;      /* ... and at toe-off, m */
+} knee_model;
 
 /* The platform's stance load (seed 001 sec 5(a), Fig 12): Winter's vertical GRF at the foot. */
-static wm_real ground_force(const platform *p, wm_real t)
+static wm_real ground_force(const knee_model *p, wm_real t)
 {
     wm_real u = wm_fmod(t, p->period) / p->period * WM_R(50.0);
     int i = (int)u;
@@ -51,67 +50,27 @@ static wm_real ground_force(const platform *p, wm_real t)
     return (wm_real)(p->grf[i] + (double)(u - (wm_real)i) * (p->grf[i + 1] - p->grf[i]));
 }
 
-static void prescribed(const platform *p, wm_real t, wm_hip_t *hip, wm_real *th, wm_real *thd,
-                       wm_real *thdd)
-{
-    wm_real zd, zdd;
-    hip->p = wm_vec2_make(WM_R(0.0), wm_fourier_eval(&p->hip_z, t, &zd, &zdd));
-    hip->v = wm_vec2_make(WM_R(0.0), zd);
-    hip->a = wm_vec2_make(WM_R(0.0), zdd);
-    *th = wm_fourier_eval(&p->thigh, t, thd, thdd);
-}
-
 /* Lever of the stance load about the knee axis (> 0: in front, extending): the centre of
    pressure rolls from heel to toe while the knee moves forward over the foot, so the load line
    runs from `alignment` in front of the axis at heel contact to `lever_toe_off` at toe-off,
    linearly in time (our assumption: 3 cm in front, then through the axis; a lever behind the
    axis flexes the knee before toe-off, which moves the flexion peak earlier than Winter's). */
-static wm_real load_lever(const platform *p, wm_real t)
+static wm_real load_lever(const knee_model *p, wm_real t)
 {
     wm_real s = wm_fmod(t, p->period) / p->stance_end;
     return p->alignment + (p->lever_toe_off - p->alignment) * (s < WM_R(1.0) ? s : WM_R(1.0));
 }
 
 /* Knee torque in the flexion sense at time t: axial spring, the soft 0-70 deg stop and, in
-   stance, the extension moment of the load line passing `alignment` in front of the axis. */
-static wm_real knee_torque(const platform *p, wm_real t, wm_real kappa, wm_real kappa_dot,
-                           wm_real *len)
+   stance, the moment of the load line. */
+static wm_real knee_torque(void *ctx, wm_real t, wm_real kappa, wm_real kappa_dot,
+                           wm_real tau_rest)
 {
+    const knee_model *p = (const knee_model *)ctx;
+    (void)tau_rest; /* no friction in this knee */
     wm_real dl, l = wm_two_point_length(p->top, p->bottom, kappa, &dl);
-    if (len) *len = l;
     return -wm_spring_linear(&p->spring, l).f * dl + wm_limit_torque(&p->limit, kappa, kappa_dot).f -
            ground_force(p, t) * load_lever(p, t);
-}
-
-/* y = (shank angle, shank angular velocity) */
-static wm_status platform_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
-{
-    const platform *p = (const platform *)ctx;
-    wm_hip_t hip;
-    wm_real q[2], qd[2], qdd[2], tau[2], Q[2] = {WM_R(0.0), WM_R(0.0)};
-    const int presc[2] = {1, 0};
-    wm_status st;
-    prescribed(p, t, &hip, &q[0], &qd[0], &qdd[0]);
-    q[1] = y[0];
-    qd[1] = y[1];
-    tau[0] = WM_R(0.0);
-    tau[1] = -knee_torque(p, t, q[0] - q[1], qd[0] - qd[1], NULL); /* flexion torque acts CW on the shank */
-    wm_leg_add_joint_torques(&p->leg, tau, Q);
-    st = wm_leg_forward_dynamics(&p->leg, &hip, q, qd, Q, presc, qdd, NULL);
-    dy[0] = y[1];
-    dy[1] = qdd[1];
-    return st;
-}
-
-/* The knee enters or leaves the 0-70 deg range where this changes sign. */
-static wm_real limit_guard(wm_real t, const wm_real *y, void *ctx)
-{
-    const platform *p = (const platform *)ctx;
-    wm_hip_t hip;
-    wm_real th, thd, thdd, kappa;
-    prescribed(p, t, &hip, &th, &thd, &thdd);
-    kappa = th - y[0];
-    return kappa * (p->limit.hi - kappa);
 }
 
 #define N_GRID 51 /* 2 % of stride */
@@ -122,55 +81,39 @@ typedef struct run_result {
     int ok;
 } run_result;
 
-/* Simulates `strides` strides from a straight, resting knee; records the last one. */
-static run_result simulate(platform *p, int strides, FILE *csv)
+/* Simulates `strides` strides from a straight, resting knee; records the last one (and writes
+   it to csv every 1 ms when csv is not NULL). */
+static run_result simulate(const swing_leg *p, int strides, FILE *csv)
 {
     run_result r;
     wm_real y[2], work[WM_RK4_WORK_LEN(2)], t = WM_R(0.0), th, thd, thdd;
-    const wm_real period = WM_R((STRIDE_LAST - STRIDE_FIRST) / FRAME_RATE), h = WM_R(2e-4);
-    wm_rk4 s;
+    const knee_model *k = (const knee_model *)p->knee_ctx;
+    const wm_real period = k->period, h = WM_R(2e-4), t_last = period * (wm_real)(strides - 1);
     wm_hip_t hip;
-    int next = 0;
-    s.n = 2;
-    s.rhs = platform_rhs;
-    s.ctx = p;
-    s.work = work;
-    prescribed(p, WM_R(0.0), &hip, &th, &thd, &thdd);
+    int next = 0, i;
+    swing_leg_prescribed(p, WM_R(0.0), &hip, &th, &thd, &thdd);
     y[0] = th; /* knee straight */
     y[1] = thd;
     r.ok = 1;
     r.knee_max = -1e9;
     r.thigh_min = 1e9;
     r.thigh_max = -1e9;
-    while (next < N_GRID) {
-        const wm_real t_last = period * (wm_real)(strides - 1);
-        wm_real t_goal = t_last + period * (wm_real)next / (wm_real)(N_GRID - 1);
-        wm_real t_end;
-        wm_status st = WM_OK;
-        if (t < t_goal) {
-            wm_real step_to = t + h < t_goal ? t + h : t_goal;
-            st = wm_rk4_integrate(&s, t, step_to, h, y, NULL, limit_guard, WM_R(1e-9), &t_end);
-            if (st < 0) {
-                r.ok = 0;
-                return r;
-            }
-            t = t_end;
-        }
-        prescribed(p, t, &hip, &th, &thd, &thdd);
-        if (csv && t >= t_last - WM_R(1e-9) && st != WM_EVENT) {
-            wm_real len, kappa = th - y[0];
-            wm_real tau = knee_torque(p, t, kappa, thd - y[1], &len);
-            fprintf(csv, "%.5f,%.4f,%.4f,%.6f,%.4f,%.6f\n", (double)(t - t_last),
-                    (double)(th / WM_DEG), (double)(kappa / WM_DEG), (double)hip.p.z,
-                    (double)tau, (double)len);
-        }
-        if (t >= t_goal) {
-            double kappa = (double)((th - y[0]) / WM_DEG), thigh = (double)(th / WM_DEG);
-            r.knee[next] = kappa;
-            r.thigh[next] = thigh;
-            if (kappa > r.knee_max) r.knee_max = kappa;
-            if (thigh < r.thigh_min) r.thigh_min = thigh;
-            if (thigh > r.thigh_max) r.thigh_max = thigh;
+    if (swing_leg_advance(p, &t, t_last, h, y, work) != WM_OK) r.ok = 0;
+    for (i = 0; r.ok && i <= 1000; ++i) { /* the last stride, 1000 intervals */
+        wm_real goal = t_last + period * (wm_real)i / WM_R(1000.0), kappa, kd;
+        if (swing_leg_advance(p, &t, goal, h, y, work) != WM_OK) r.ok = 0;
+        swing_leg_prescribed(p, t, &hip, &th, &thd, &thdd);
+        swing_leg_knee(p, t, y, &kappa, &kd);
+        if (csv)
+            fprintf(csv, "%.5f,%.4f,%.4f,%.6f,%.4f\n", (double)(t - t_last), (double)(th / WM_DEG),
+                    (double)(kappa / WM_DEG), (double)hip.p.z,
+                    (double)knee_torque(p->knee_ctx, t, kappa, kd, WM_R(0.0)));
+        if ((double)kappa / (double)WM_DEG > r.knee_max) r.knee_max = (double)(kappa / WM_DEG);
+        if ((double)th / (double)WM_DEG < r.thigh_min) r.thigh_min = (double)(th / WM_DEG);
+        if ((double)th / (double)WM_DEG > r.thigh_max) r.thigh_max = (double)(th / WM_DEG);
+        if (i % 20 == 0 && next < N_GRID) {
+            r.knee[next] = (double)(kappa / WM_DEG);
+            r.thigh[next] = (double)(th / WM_DEG);
             ++next;
         }
     }
@@ -183,7 +126,8 @@ int main(int argc, char **argv)
     const char *grf_data = "data/winter1991_natural_2pct.csv";
     static winter_table w, w91;
     double grf[51];
-    platform p;
+    knee_model km;
+    swing_leg p;
     wm_real hip_y[STRIDE_LAST - STRIDE_FIRST], thigh[STRIDE_LAST - STRIDE_FIRST];
     const int n = STRIDE_LAST - STRIDE_FIRST;
     const wm_real period = WM_R(n / FRAME_RATE);
@@ -197,9 +141,9 @@ int main(int argc, char **argv)
 
     if (winter_load(data, &w) != 0 || winter_load(grf_data, &w91) != 0) return 1;
     for (i = 0; i < 51; ++i) grf[i] = w91.v[i][W91_GRF_Z] * 56.7; /* Winter 2009's subject */
-    p.grf = grf;
-    p.period = period;
-    p.stance_end = WM_R((70 - STRIDE_FIRST) / FRAME_RATE); /* toe-off, frame 70 */
+    km.grf = grf;
+    km.period = period;
+    km.stance_end = WM_R((70 - STRIDE_FIRST) / FRAME_RATE); /* toe-off, frame 70 */
     for (i = 0; i < n; ++i) {
         const double *row = w.v[STRIDE_FIRST - 1 + i];
         hip_y[i] = (wm_real)row[W09_HIP_Y];
@@ -235,30 +179,34 @@ int main(int argc, char **argv)
     if (wm_fourier_fit(hip_y, n, period, 8, &p.hip_z) != WM_OK ||
         wm_fourier_fit(thigh, n, period, 8, &p.thigh) != WM_OK)
         return 1;
-    p.top = wm_vec2_make(WM_R(0.04), WM_R(0.0));
-    p.bottom = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
-    p.spring.x0 = wm_two_point_length(p.top, p.bottom, WM_R(0.0), NULL);
-    p.spring.preload = WM_R(0.0);
-    p.spring.mode = WM_SPRING_TENSION_ONLY;
-    p.limit = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
-    p.limit.k = WM_R(2000.0); /* a firm stop, our assumption */
-    p.limit.c = WM_R(10.0);
-    p.alignment = WM_R(0.03); /* a stable alignment of a single-axis knee, our assumption */
-    p.lever_toe_off = WM_R(0.0);
+    km.top = wm_vec2_make(WM_R(0.04), WM_R(0.0));
+    km.bottom = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    km.spring.x0 = wm_two_point_length(km.top, km.bottom, WM_R(0.0), NULL);
+    km.spring.preload = WM_R(0.0);
+    km.spring.mode = WM_SPRING_TENSION_ONLY;
+    km.limit = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
+    km.limit.k = WM_R(2000.0); /* a firm stop, our assumption */
+    km.limit.c = WM_R(10.0);
+    km.alignment = WM_R(0.03); /* a stable alignment of a single-axis knee, our assumption */
+    km.lever_toe_off = WM_R(0.0);
+    p.knee = knee_torque;
+    p.knee_ctx = &km;
+    p.limit_lo = km.limit.lo;
+    p.limit_hi = km.limit.hi;
 
     /* choose the spring: maximum flexion 46 deg (seed 001), by bisection on the rate */
     for (it = 0; it < 40; ++it) {
         double mid = 0.5 * (lo + hi);
-        p.spring.k = (wm_real)mid;
+        km.spring.k = (wm_real)mid;
         r = simulate(&p, 3, NULL);
         if (!r.ok) return 1;
         if (r.knee_max > 46.0) lo = mid;
         else hi = mid;
         if (hi - lo < 0.5) break;
     }
-    p.spring.k = (wm_real)(0.5 * (lo + hi));
+    km.spring.k = (wm_real)(0.5 * (lo + hi));
     csv = argc > 1 ? fopen(argv[1], "w") : NULL;
-    if (csv) fprintf(csv, "t_s,thigh_deg,knee_flexion_deg,hip_z_m,knee_torque_Nm,spring_length_m\n");
+    if (csv) fprintf(csv, "t_s,thigh_deg,knee_flexion_deg,hip_z_m,knee_torque_Nm\n");
     r = simulate(&p, 3, csv);
     if (csv) fclose(csv);
     if (!r.ok) return 1;
@@ -275,7 +223,7 @@ int main(int argc, char **argv)
     for (i = 0; i < N_GRID; i += 5)
         printf("%6d %10.2f %10.2f %10.2f %10.2f\n", 2 * i, r.thigh[i], ref_thigh[i], r.knee[i],
                ref_knee[i]);
-    printf("knee_spring_k_N_per_m = %.1f N/m\n", (double)p.spring.k);
+    printf("knee_spring_k_N_per_m = %.1f N/m\n", (double)km.spring.k);
     printf("thigh_min_deg = %.2f deg\n", r.thigh_min);
     printf("thigh_max_deg = %.2f deg\n", r.thigh_max);
     printf("knee_max_flexion_deg = %.2f deg\n", r.knee_max);

@@ -1,0 +1,174 @@
+/* atknee_swing.c - the swing phase of the All-Terrain knee (seed 003) at three cadences.
+
+   Seed 003 drives a biped model's thigh with reference kinematics and lets the prosthetic knee
+   swing passively under its variable-friction controller and extension assist (ch 5-7). Here
+   the thigh follows Winter's (1991) ensemble hip angle at slow, natural and fast cadence
+   (data/winter1991_*_2pct.csv; the pelvis taken as upright, so thigh angle = hip flexion),
+   fitted with an 8-harmonic Fourier series as seed 003 fits its hip paths; the hip point is
+   fixed. The swing starts at toe-off, found where Winter's vertical ground reaction force
+   falls to 0.5 N/kg, with Winter's knee angle and rate there, and runs to the next heel contact.
+   The knee is the prosthesis.h All-Terrain knee with the 11 kN/m extension-assist spring
+   (Table 5-1), its variable-friction profile, its uniform stiction (updated once a step, as a
+   discrete friction controller would be), and the seed 004 Table A-2 extension limit
+   (1 deg); the core RK4 integrates with event location at the limit.
+
+   Our assumptions: the cadences 87, 105 and 123 steps/min are those usually quoted for
+   Winter's slow, natural and fast groups (the data files carry no time); the shank-foot is
+   seed 003 Table 6-1's prosthetic shank (0.7646 kg, 0.407 m) and foot (0.98 kg), the shank a
+   uniform rod, the foot a 0.25 x 0.094 m box with its centre 0.44 m below the knee; thigh 0.44 m.
+
+   Usage: atknee_swing [out.csv]   Ends with summary lines `name = value unit`. */
+#include <stdio.h>
+
+#include "prosthesis.h"
+#include "swing_leg.h"
+#include "winter.h"
+
+typedef struct at_knee {
+    wm_atk_t at;
+    wm_stiction_state st; /* read inside the step, updated between steps */
+    wm_limit_t limit;
+} at_knee;
+
+static wm_real at_knee_torque(void *ctx, wm_real t, wm_real kappa, wm_real kappa_dot,
+                              wm_real tau_rest)
+{
+    const at_knee *k = (const at_knee *)ctx;
+    wm_stiction_state trial = k->st; /* the mode is held through the step */
+    wm_real lim = wm_limit_torque(&k->limit, kappa, kappa_dot).f;
+    (void)t;
+    return wm_atk_torque(&k->at, &trial, kappa, kappa_dot, tau_rest + lim).tau + lim;
+}
+
+typedef struct swing_result {
+    double rmse, peak, peak_ref, toe_off_pct;
+    int ok;
+} swing_result;
+
+static swing_result run_cadence(const char *name, const char *path, double cadence, FILE *csv)
+{
+    static winter_table w;
+    swing_result res;
+    swing_leg p;
+    at_knee k;
+    wm_real hip[50], knee[50], fz[51], knee_rate, y[2], work[WM_RK4_WORK_LEN(2)], t;
+    wm_fourier_t knee_fit;
+    wm_body_t parts[2], shank;
+    const wm_real period = (wm_real)(120.0 / cadence), h = WM_R(1e-4);
+    int to_idx[4], i, n_to;
+    double se = 0.0;
+    int n_se = 0;
+    res.ok = 0;
+    res.peak = -1e9;
+    res.peak_ref = -1e9;
+    if (winter_load(path, &w) != 0 || w.rows < 51) return res;
+    for (i = 0; i < 51; ++i) {
+        if (i < 50) {
+            hip[i] = (wm_real)(w.v[i][W91_HIP] * 0.017453292519943295);
+            knee[i] = (wm_real)(w.v[i][W91_KNEE] * 0.017453292519943295);
+        }
+        fz[i] = (wm_real)w.v[i][W91_GRF_Z];
+    }
+    n_to = wm_gait_toe_offs(fz, 51, WM_R(0.5), to_idx, 4);
+    if (n_to < 1) return res;
+    res.toe_off_pct = 2.0 * to_idx[0];
+
+    p.leg.n = 2;
+    p.leg.gravity = WM_R(9.81);
+    p.leg.seg[0].mass = WM_R(8.75); /* Table 6-1; prescribed */
+    p.leg.seg[0].inertia = WM_R(0.15);
+    p.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.19));
+    p.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.44));
+    parts[0].mass = WM_R(0.7646); /* shank: uniform rod of 0.407 m */
+    parts[0].d = WM_R(0.2035);
+    parts[0].inertia = WM_R(0.7646) * WM_R(0.407) * WM_R(0.407) / WM_R(12.0);
+    parts[1].mass = WM_R(0.98); /* foot: 0.25 x 0.094 m box */
+    parts[1].d = WM_R(0.44);
+    parts[1].inertia = WM_R(0.98) * (WM_R(0.0625) + WM_R(0.008836)) / WM_R(12.0);
+    shank = wm_pendulum_combine(parts, 2);
+    p.leg.seg[1].mass = shank.mass;
+    p.leg.seg[1].com = wm_vec2_make(WM_R(0.0), -shank.d);
+    p.leg.seg[1].inertia = shank.inertia - shank.mass * shank.d * shank.d;
+    p.leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.407));
+    if (wm_leg_check(&p.leg) != WM_OK) return res;
+    if (wm_fourier_fit(hip, 50, period, 8, &p.thigh) != WM_OK ||
+        wm_fourier_fit(knee, 50, period, 8, &knee_fit) != WM_OK)
+        return res;
+    p.hip_z.n = 0;
+    p.hip_z.a0 = WM_R(0.9);
+    p.hip_z.w = WM_R(1.0);
+    k.at = wm_atk_default(WM_ATK_SPRING_11KN);
+    k.st.mode = WM_SLIP;
+    k.st.v_prev = WM_R(0.0);
+    k.limit = wm_limit_preset_get(WM_LIMIT_SEED004_KNEE_FLEXION);
+    k.limit.k = WM_R(1000.0); /* a firm extension stop, our assumption */
+    k.limit.c = WM_R(5.0);
+    p.knee = at_knee_torque;
+    p.knee_ctx = &k;
+    p.limit_lo = k.limit.lo;
+    p.limit_hi = WM_R(1e3); /* no upper limit */
+
+    t = period * (wm_real)to_idx[0] / WM_R(50.0);
+    {
+        wm_hip_t hp;
+        wm_real th, thd, thdd, kap = wm_fourier_eval(&knee_fit, t, &knee_rate, NULL);
+        swing_leg_prescribed(&p, t, &hp, &th, &thd, &thdd);
+        y[0] = th - kap; /* shank = thigh - knee flexion */
+        y[1] = thd - knee_rate;
+    }
+    for (i = to_idx[0]; i <= 50; ++i) {
+        const wm_real goal = period * (wm_real)i / WM_R(50.0);
+        wm_real kappa, kd, acc, tau_rest;
+        double ref = w.v[i][W91_KNEE];
+        while (t < goal - WM_R(1e-12)) {
+            wm_real step_goal = t + h < goal ? t + h : goal;
+            if (swing_leg_advance(&p, &t, step_goal, h, y, work) != WM_OK) return res;
+            /* the stiction mode follows the state at the end of the step */
+            swing_leg_knee(&p, t, y, &kappa, &kd);
+            (void)swing_leg_accel(&p, t, y, WM_R(0.0), &acc, &tau_rest);
+            (void)wm_atk_torque(&k.at, &k.st, kappa, kd,
+                                tau_rest + wm_limit_torque(&k.limit, kappa, kd).f);
+        }
+        swing_leg_knee(&p, t, y, &kappa, &kd);
+        if (csv)
+            fprintf(csv, "%s,%d,%.4f,%.3f,%.3f\n", name, 2 * i, (double)t,
+                    (double)(kappa / WM_DEG), ref);
+        se += ((double)(kappa / WM_DEG) - ref) * ((double)(kappa / WM_DEG) - ref);
+        ++n_se;
+        if ((double)(kappa / WM_DEG) > res.peak) res.peak = (double)(kappa / WM_DEG);
+        if (ref > res.peak_ref) res.peak_ref = ref;
+    }
+    res.rmse = sqrt(se / n_se);
+    res.ok = 1;
+    return res;
+}
+
+int main(int argc, char **argv)
+{
+    static const char *names[3] = {"slow", "natural", "fast"};
+    static const char *paths[3] = {"data/winter1991_slow_2pct.csv", "data/winter1991_natural_2pct.csv",
+                                   "data/winter1991_fast_2pct.csv"};
+    static const double cadence[3] = {87.0, 105.0, 123.0};
+    swing_result r[3];
+    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    int i;
+    if (csv) fprintf(csv, "cadence,pct_stride,t_s,knee_deg,winter_knee_deg\n");
+    for (i = 0; i < 3; ++i) {
+        r[i] = run_cadence(names[i], paths[i], cadence[i], csv);
+        if (!r[i].ok) {
+            printf("%s: simulation failed\n", names[i]);
+            return 1;
+        }
+    }
+    if (csv) fclose(csv);
+    printf("%8s %10s %12s %14s %10s\n", "cadence", "toe-off %", "peak (deg)", "Winter (deg)",
+           "RMSE (deg)");
+    for (i = 0; i < 3; ++i)
+        printf("%8s %10.0f %12.2f %14.2f %10.2f\n", names[i], r[i].toe_off_pct, r[i].peak,
+               r[i].peak_ref, r[i].rmse);
+    for (i = 0; i < 3; ++i) {
+        printf("rmse_knee_%s_deg = %.3f deg\n", names[i], r[i].rmse);
+        printf("peak_flexion_%s_deg = %.2f deg\n", names[i], r[i].peak);
+    }
+    return 0;
+}
