@@ -368,10 +368,6 @@ WM_API wm_status wm_pendulum_frequency(const wm_body_t *about_pivot, wm_real g, 
 /* =============================================================================================
    Seed 004 App. E: segment distance and rough terrain
    =========================================================================================== */
-typedef struct wm_vec3 {
-    wm_real x, y, z;
-} wm_vec3;
-
 /* Shortest distance between segments a1-a2 and b1-b2 in 3-D by seed 004 eqs E-1..E-8 (closest
    points of the two lines, each clamped to its segment). Parallel segments (|n| ~ 0), where
    E-4 divides by zero, use the distance of a1 from segment b and of b1.. from segment a. The
@@ -1215,6 +1211,7 @@ WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n)
 WM_API wm_status wm_pendulum_frequency(const wm_body_t *b, wm_real g, wm_real *omega)
 {
     if (!b || !omega) return WM_EINVAL;
+    *omega = WM_R(0.0);
     if (!wm_isfinite(b->mass) || !wm_isfinite(b->d) || !wm_isfinite(b->inertia) || !wm_isfinite(g))
         return WM_ENONFINITE;
     if (!(b->inertia > WM_R(0.0)) || b->mass * g * b->d < WM_R(0.0)) return WM_EDOMAIN;
@@ -1223,23 +1220,15 @@ WM_API wm_status wm_pendulum_frequency(const wm_body_t *b, wm_real g, wm_real *o
 }
 
 /* ---- segment distance ---- */
-static inline wm_vec3 wm_v3_(wm_real x, wm_real y, wm_real z)
-{
-    wm_vec3 v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
-static inline wm_vec3 wm_v3_sub_(wm_vec3 a, wm_vec3 b) { return wm_v3_(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline wm_vec3 wm_v3_sub_(wm_vec3 a, wm_vec3 b) { return wm_vec3_make(a.x - b.x, a.y - b.y, a.z - b.z); }
 static inline wm_vec3 wm_v3_axpy_(wm_vec3 a, wm_real t, wm_vec3 e)
 {
-    return wm_v3_(a.x + t * e.x, a.y + t * e.y, a.z + t * e.z);
+    return wm_vec3_make(a.x + t * e.x, a.y + t * e.y, a.z + t * e.z);
 }
 static inline wm_real wm_v3_dot_(wm_vec3 a, wm_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static inline wm_vec3 wm_v3_cross_(wm_vec3 a, wm_vec3 b)
 {
-    return wm_v3_(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+    return wm_vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 static inline wm_real wm_clamp01_(wm_real t) { return t < WM_R(0.0) ? WM_R(0.0) : (t > WM_R(1.0) ? WM_R(1.0) : t); }
 

@@ -43,7 +43,7 @@
 
    API OVERVIEW
      wm_status_str                      text of a status code
-     wm_vec2_*                          planar vectors: rotate, add, point velocity
+     wm_vec2_*, wm_vec3_make            planar vectors (rotate, add, point velocity); 3-D vector
      wm_rk4_step, wm_rk4_locate,        fixed-step RK4, locating a guard's zero inside a step,
      wm_rk4_integrate                   integrating an interval with observer and event guard
      wm_spring_*                        linear (free length, preload, tension/compression only),
@@ -189,6 +189,12 @@ typedef struct wm_force {
 typedef struct wm_vec2 {
     wm_real x, z;
 } wm_vec2;
+
+/* A 3-D vector (segment distances in prosthesis.h, CMG torques in cmg.h). */
+typedef struct wm_vec3 {
+    wm_real x, y, z;
+} wm_vec3;
+WM_API wm_vec3 wm_vec3_make(wm_real x, wm_real y, wm_real z);
 
 WM_API wm_vec2 wm_vec2_make(wm_real x, wm_real z);
 WM_API wm_vec2 wm_vec2_add(wm_vec2 a, wm_vec2 b);
@@ -512,6 +518,14 @@ WM_API wm_vec2 wm_vec2_make(wm_real x, wm_real z)
 {
     wm_vec2 v;
     v.x = x;
+    v.z = z;
+    return v;
+}
+WM_API wm_vec3 wm_vec3_make(wm_real x, wm_real y, wm_real z)
+{
+    wm_vec3 v;
+    v.x = x;
+    v.y = y;
     v.z = z;
     return v;
 }

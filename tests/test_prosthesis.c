@@ -611,12 +611,12 @@ static void test_metrics(void)
         b1.x = b2.x = WM_R(2.0);
         CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), sqrt(1.09), TOL(1e-14, 1e-6));
         /* parallel segments 0.2 apart with overlap */
-        b1 = wm_v3_(WM_R(0.5), WM_R(0.2), WM_R(0.0));
-        b2 = wm_v3_(WM_R(3.0), WM_R(0.2), WM_R(0.0));
+        b1 = wm_vec3_make(WM_R(0.5), WM_R(0.2), WM_R(0.0));
+        b2 = wm_vec3_make(WM_R(3.0), WM_R(0.2), WM_R(0.0));
         CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), 0.2, TOL(1e-14, 1e-6));
         /* parallel, end to end: (1, 0, 0) to (1.5, 0, 0) */
-        b1 = wm_v3_(WM_R(1.5), WM_R(0.0), WM_R(0.0));
-        b2 = wm_v3_(WM_R(2.5), WM_R(0.0), WM_R(0.0));
+        b1 = wm_vec3_make(WM_R(1.5), WM_R(0.0), WM_R(0.0));
+        b2 = wm_vec3_make(WM_R(2.5), WM_R(0.0), WM_R(0.0));
         CHECK_NEAR(wm_segment_distance(a1, a2, b1, b2, NULL, NULL), 0.5, TOL(1e-14, 1e-6));
     }
 
