@@ -262,6 +262,16 @@ WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_re
                                   wm_real *y, wm_observer_fn observe, wm_guard_fn guard,
                                   wm_real event_tol, wm_real *t_end);
 
+/* As wm_rk4_integrate with up to WM_RK4_MAX_GUARDS guards (guards may be NULL when
+   n_guards == 0): the run ends at the earliest crossing of any of them, and *which (may be
+   NULL) tells its index (-1 when no guard fired). A hybrid model keeps one guard per switch
+   (heel contact, toe contact, linkage engagement, slider bound, ...). */
+#define WM_RK4_MAX_GUARDS 8
+WM_API wm_status wm_rk4_integrate_guards(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
+                                         wm_real *y, wm_observer_fn observe,
+                                         const wm_guard_fn *guards, int n_guards,
+                                         wm_real event_tol, wm_real *t_end, int *which);
+
 /* ---------------------------------------------------------------------------------------------
    Springs (tension-positive: f > 0 when stretched, see CONVENTIONS)
    ------------------------------------------------------------------------------------------- */
@@ -600,7 +610,7 @@ static inline int wm_sign_(wm_real x) { return (x > WM_R(0.0)) - (x < WM_R(0.0))
 static inline wm_status wm_rk4_locate_raw_(const wm_rk4 *s, wm_real t, wm_real h,
                                            const wm_real *y, wm_guard_fn g, wm_real tol,
                                            wm_real g0, const wm_real *y1, wm_real g1,
-                                           wm_real *t_event, wm_real *y_event)
+                                           wm_real *t_event, wm_real *y_event, wm_real *tau)
 {
     const size_t n = s->n;
     wm_real *ytrial = s->work + 5 * n;
@@ -610,6 +620,7 @@ static inline wm_status wm_rk4_locate_raw_(const wm_rk4 *s, wm_real t, wm_real h
     size_t i;
     for (i = 0; i < n; ++i) y_event[i] = y1[i];
     *t_event = t + h;
+    *tau = h;
     if (gb == WM_R(0.0)) return WM_OK;
     for (iter = 0; iter < WM_RK4_LOCATE_MAX_ITER && (b - a) > tol; ++iter) {
         /* Illinois regula falsi (Dowell & Jarratt 1971): halve the weight of a stale end. */
@@ -631,6 +642,7 @@ static inline wm_status wm_rk4_locate_raw_(const wm_rk4 *s, wm_real t, wm_real h
             gb = gc;
             for (i = 0; i < n; ++i) y_event[i] = ytrial[i];
             *t_event = t + c;
+            *tau = c; /* the offset itself: t + c may round to t */
             if (gc == WM_R(0.0)) return WM_OK;
             if (side == 1) ga *= WM_R(0.5);
             side = 1;
@@ -647,7 +659,7 @@ static inline int wm_guard_crossed_(wm_real g0, wm_real g1)
 WM_API wm_status wm_rk4_locate(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,
                                wm_guard_fn g, wm_real tol, wm_real *t_event, wm_real *y_event)
 {
-    wm_real g0, g1, *y1;
+    wm_real g0, g1, tau, *y1;
     wm_status st = wm_rk4_args_(s, y);
     if (st != WM_OK || !g || !t_event || !y_event) return WM_EINVAL;
     if (!wm_isfinite(h) || h <= WM_R(0.0) || !wm_isfinite(tol) || tol <= WM_R(0.0))
@@ -659,24 +671,30 @@ WM_API wm_status wm_rk4_locate(const wm_rk4 *s, wm_real t, wm_real h, const wm_r
     g1 = g(t + h, y1, s->ctx);
     if (!wm_isfinite(g0) || !wm_isfinite(g1)) return WM_ENONFINITE;
     if (!wm_guard_crossed_(g0, g1)) return WM_ENOBRACKET;
-    return wm_rk4_locate_raw_(s, t, h, y, g, tol, g0, y1, g1, t_event, y_event);
+    return wm_rk4_locate_raw_(s, t, h, y, g, tol, g0, y1, g1, t_event, y_event, &tau);
 }
 
-WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
-                                  wm_real *y, wm_observer_fn observe, wm_guard_fn guard,
-                                  wm_real event_tol, wm_real *t_end)
+WM_API wm_status wm_rk4_integrate_guards(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
+                                         wm_real *y, wm_observer_fn observe,
+                                         const wm_guard_fn *guards, int n_guards,
+                                         wm_real event_tol, wm_real *t_end, int *which)
 {
     const size_t n = s ? s->n : 0;
-    wm_real *y1, *yev, t = t0, g0 = WM_R(0.0);
+    wm_real *y1, *yev, t = t0, g0[WM_RK4_MAX_GUARDS] = {WM_R(0.0)};
     double steps_d;
     long k, steps;
     size_t i;
+    int gi;
     wm_status st = wm_rk4_args_(s, y);
     if (t_end) *t_end = t0;
-    if (st != WM_OK) return WM_EINVAL;
+    if (which) *which = -1;
+    if (st != WM_OK || n_guards < 0 || n_guards > WM_RK4_MAX_GUARDS || (n_guards > 0 && !guards))
+        return WM_EINVAL;
+    for (gi = 0; gi < n_guards; ++gi)
+        if (!guards[gi]) return WM_EINVAL;
     if (!wm_isfinite(t0) || !wm_isfinite(t1) || !wm_all_finite_(y, n)) return WM_ENONFINITE;
     if (!wm_isfinite(h) || h <= WM_R(0.0) || !(t1 > t0)) return WM_EDOMAIN;
-    if (guard && (!wm_isfinite(event_tol) || event_tol <= WM_R(0.0))) return WM_EDOMAIN;
+    if (n_guards > 0 && (!wm_isfinite(event_tol) || event_tol <= WM_R(0.0))) return WM_EDOMAIN;
     steps_d = (double)((t1 - t0) / h);
     if (steps_d > WM_RK4_MAX_STEPS) return WM_EDOMAIN;
     steps = (long)steps_d;
@@ -686,28 +704,42 @@ WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_re
     y1 = s->work + 6 * n;
     yev = s->work + 7 * n;
     if (observe && observe(t, y, s->ctx)) return WM_STOPPED;
-    if (guard) {
-        g0 = guard(t, y, s->ctx);
-        if (!wm_isfinite(g0)) return WM_ENONFINITE;
+    for (gi = 0; gi < n_guards; ++gi) {
+        g0[gi] = guards[gi](t, y, s->ctx);
+        if (!wm_isfinite(g0[gi])) return WM_ENONFINITE;
     }
     for (k = 1; k <= steps; ++k) {
         /* time from the step index, not by accumulation, and the last step lands on t1 */
         wm_real tn = (k == steps) ? t1 : t0 + (wm_real)k * h;
-        wm_real hk = tn - t;
+        wm_real hk = tn - t, t_first = tn, tau_first = hk;
+        int first = -1;
         if ((st = wm_rk4_step_raw_(s, t, hk, y, y1, s->work)) != WM_OK) return st;
-        if (guard) {
-            wm_real g1 = guard(tn, y1, s->ctx);
+        for (gi = 0; gi < n_guards; ++gi) {
+            wm_real g1 = guards[gi](tn, y1, s->ctx);
             if (!wm_isfinite(g1)) return WM_ENONFINITE;
-            if (wm_guard_crossed_(g0, g1)) {
-                wm_real tev;
-                st = wm_rk4_locate_raw_(s, t, hk, y, guard, event_tol, g0, y1, g1, &tev, yev);
+            if (wm_guard_crossed_(g0[gi], g1)) {
+                /* locate this crossing; the earliest of the guards that fired wins */
+                wm_real tev, tau;
+                st = wm_rk4_locate_raw_(s, t, hk, y, guards[gi], event_tol, g0[gi], y1, g1, &tev,
+                                        yev, &tau);
                 if (st != WM_OK) return st;
-                for (i = 0; i < n; ++i) y[i] = yev[i];
-                if (t_end) *t_end = tev;
-                if (observe) (void)observe(tev, y, s->ctx);
-                return WM_EVENT;
+                if (first < 0 || tau < tau_first) {
+                    t_first = tev;
+                    tau_first = tau;
+                    first = gi;
+                }
+            } else if (g1 != WM_R(0.0)) {
+                g0[gi] = g1;
             }
-            if (g1 != WM_R(0.0)) g0 = g1;
+        }
+        if (first >= 0) {
+            /* the winner's state: the dense output at its instant (yev may hold another's) */
+            if ((st = wm_rk4_step_raw_(s, t, tau_first, y, yev, s->work)) != WM_OK) return st;
+            for (i = 0; i < n; ++i) y[i] = yev[i];
+            if (t_end) *t_end = t_first;
+            if (which) *which = first;
+            if (observe) (void)observe(t_first, y, s->ctx);
+            return WM_EVENT;
         }
         for (i = 0; i < n; ++i) y[i] = y1[i];
         t = tn;
@@ -715,6 +747,14 @@ WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_re
         if (observe && observe(t, y, s->ctx)) return WM_STOPPED;
     }
     return WM_OK;
+}
+
+WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
+                                  wm_real *y, wm_observer_fn observe, wm_guard_fn guard,
+                                  wm_real event_tol, wm_real *t_end)
+{
+    return wm_rk4_integrate_guards(s, t0, t1, h, y, observe, guard ? &guard : NULL, guard ? 1 : 0,
+                                   event_tol, t_end, NULL);
 }
 
 /* ---- springs ---- */

@@ -89,7 +89,7 @@ if want examples; then
     for src in examples/*.c; do
         e=$(basename "$src" .c)
         if $MAKE -s "build/examples/$e" >"build/example-$e.build.log" 2>&1 &&
-            timeout 600 "./build/examples/$e" "build/examples/$e.csv" >"build/example-$e.log" 2>&1 &&
+            timeout 120 "./build/examples/$e" "build/examples/$e.csv" >"build/example-$e.log" 2>&1 &&
             tail -n 1 "build/example-$e.log" | grep -Eq '^[A-Za-z0-9_]+ = ' &&
             ! grep -Eqi '(^|[^a-z])(nan|inf)([^a-z]|$)' "build/example-$e.log"; then
             ex_pass=$((ex_pass + 1))

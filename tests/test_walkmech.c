@@ -49,6 +49,13 @@ static wm_real guard_first(wm_real t, const wm_real *y, void *ctx)
     return y[0];
 }
 
+static wm_real guard_time_one(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)y;
+    (void)ctx;
+    return t - WM_R(1.0);
+}
+
 static wm_real guard_positive(wm_real t, const wm_real *y, void *ctx)
 {
     (void)t;
@@ -143,6 +150,31 @@ static void test_rk4(void)
         CHECK_EQ_INT(wm_rk4_locate(&s, WM_R(0.0), WM_R(0.1), y0, guard_positive, WM_R(1e-9),
                                    &tev, yev),
                      WM_ENOBRACKET);
+    }
+
+    SECTION("rk4 events: several guards");
+    {
+        /* guards cos t (zero at pi/2) and t - 1: the second fires first, at t = 1; then the
+           first, at pi/2; which tells them apart */
+        const wm_guard_fn both[2] = {guard_first, guard_time_one};
+        int which = -7;
+        w2 = WM_R(1.0);
+        y[0] = WM_R(1.0);
+        y[1] = WM_R(0.0);
+        CHECK_EQ_INT(wm_rk4_integrate_guards(&s, WM_R(0.0), WM_R(3.0), WM_R(1e-2), y, NULL, both, 2,
+                                             TOL(WM_R(1e-12), WM_R(1e-6)), &tend, &which),
+                     WM_EVENT);
+        CHECK_EQ_INT(which, 1);
+        CHECK_NEAR(tend, 1.0, TOL(1e-12, 2e-6));
+        CHECK_NEAR(y[0], cos(1.0), TOL(1e-9, 1e-5));
+        CHECK_EQ_INT(wm_rk4_integrate_guards(&s, tend, WM_R(3.0), WM_R(1e-2), y, NULL, both, 2,
+                                             TOL(WM_R(1e-12), WM_R(1e-6)), &tend, &which),
+                     WM_EVENT);
+        CHECK_EQ_INT(which, 0);
+        CHECK_NEAR(tend, 1.5707963267948966, TOL(1e-9, 2e-6));
+        CHECK_EQ_INT(wm_rk4_integrate_guards(&s, tend, WM_R(3.0), WM_R(1e-2), y, NULL, both, 9,
+                                             WM_R(1e-9), &tend, &which),
+                     WM_EINVAL); /* more than WM_RK4_MAX_GUARDS */
     }
 
     SECTION("rk4 event: bouncing ball");
