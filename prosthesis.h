@@ -110,6 +110,25 @@ WM_API wm_real wm_leg_energy(const wm_leg_t *leg, const wm_hip_t *hip, const wm_
 /* Knee flexion (theta_1 - theta_2) from absolute angles. */
 WM_API wm_real wm_leg_knee_flexion(const wm_real *q);
 
+/* Floating hip (seed 000 sec III-F: the hip joint 0 has X, Z and Ry, the sound leg's ground
+   reaction acts at the hip). The coordinates are (x_hip, z_hip, theta_1..theta_n); a point mass
+   m_hip at the hip stands for the rest of the body. The equations do not depend on the hip's
+   position or velocity, so q and qd are the n angles and rates; Q, h and acc are n + 2 long,
+   M is (n+2) x (n+2), row-major. Joint torques go to Q + 2 through wm_leg_add_joint_torques; a
+   force at the hip itself adds to Q[0], Q[1]. */
+WM_API void wm_leg_floating_mass_matrix(const wm_leg_t *leg, wm_real m_hip, const wm_real *q,
+                                        wm_real *M);
+WM_API void wm_leg_floating_bias(const wm_leg_t *leg, wm_real m_hip, const wm_real *q,
+                                 const wm_real *qd, wm_real *h);
+/* Adds the generalised force of F (N, world) at `local` on segment s: F itself to the hip
+   rows, J^T F to the leg rows. */
+WM_API void wm_leg_floating_add_point_force(const wm_leg_t *leg, const wm_real *q, int s,
+                                            wm_vec2 local, wm_vec2 F, wm_real *Q);
+/* acc = M^-1 (Q - h): acc[0..1] the hip's acceleration, acc[2..] the angular accelerations. */
+WM_API wm_status wm_leg_floating_forward_dynamics(const wm_leg_t *leg, wm_real m_hip,
+                                                  const wm_real *q, const wm_real *qd,
+                                                  const wm_real *Q, wm_real *acc);
+
 /* Torque of a spring acting along the line between point `top` in the thigh (knee) frame and
    `bottom` in the shank frame, both relative to the knee axis, at knee flexion kappa
    (seed 003 sec 5.1.1: "the spring force ... applied along the vector of the extension assist
@@ -534,13 +553,42 @@ WM_API wm_status wm_leg_inverse_dynamics(const wm_leg_t *leg, const wm_hip_t *hi
     return WM_OK;
 }
 
+/* Solves A x = b in place (b becomes x) for a symmetric positive definite n x n A by
+   Cholesky, A = L L^T (A's lower triangle is overwritten by L). WM_ESINGULAR if A is not
+   positive definite. */
+static inline wm_status wm_spd_solve_(wm_real *A, int n, wm_real *b)
+{
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        wm_real d = A[j * n + j];
+        for (k = 0; k < j; ++k) d -= A[j * n + k] * A[j * n + k];
+        if (!(d > WM_R(0.0))) return WM_ESINGULAR;
+        d = wm_sqrt(d);
+        A[j * n + j] = d;
+        for (i = j + 1; i < n; ++i) {
+            wm_real s = A[i * n + j];
+            for (k = 0; k < j; ++k) s -= A[i * n + k] * A[j * n + k];
+            A[i * n + j] = s / d;
+        }
+    }
+    for (i = 0; i < n; ++i) { /* L y = b */
+        for (k = 0; k < i; ++k) b[i] -= A[i * n + k] * b[k];
+        b[i] /= A[i * n + i];
+    }
+    for (i = n - 1; i >= 0; --i) { /* L^T x = y */
+        for (k = i + 1; k < n; ++k) b[i] -= A[k * n + i] * b[k];
+        b[i] /= A[i * n + i];
+    }
+    return WM_OK;
+}
+
 WM_API wm_status wm_leg_forward_dynamics(const wm_leg_t *leg, const wm_hip_t *hip,
                                          const wm_real *q, const wm_real *qd, const wm_real *Q,
                                          const int *prescribed, wm_real *qdd, wm_real *Q_out)
 {
     wm_real M[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS], h[WM_LEG_MAX_SEGMENTS];
     wm_real L[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS], b[WM_LEG_MAX_SEGMENTS];
-    int fr[WM_LEG_MAX_SEGMENTS], nf = 0, i, j, k, n;
+    int fr[WM_LEG_MAX_SEGMENTS], nf = 0, i, j, n;
     if (!leg || !hip || !q || !qd || !Q || !qdd) return WM_EINVAL;
     if (leg->n < 1 || leg->n > WM_LEG_MAX_SEGMENTS) return WM_EDOMAIN;
     if (!wm_leg_state_finite_(leg, hip, q, qd)) return WM_ENONFINITE;
@@ -562,27 +610,7 @@ WM_API wm_status wm_leg_forward_dynamics(const wm_leg_t *leg, const wm_hip_t *hi
             if (prescribed && prescribed[j]) b[i] -= M[fr[i] * n + j] * qdd[j];
         for (j = 0; j < nf; ++j) L[i * nf + j] = M[fr[i] * n + fr[j]];
     }
-    /* Cholesky M_ff = L L^T in place (lower triangle), then two triangular solves */
-    for (j = 0; j < nf; ++j) {
-        wm_real d = L[j * nf + j];
-        for (k = 0; k < j; ++k) d -= L[j * nf + k] * L[j * nf + k];
-        if (!(d > WM_R(0.0))) return WM_ESINGULAR;
-        d = wm_sqrt(d);
-        L[j * nf + j] = d;
-        for (i = j + 1; i < nf; ++i) {
-            wm_real s = L[i * nf + j];
-            for (k = 0; k < j; ++k) s -= L[i * nf + k] * L[j * nf + k];
-            L[i * nf + j] = s / d;
-        }
-    }
-    for (i = 0; i < nf; ++i) {
-        for (k = 0; k < i; ++k) b[i] -= L[i * nf + k] * b[k];
-        b[i] /= L[i * nf + i];
-    }
-    for (i = nf - 1; i >= 0; --i) {
-        for (k = i + 1; k < nf; ++k) b[i] -= L[k * nf + i] * b[k];
-        b[i] /= L[i * nf + i];
-    }
+    if (wm_spd_solve_(L, nf, b) != WM_OK) return WM_ESINGULAR;
     for (i = 0; i < nf; ++i) qdd[fr[i]] = b[i];
     if (Q_out) {
         for (i = 0; i < n; ++i) {
@@ -609,6 +637,84 @@ WM_API wm_real wm_leg_energy(const wm_leg_t *leg, const wm_hip_t *hip, const wm_
 }
 
 WM_API wm_real wm_leg_knee_flexion(const wm_real *q) { return q[0] - q[1]; }
+
+WM_API void wm_leg_floating_mass_matrix(const wm_leg_t *leg, wm_real m_hip, const wm_real *q,
+                                        wm_real *M)
+{
+    const int n = leg->n, N = n + 2;
+    wm_real Ml[WM_LEG_MAX_SEGMENTS * WM_LEG_MAX_SEGMENTS], m_all = m_hip;
+    wm_vec2 J[WM_LEG_MAX_SEGMENTS];
+    int i, j, k;
+    for (j = 0; j < N * N; ++j) M[j] = WM_R(0.0);
+    wm_leg_mass_matrix(leg, q, Ml);
+    for (j = 0; j < n; ++j)
+        for (k = 0; k < n; ++k) M[(j + 2) * N + k + 2] = Ml[j * n + k];
+    for (i = 0; i < n; ++i) {
+        /* the kinetic energy of eq 9 with the hip velocity free: coupling sum m_i J_i */
+        m_all += leg->seg[i].mass;
+        wm_leg_point_jacobian(leg, q, i, leg->seg[i].com, J);
+        for (k = 0; k <= i; ++k) {
+            M[0 * N + k + 2] += leg->seg[i].mass * J[k].x;
+            M[1 * N + k + 2] += leg->seg[i].mass * J[k].z;
+        }
+    }
+    for (k = 0; k < n; ++k) {
+        M[(k + 2) * N + 0] = M[0 * N + k + 2];
+        M[(k + 2) * N + 1] = M[1 * N + k + 2];
+    }
+    M[0] = M[N + 1] = m_all;
+}
+
+WM_API void wm_leg_floating_bias(const wm_leg_t *leg, wm_real m_hip, const wm_real *q,
+                                 const wm_real *qd, wm_real *h)
+{
+    wm_hip_t still;
+    int i, j;
+    still.p = still.v = still.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    wm_leg_bias(leg, &still, q, qd, h + 2);
+    h[0] = WM_R(0.0);
+    h[1] = m_hip * leg->gravity;
+    for (i = 0; i < leg->n; ++i) {
+        /* each COM's centripetal acceleration and weight, as in wm_leg_bias */
+        wm_vec2 a = wm_vec2_make(WM_R(0.0), leg->gravity);
+        for (j = 0; j <= i; ++j) {
+            wm_vec2 r = wm_vec2_rotate(j < i ? leg->seg[j].distal : leg->seg[i].com, q[j]);
+            a = wm_vec2_sub(a, wm_vec2_scale(r, qd[j] * qd[j]));
+        }
+        h[0] += leg->seg[i].mass * a.x;
+        h[1] += leg->seg[i].mass * a.z;
+    }
+}
+
+WM_API void wm_leg_floating_add_point_force(const wm_leg_t *leg, const wm_real *q, int s,
+                                            wm_vec2 local, wm_vec2 F, wm_real *Q)
+{
+    Q[0] += F.x; /* a translation of the hip moves every point with it */
+    Q[1] += F.z;
+    wm_leg_add_point_force(leg, q, s, local, F, Q + 2);
+}
+
+WM_API wm_status wm_leg_floating_forward_dynamics(const wm_leg_t *leg, wm_real m_hip,
+                                                  const wm_real *q, const wm_real *qd,
+                                                  const wm_real *Q, wm_real *acc)
+{
+    wm_real M[(WM_LEG_MAX_SEGMENTS + 2) * (WM_LEG_MAX_SEGMENTS + 2)], h[WM_LEG_MAX_SEGMENTS + 2];
+    wm_hip_t origin;
+    int i, N;
+    if (!leg || !q || !qd || !Q || !acc) return WM_EINVAL;
+    if (leg->n < 1 || leg->n > WM_LEG_MAX_SEGMENTS || !(m_hip >= WM_R(0.0))) return WM_EDOMAIN;
+    origin.p = origin.v = origin.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    if (!wm_leg_state_finite_(leg, &origin, q, qd)) return WM_ENONFINITE;
+    N = leg->n + 2;
+    wm_leg_floating_mass_matrix(leg, m_hip, q, M);
+    wm_leg_floating_bias(leg, m_hip, q, qd, h);
+    for (i = 0; i < N; ++i) {
+        if (!wm_isfinite(Q[i])) return WM_ENONFINITE;
+        acc[i] = Q[i] - h[i];
+    }
+    return wm_spd_solve_(M, N, acc);
+}
+
 
 WM_API wm_real wm_two_point_length(wm_vec2 top, wm_vec2 bottom, wm_real kappa,
                                    wm_real *dl_dkappa)

@@ -38,6 +38,34 @@ static wm_hip_t hip_at(wm_real x, wm_real z, wm_real ax, wm_real az)
     return h;
 }
 
+/* Horizontal momentum and total energy of a floating leg, state (x, z, theta..; rates). */
+static double floating_momentum_x(const wm_leg_t *leg, wm_real m_hip, const wm_real *st)
+{
+    wm_hip_t hip;
+    double p = (double)m_hip * (double)st[5];
+    int i;
+    hip.p = wm_vec2_make(st[0], st[1]);
+    hip.v = wm_vec2_make(st[5], st[6]);
+    hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    for (i = 0; i < leg->n; ++i) {
+        wm_vec2 v;
+        (void)wm_leg_point(leg, &hip, st + 2, st + 7, i, leg->seg[i].com, &v);
+        p += (double)leg->seg[i].mass * (double)v.x;
+    }
+    return p;
+}
+
+static double floating_energy(const wm_leg_t *leg, wm_real m_hip, const wm_real *st)
+{
+    wm_hip_t hip;
+    hip.p = wm_vec2_make(st[0], st[1]);
+    hip.v = wm_vec2_make(st[5], st[6]);
+    hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    return (double)wm_leg_energy(leg, &hip, st + 2, st + 7) +
+           0.5 * (double)m_hip * ((double)st[5] * (double)st[5] + (double)st[6] * (double)st[6]) +
+           (double)m_hip * (double)leg->gravity * (double)st[1];
+}
+
 static void test_leg_dynamics(void)
 {
     int n, trial, k, j;
@@ -213,6 +241,93 @@ static void test_leg_dynamics(void)
         }
         CHECK_EQ_INT(crossings, 5);
         CHECK_REL((last - first) / 4.0, T, 2e-3); /* descending crossings: one per period */
+    }
+
+    SECTION("leg: floating hip");
+    {
+        /* (1) the floating solution satisfies the prescribed-hip equations with its own hip
+           acceleration, and the hip's own equation of motion */
+        wm_leg_t leg = test_leg(3);
+        const wm_real m_hip = WM_R(60.0);
+        wm_real q[3] = {WM_R(0.4), WM_R(0.1), WM_R(1.3)}, qd[3] = {WM_R(1.5), WM_R(-2.0), WM_R(0.7)};
+        wm_real Q[5] = {WM_R(30.0), WM_R(500.0), WM_R(0.0), WM_R(0.0), WM_R(0.0)}, acc[5], Qleg[3];
+        wm_real tau[3] = {WM_R(20.0), WM_R(-5.0), WM_R(2.0)};
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(1.0), WM_R(0.0), WM_R(0.0));
+        wm_vec2 grf = wm_vec2_make(WM_R(-40.0), WM_R(300.0));
+        double px0, px1, e0, e1;
+        int step, i, ok = 1;
+        wm_leg_add_joint_torques(&leg, tau, Q + 2);
+        wm_leg_floating_add_point_force(&leg, q, 2, leg.seg[2].distal, grf, Q);
+        CHECK_EQ_INT(wm_leg_floating_forward_dynamics(&leg, m_hip, q, qd, Q, acc), WM_OK);
+        hip.a = wm_vec2_make(acc[0], acc[1]);
+        CHECK_EQ_INT(wm_leg_inverse_dynamics(&leg, &hip, q, qd, acc + 2, Qleg), WM_OK);
+        for (i = 0; i < 3; ++i) CHECK_NEAR(Qleg[i], Q[2 + i], TOL(1e-9, 2e-2));
+        {
+            /* Newton for the whole body: the sum over all masses of m a equals the external
+               forces (30, 500 at the hip; the GRF at the foot) plus the weight */
+            double fx = 0.0, fz = 0.0, m_all = 60.0;
+            for (i = 0; i < 3; ++i) {
+                wm_vec2 J[4];
+                wm_real qdd[3] = {acc[2], acc[3], acc[4]};
+                double ax = (double)acc[0], az = (double)acc[1];
+                int j;
+                wm_leg_point_jacobian(&leg, q, i, leg.seg[i].com, J);
+                for (j = 0; j <= i; ++j) {
+                    wm_vec2 r = wm_vec2_rotate(j < i ? leg.seg[j].distal : leg.seg[i].com, q[j]);
+                    ax += (double)(J[j].x * qdd[j]) - (double)(r.x * qd[j] * qd[j]);
+                    az += (double)(J[j].z * qdd[j]) - (double)(r.z * qd[j] * qd[j]);
+                }
+                fx += (double)leg.seg[i].mass * ax;
+                fz += (double)leg.seg[i].mass * az;
+                m_all += (double)leg.seg[i].mass;
+            }
+            fx += 60.0 * (double)acc[0];
+            fz += 60.0 * (double)acc[1];
+            CHECK_NEAR(fx, 30.0 - 40.0, TOL(1e-9, 1e-2));
+            CHECK_NEAR(fz, 500.0 + 300.0 - 9.81 * m_all, TOL(1e-9, 2e-2));
+        }
+        /* (2) free fall at rest: the hip falls at g and nothing turns */
+        qd[0] = qd[1] = qd[2] = WM_R(0.0);
+        for (i = 0; i < 5; ++i) Q[i] = WM_R(0.0);
+        CHECK_EQ_INT(wm_leg_floating_forward_dynamics(&leg, m_hip, q, qd, Q, acc), WM_OK);
+        CHECK_NEAR(acc[1], -9.81, TOL(1e-12, 1e-5));
+        CHECK_NEAR(acc[0], 0.0, TOL(1e-12, 1e-5));
+        CHECK_NEAR(acc[3], 0.0, TOL(1e-12, 1e-5));
+        /* (3) no external force but gravity, no torques: horizontal momentum and energy are
+           conserved over 2 s (RK4 by hand at 1 ms) */
+        {
+            /* state st = (x, z, theta1..3, then their rates) */
+            wm_real pos[5], vel[5], k1[10], k2[10], k3[10], k4[10], tmp[10], st[10];
+            wm_real *ks[4] = {k1, k2, k3, k4};
+            const wm_real c[4] = {WM_R(0.0), WM_R(0.5), WM_R(0.5), WM_R(1.0)}, h = WM_R(1e-3);
+            pos[0] = WM_R(0.0); pos[1] = WM_R(1.0); pos[2] = WM_R(0.4); pos[3] = WM_R(0.1); pos[4] = WM_R(1.3);
+            vel[0] = WM_R(0.5); vel[1] = WM_R(0.2); vel[2] = WM_R(3.0); vel[3] = WM_R(-2.0); vel[4] = WM_R(1.0);
+            for (i = 0; i < 5; ++i) {
+                st[i] = pos[i];
+                st[5 + i] = vel[i];
+            }
+            px0 = floating_momentum_x(&leg, m_hip, st);
+            e0 = floating_energy(&leg, m_hip, st);
+            for (step = 0; step < 2000; ++step) {
+                int s2;
+                for (s2 = 0; s2 < 4; ++s2) {
+                    wm_real Qz[5] = {WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0)}, a[5];
+                    for (i = 0; i < 10; ++i) tmp[i] = st[i] + (s2 ? c[s2] * h * ks[s2 - 1][i] : WM_R(0.0));
+                    ok &= wm_leg_floating_forward_dynamics(&leg, m_hip, tmp + 2, tmp + 7, Qz, a) == WM_OK;
+                    for (i = 0; i < 5; ++i) {
+                        ks[s2][i] = tmp[5 + i];
+                        ks[s2][5 + i] = a[i];
+                    }
+                }
+                for (i = 0; i < 10; ++i)
+                    st[i] += h / WM_R(6.0) * (k1[i] + WM_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+            }
+            px1 = floating_momentum_x(&leg, m_hip, st);
+            e1 = floating_energy(&leg, m_hip, st);
+            CHECK(ok);
+            CHECK_NEAR(px1, px0, TOL(1e-9, 1e-3));
+            CHECK_REL(e1, e0, TOL(1e-8, 1e-4));
+        }
     }
 
     SECTION("leg: bad input");
