@@ -25,7 +25,8 @@
      with the world frame when theta_i = 0: its axis points down (-z), forward is +x.
        thigh angle   = theta_1 (hip flexion when the pelvis is upright)
        knee flexion  = theta_1 - theta_2   (positive when the shank swings back)
-       ankle angle   = theta_3 - theta_2 + pi/2 for a foot whose local +x points to the toe
+       ankle angle   = theta_3 - theta_2 (dorsiflexion), for a foot frame that is level with
+                       +x to the toe when the foot is flat and the shank upright
      A joint torque tau_j (j = 0 at the hip) acts counter-clockwise on segment j and clockwise on
      segment j - 1 (or on the prescribed pelvis for j = 0). Knee models here return torques in
      the KNEE-FLEXION sense (positive flexes); the joint torque of the leg is its negative.
@@ -39,6 +40,7 @@
      wm_gait_*       gait metrics
      wm_pendulum_*   natural frequency and parallel-axis combination (seed 004 D-14..D-23)
      wm_segment_distance, wm_rng_*, wm_terrain_*   seed 004 App. E
+     wm_walkmech_leg_*  the sagittal WalkMECH leg (seed 000) on the floating-hip chain
 */
 #ifndef WM_PROSTHESIS_H
 #define WM_PROSTHESIS_H
@@ -411,6 +413,85 @@ WM_API wm_status wm_terrain_rough(unsigned long seed, int n, wm_real max_change,
 /* Ground height at x (m) for such a terrain (0 before flat_length and beyond the last tile). */
 WM_API wm_real wm_terrain_height(const wm_real *heights, int n, wm_real flat_length,
                                  wm_real tile_length, wm_real x);
+
+
+/* =============================================================================================
+   The WalkMECH leg (seed 000 sec III): thigh, shank and foot on a floating hip
+   =========================================================================================== */
+/* The hip (joint 0: X, Z, Ry) carries the rest of the body; its pitch is the thigh angle, which
+   a PD torque tracks (sec III-F); the sound leg's ground reaction acts at the hip (an input).
+   The knee and ankle are passive: C2 from a point on the thigh (joint 3) to the slider on the
+   foot (joint 5), C3 at the ankle, CL between knee and ankle, soft stops, heel and toe on the
+   ground (walkmech.h elements). The slider is massless: it moves along its rail at the speed
+   its rail friction lets the C2 force push it, and stops at the bounds of its mode.
+   Geometry and masses are OUR ASSUMPTIONS (the paper prints none). */
+enum {
+    WM_WL_X = 0, WM_WL_Z, WM_WL_THIGH, WM_WL_SHANK, WM_WL_FOOT, WM_WL_SLIDER,
+    WM_WL_VX, WM_WL_VZ, WM_WL_W_THIGH, WM_WL_W_SHANK, WM_WL_W_FOOT,
+    WM_WL_WORK_HIP, WM_WL_WORK_SOUND, WM_WL_WORK_GROUND, WM_WL_WORK_OTHER,
+    WM_WL_N /* state size: positions, slider, velocities, then four work integrals (J) */
+};
+
+typedef struct wm_walkmech_leg_t {
+    wm_walkmech_t dev;         /* the device elements */
+    wm_leg_t leg;              /* thigh, shank, foot (foot frame: origin at the ankle) */
+    wm_real m_hip;             /* rest of the body, kg */
+    wm_vec2 c2_top;            /* C2's upper point (joint 3) in the thigh frame, m */
+    wm_real rail_z;            /* height of the slider's rail in the foot frame, m */
+    wm_real c2_rest;           /* C2 length at zero extension, m */
+    wm_real rail_damping;      /* slider rail friction, N s/m */
+    wm_real rail_stop_k;       /* stiffness of the slider's bounds, N/m */
+    wm_limit_t knee_stop, ankle_stop;
+    wm_pd_t hip_pd;            /* thigh-angle tracking (sec III-F) */
+    wm_real stride_period;     /* s: the stride phase that times CL (0 at heel strike) */
+    wm_real ground_z;          /* m */
+} wm_walkmech_leg_t;
+
+typedef struct wm_walkmech_leg_mode {
+    wm_walkmech_cl_state cl;
+    wm_walkmech_slider_mode slider;
+} wm_walkmech_leg_mode;
+
+/* Inputs at time t: the thigh angle to track, its rate, and the sound leg's ground reaction. */
+typedef void (*wm_walkmech_input_fn)(void *ctx, wm_real t, wm_real *thigh, wm_real *thigh_rate,
+                                     wm_vec2 *f_sound);
+
+/* Everything the right-hand side needs: the model, its discrete mode, the inputs. This is the
+   ctx of wm_walkmech_leg_rhs and of the guards. */
+typedef struct wm_walkmech_sim {
+    const wm_walkmech_leg_t *model;
+    wm_walkmech_leg_mode mode;
+    wm_walkmech_input_fn input;
+    void *input_ctx;
+} wm_walkmech_sim;
+
+typedef struct wm_walkmech_leg_out {
+    wm_real knee, knee_rate, ankle, ankle_rate; /* flexion / dorsiflexion, rad, rad/s */
+    wm_real tau_knee, tau_ankle;  /* device torques, knee-flexion / dorsiflexion sense, N m */
+    wm_real tau_hip;              /* PD torque on the thigh, N m */
+    wm_real c2_x, c2_force;       /* C2 extension (m) and force (N) */
+    wm_real c2_energy, c3_energy, cl_energy; /* J */
+    wm_real slider_u_rate;        /* m/s */
+    wm_walkmech_contact ground;
+    wm_vec2 f_sound;
+    wm_real power_hip, power_sound, power_other; /* W (ground power is ground.power) */
+} wm_walkmech_leg_out;
+
+WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void);
+WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m);
+/* State derivative and diagnostics at (t, y); dy or out may be NULL. */
+WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const wm_real *y,
+                                      wm_real *dy, wm_walkmech_leg_out *out);
+WM_API wm_status wm_walkmech_leg_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx);
+/* The model's guards for wm_rk4_integrate_guards (heel, toe, knee stop, ankle stops, slider
+   bounds, CL window, release angle, C2 tension); returns their number. */
+WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards);
+/* Sets the discrete mode from the state at t (CL engagement in its window, slider latches);
+   returns the energy the switch releases (J, a CL release), to be booked as a loss. */
+WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y);
+/* Mechanical energy: kinetic + gravitational + C2 + C3 + CL (J). Its change over a run equals
+   the four work integrals of the state minus the booked releases. */
+WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y);
 
 /* =============================================================================================
    Implementation
@@ -1437,6 +1518,261 @@ WM_API wm_real wm_terrain_height(const wm_real *heights, int n, wm_real flat_len
     if (!(u < (wm_real)n)) return WM_R(0.0);
     k = (long)u;
     return heights[k];
+}
+
+
+/* ---- the WalkMECH leg ---- */
+WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
+{
+    wm_walkmech_leg_t m;
+    m.dev = wm_walkmech_default();
+    m.leg.n = 3;
+    m.leg.gravity = WM_R(9.81);
+    /* residual thigh with socket (seed 004 Table A-1: 7.5 kg, 0.15 kg m^2), 0.44 m */
+    m.leg.seg[0].mass = WM_R(7.5);
+    m.leg.seg[0].inertia = WM_R(0.15);
+    m.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.18));
+    m.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.44));
+    /* prosthetic shank with knee, 1.5 kg, knee to ankle 0.42 m (ours) */
+    m.leg.seg[1].mass = WM_R(1.5);
+    m.leg.seg[1].inertia = WM_R(0.02);
+    m.leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.15));
+    m.leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.42));
+    /* foot 1 kg, its COM 5 cm ahead of and 5 cm below the ankle (ours) */
+    m.leg.seg[2].mass = WM_R(1.0);
+    m.leg.seg[2].inertia = WM_R(0.004);
+    m.leg.seg[2].com = wm_vec2_make(WM_R(0.05), WM_R(-0.05));
+    m.leg.seg[2].distal = wm_vec2_make(WM_R(0.15), WM_R(-0.08));
+    m.m_hip = WM_R(65.0); /* a 75 kg user */
+    m.c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.34)); /* 5 cm behind the thigh, 10 cm above the knee */
+    m.rail_z = WM_R(-0.03);
+    /* at rest (knee straight, foot flat, slider at the back latch) C2 is at zero extension */
+    m.c2_rest = wm_vec2_norm(wm_vec2_sub(
+        m.c2_top, wm_vec2_make(m.dev.slider_back_inner,
+                               m.leg.seg[0].distal.z + m.leg.seg[1].distal.z + m.rail_z)));
+    m.rail_damping = WM_R(200.0);
+    m.rail_stop_k = WM_R(1e5);
+    m.knee_stop = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
+    m.knee_stop.hi = WM_R(120.0) * WM_DEG; /* hyperextension stop at 0; WalkMECH flexes freely */
+    m.knee_stop.k = WM_R(500.0);
+    m.knee_stop.c = WM_R(5.0);
+    m.ankle_stop = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
+    m.ankle_stop.k = WM_R(500.0);
+    m.ankle_stop.c = WM_R(5.0);
+    m.hip_pd.kp = WM_R(600.0); /* ours */
+    m.hip_pd.kd = WM_R(40.0);
+    m.hip_pd.tau_max = WM_R(0.0);
+    m.stride_period = WM_R(1.1);
+    m.ground_z = WM_R(0.0);
+    return m;
+}
+
+WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m)
+{
+    wm_status st;
+    if (!m) return WM_EINVAL;
+    if ((st = wm_walkmech_check(&m->dev)) != WM_OK) return st;
+    if ((st = wm_leg_check(&m->leg)) != WM_OK) return st;
+    if ((st = wm_limit_check(&m->knee_stop)) != WM_OK) return st;
+    if ((st = wm_limit_check(&m->ankle_stop)) != WM_OK) return st;
+    if ((st = wm_pd_check(&m->hip_pd)) != WM_OK) return st;
+    if (m->leg.n != 3) return WM_EDOMAIN;
+    if (!wm_isfinite(m->m_hip) || !wm_isfinite(m->c2_rest) || !wm_isfinite(m->rail_damping) ||
+        !wm_isfinite(m->rail_stop_k) || !wm_isfinite(m->stride_period) || !wm_isfinite(m->rail_z))
+        return WM_ENONFINITE;
+    if (m->m_hip < WM_R(0.0) || !(m->c2_rest > WM_R(0.0)) || !(m->rail_damping > WM_R(0.0)) ||
+        m->rail_stop_k < WM_R(0.0) || !(m->stride_period > WM_R(0.0)))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+/* C2's end points in the world, its length and the slider rail's direction. */
+static inline wm_real wm_wl_c2_geometry_(const wm_walkmech_leg_t *m, const wm_real *y,
+                                         wm_vec2 *top, wm_vec2 *bottom, wm_vec2 *rail)
+{
+    wm_hip_t hip;
+    hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
+    hip.v = hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    *top = wm_leg_point(&m->leg, &hip, y + WM_WL_THIGH, NULL, 0, m->c2_top, NULL);
+    *bottom = wm_leg_point(&m->leg, &hip, y + WM_WL_THIGH, NULL, 2,
+                           wm_vec2_make(y[WM_WL_SLIDER], m->rail_z), NULL);
+    *rail = wm_vec2_rotate(wm_vec2_make(WM_R(1.0), WM_R(0.0)), y[WM_WL_FOOT]);
+    return wm_vec2_norm(wm_vec2_sub(*top, *bottom));
+}
+
+static inline wm_real wm_wl_phase_(const wm_walkmech_leg_t *m, wm_real t)
+{
+    wm_real ph = wm_fmod(t, m->stride_period) / m->stride_period;
+    return ph < WM_R(0.0) ? ph + WM_R(1.0) : ph;
+}
+
+WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const wm_real *y,
+                                      wm_real *dy, wm_walkmech_leg_out *out)
+{
+    const wm_walkmech_leg_t *m = s->model;
+    const wm_real *q = y + WM_WL_THIGH, *qd = y + WM_WL_W_THIGH;
+    wm_real Q[5] = {WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0)}, acc[5], tau[3];
+    wm_real ref, ref_rate, len, lo, hi, f_along, f_stop, u_rate, cl_k, cl_a, lever;
+    wm_vec2 top, bottom, rail, dir, ankle_p, foot_v;
+    wm_hip_t hip;
+    wm_force c2, c3, ks, as;
+    wm_walkmech_leg_out o;
+    wm_status st;
+    int i;
+    for (i = 0; i < WM_WL_N; ++i)
+        if (!wm_isfinite(y[i])) return WM_ENONFINITE;
+    hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
+    hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
+    hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    s->input(s->input_ctx, t, &ref, &ref_rate, &o.f_sound);
+    o.knee = q[0] - q[1];
+    o.knee_rate = qd[0] - qd[1];
+    o.ankle = q[2] - q[1];
+    o.ankle_rate = qd[2] - qd[1];
+    /* C2 between the thigh point and the slider (seed 000 sec III-B), tension-positive */
+    len = wm_wl_c2_geometry_(m, y, &top, &bottom, &rail);
+    o.c2_x = len - m->c2_rest;
+    c2 = wm_walkmech_c2(&m->dev, o.c2_x);
+    o.c2_force = c2.f;
+    o.c2_energy = wm_walkmech_c2_energy(&m->dev, o.c2_x);
+    dir = len > WM_R(0.0) ? wm_vec2_scale(wm_vec2_sub(top, bottom), WM_R(1.0) / len)
+                          : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    wm_leg_floating_add_point_force(&m->leg, q, 2, wm_vec2_make(y[WM_WL_SLIDER], m->rail_z),
+                                    wm_vec2_scale(dir, c2.f), Q);
+    wm_leg_floating_add_point_force(&m->leg, q, 0, m->c2_top, wm_vec2_scale(dir, -c2.f), Q);
+    /* the massless slider: rail friction balances C2's pull along the rail and the bounds */
+    wm_walkmech_slider_bounds(&m->dev, s->mode.slider, &lo, &hi);
+    f_along = c2.f * wm_vec2_dot(dir, rail);
+    f_stop = y[WM_WL_SLIDER] < lo ? m->rail_stop_k * (lo - y[WM_WL_SLIDER])
+             : (y[WM_WL_SLIDER] > hi ? m->rail_stop_k * (hi - y[WM_WL_SLIDER]) : WM_R(0.0));
+    u_rate = (f_along + f_stop) / m->rail_damping;
+    o.slider_u_rate = u_rate;
+    /* C3 at the ankle (sec III-B): deflection = lever x dorsiflexion */
+    lever = m->dev.c3_lever;
+    c3 = wm_walkmech_c3(&m->dev, lever * o.ankle, &o.c3_energy);
+    /* CL (sec III-C) */
+    o.cl_energy = wm_walkmech_cl_torques(&m->dev, &s->mode.cl, o.knee, o.ankle, &cl_k, &cl_a);
+    ks = wm_limit_torque(&m->knee_stop, o.knee, o.knee_rate);
+    as = wm_limit_torque(&m->ankle_stop, o.ankle, o.ankle_rate);
+    o.tau_knee = cl_k + ks.f;
+    o.tau_ankle = -c3.f * lever + cl_a + as.f;
+    o.tau_hip = wm_pd_torque(&m->hip_pd, ref, ref_rate, q[0], qd[0]).f; /* sec III-F */
+    tau[0] = o.tau_hip;
+    tau[1] = -o.tau_knee; /* a knee-flexion torque turns the shank clockwise */
+    tau[2] = o.tau_ankle; /* a dorsiflexion torque turns the foot counter-clockwise */
+    wm_leg_add_joint_torques(&m->leg, tau, Q + 2);
+    /* ground at heel and toe (eqs 1-12), the sound leg's reaction at the hip */
+    ankle_p = wm_leg_point(&m->leg, &hip, q, qd, 2, wm_vec2_make(WM_R(0.0), WM_R(0.0)), &foot_v);
+    o.ground = wm_walkmech_foot_contact(&m->dev, ankle_p, q[2], foot_v, qd[2], m->ground_z);
+    wm_leg_floating_add_point_force(&m->leg, q, 2, wm_vec2_make(WM_R(0.0), WM_R(0.0)), o.ground.force, Q);
+    Q[4] += o.ground.moment; /* the moment about the ankle acts on the foot */
+    Q[0] += o.f_sound.x;
+    Q[1] += o.f_sound.z;
+    o.power_hip = o.tau_hip * qd[0];
+    o.power_sound = wm_vec2_dot(o.f_sound, hip.v);
+    /* stops' power, and C2's work on the slider (drained by the rail: -f_along u') */
+    o.power_other = ks.f * o.knee_rate + as.f * o.ankle_rate - f_along * u_rate;
+    if (out) *out = o;
+    if (!dy) return WM_OK;
+    st = wm_leg_floating_forward_dynamics(&m->leg, m->m_hip, q, qd, Q, acc);
+    if (st != WM_OK) return st;
+    for (i = 0; i < 5; ++i) dy[i] = y[WM_WL_VX + i];
+    dy[WM_WL_SLIDER] = u_rate;
+    for (i = 0; i < 5; ++i) dy[WM_WL_VX + i] = acc[i];
+    dy[WM_WL_WORK_HIP] = o.power_hip;
+    dy[WM_WL_WORK_SOUND] = o.power_sound;
+    dy[WM_WL_WORK_GROUND] = o.ground.power;
+    dy[WM_WL_WORK_OTHER] = o.power_other;
+    return WM_OK;
+}
+
+WM_API wm_status wm_walkmech_leg_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    return wm_walkmech_leg_eval((const wm_walkmech_sim *)ctx, t, y, dy, NULL);
+}
+
+/* Guards: each changes sign where a law switches branch or a mode must be re-evaluated. */
+static inline wm_walkmech_leg_out wm_wl_out_(wm_real t, const wm_real *y, void *ctx)
+{
+    wm_walkmech_leg_out o;
+    (void)wm_walkmech_leg_eval((const wm_walkmech_sim *)ctx, t, y, NULL, &o);
+    return o;
+}
+static inline wm_real wm_wl_g_heel_(wm_real t, const wm_real *y, void *ctx) { return wm_wl_out_(t, y, ctx).ground.heel_d; }
+static inline wm_real wm_wl_g_toe_(wm_real t, const wm_real *y, void *ctx) { return wm_wl_out_(t, y, ctx).ground.toe_d; }
+static inline wm_real wm_wl_g_knee_(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    return y[WM_WL_THIGH] - y[WM_WL_SHANK]; /* the hyperextension stop at 0 */
+}
+static inline wm_real wm_wl_g_ankle_(wm_real t, const wm_real *y, void *ctx)
+{
+    const wm_limit_t *a = &((const wm_walkmech_sim *)ctx)->model->ankle_stop;
+    wm_real ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    (void)t;
+    return (ankle - a->lo) * (a->hi - ankle) * (ankle - WM_R(0.0)); /* stops, and C3's onset */
+}
+static inline wm_real wm_wl_g_slider_(wm_real t, const wm_real *y, void *ctx)
+{
+    const wm_walkmech_sim *s = (const wm_walkmech_sim *)ctx;
+    wm_real lo, hi, u = y[WM_WL_SLIDER];
+    (void)t;
+    wm_walkmech_slider_bounds(&s->model->dev, s->mode.slider, &lo, &hi);
+    /* the bounds of the mode, and the latch regions' edges */
+    return (u - lo) * (hi - u) * (u - s->model->dev.slider_back_inner) *
+           (u - s->model->dev.slider_front_inner);
+}
+static inline wm_real wm_wl_g_cl_(wm_real t, const wm_real *y, void *ctx)
+{
+    const wm_walkmech_leg_t *m = ((const wm_walkmech_sim *)ctx)->model;
+    wm_real ph = wm_wl_phase_(m, t);
+    (void)y;
+    return (ph - m->dev.cl_on) * (m->dev.cl_off - ph);
+}
+static inline wm_real wm_wl_g_release_(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)t;
+    return y[WM_WL_FOOT] - y[WM_WL_SHANK] - ((const wm_walkmech_sim *)ctx)->model->dev.release_ankle;
+}
+static inline wm_real wm_wl_g_pull_(wm_real t, const wm_real *y, void *ctx)
+{
+    return wm_wl_out_(t, y, ctx).c2_force;
+}
+
+WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards)
+{
+    static const wm_guard_fn list[8] = {wm_wl_g_heel_,  wm_wl_g_toe_,    wm_wl_g_knee_,
+                                        wm_wl_g_ankle_, wm_wl_g_slider_, wm_wl_g_cl_,
+                                        wm_wl_g_release_, wm_wl_g_pull_};
+    if (guards) *guards = list;
+    return 8;
+}
+
+WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y)
+{
+    const wm_walkmech_leg_t *m = s->model;
+    wm_walkmech_leg_out o;
+    wm_real released;
+    (void)wm_walkmech_leg_eval(s, t, y, NULL, &o);
+    released = wm_walkmech_cl_set(&m->dev, &s->mode.cl, wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)),
+                                  o.knee, o.ankle);
+    s->mode.slider = wm_walkmech_slider_logic(&m->dev, o.ankle, o.c2_force > WM_R(0.0), y[WM_WL_SLIDER]);
+    return released;
+}
+
+WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y)
+{
+    const wm_walkmech_leg_t *m = s->model;
+    wm_walkmech_leg_out o;
+    wm_hip_t hip;
+    hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
+    hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
+    hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    (void)wm_walkmech_leg_eval(s, WM_R(0.0), y, NULL, &o);
+    return wm_leg_energy(&m->leg, &hip, y + WM_WL_THIGH, y + WM_WL_W_THIGH) +
+           WM_R(0.5) * m->m_hip * wm_vec2_dot(hip.v, hip.v) + m->m_hip * m->leg.gravity * hip.p.z +
+           o.c2_energy + o.c3_energy + o.cl_energy;
 }
 
 #ifdef __cplusplus

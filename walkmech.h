@@ -494,6 +494,94 @@ WM_API wm_status wm_pd_check(const wm_pd_t *p);
 WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm_real q,
                              wm_real qd);
 
+
+/* ---------------------------------------------------------------------------------------------
+   WalkMECH device elements (seed 000 sec III; DESIGN errata 1, 2, 10)
+
+   The paper prints the laws but no number: every default below is OUR ASSUMPTION, chosen to be
+   plausible for an adult leg. Coordinates: x_C2 is the telescope extension of C2 (joint 4,
+   m; > 0 stretched), x_C3 the ankle spring's deflection (joint 7, m; > 0 with the ankle
+   dorsiflexed), the slider position u runs along the foot (m, + towards the toe), the ankle
+   angle is dorsiflexion-positive and the knee angle flexion-positive (rad).
+   ------------------------------------------------------------------------------------------- */
+typedef struct wm_walkmech_t {
+    wm_progressive_t c2;         /* coupling spring C2 (joint 3 to the slider): k0..k3, s1, s2 */
+    int c2_printed;              /* 1: the printed piecewise law; 0: the continuous law */
+    wm_real c3_k, c3_x0;         /* ankle spring C3: k4 (N/m) and zero length (m) */
+    wm_real c3_lever;            /* C3 deflection per rad of dorsiflexion, m */
+    wm_real cl_k;                /* linkage CL stiffness, N m/rad (of ankle deflection) */
+    wm_real cl_ratio;            /* ankle plantarflexion per rad of knee flexion it enforces */
+    wm_real cl_on, cl_off;       /* engagement window, fraction of the stride (0.44, 0.60) */
+    wm_real slider_back_outer, slider_back_inner;   /* m; back (heel) bounds */
+    wm_real slider_front_inner, slider_front_outer; /* m; front bounds */
+    wm_real release_ankle;       /* phi_release_ankle, rad */
+    wm_circle_t heel, toe;       /* contact circles in the foot frame (origin at the ankle) */
+    int contact_printed;         /* 1: eqs 11-12 as printed; 0: Hunt-Crossley + Coulomb */
+    wm_real ground_k, ground_l, ground_mu;   /* eqs 11-12: N/m, N s/m, N s/m^2 */
+    wm_hunt_crossley_t ground_hc;            /* the standard alternative */
+    wm_real ground_mu_coulomb, ground_v_eps; /* its regularised Coulomb friction */
+} wm_walkmech_t;
+
+WM_API wm_walkmech_t wm_walkmech_default(void);
+WM_API wm_status wm_walkmech_check(const wm_walkmech_t *p);
+
+/* C2 (seed 000 sec III-B): the progressive law, printed or continuous as p->c2_printed says. */
+WM_API wm_force wm_walkmech_c2(const wm_walkmech_t *p, wm_real x);
+/* Energy stored in C2 by the continuous law at extension x (J): its integral from x0. */
+WM_API wm_real wm_walkmech_c2_energy(const wm_walkmech_t *p, wm_real x);
+/* C3 (sec III-B): F = k4 (x - x0) for x > 0, else 0 (printed); energy (J) in *energy. */
+WM_API wm_force wm_walkmech_c3(const wm_walkmech_t *p, wm_real x, wm_real *energy);
+
+/* CL (sec III-C): a conditional spring between knee and ankle, engaged between heel-off and
+   toe-off. While engaged its deflection is
+     delta = ratio (knee - knee_ref) + (ankle - ankle_ref)
+   (knee flexion beyond the ankle's plantarflexion loads it; the references are latched at
+   engagement): the ankle gets a plantarflexing torque k delta and the knee -ratio k delta. */
+typedef struct wm_walkmech_cl_state {
+    int engaged;
+    wm_real knee_ref, ankle_ref; /* rad, latched at engagement */
+} wm_walkmech_cl_state;
+
+/* 1 while the stride phase (0..1, 0 = heel strike of this leg) is inside [cl_on, cl_off). */
+WM_API int wm_walkmech_cl_window(const wm_walkmech_t *p, wm_real phase);
+/* Engages (latching the references) or releases the linkage; returns the energy released by a
+   release (J, 0 otherwise), which the mechanism loses. */
+WM_API wm_real wm_walkmech_cl_set(const wm_walkmech_t *p, wm_walkmech_cl_state *s, int engage,
+                                  wm_real knee, wm_real ankle);
+/* Torques (knee-flexion and ankle-DORSIFLEXION sense, N m) and the stored energy (J). */
+WM_API wm_real wm_walkmech_cl_torques(const wm_walkmech_t *p, const wm_walkmech_cl_state *s,
+                                      wm_real knee, wm_real ankle, wm_real *tau_knee,
+                                      wm_real *tau_ankle);
+
+/* Slider of joint 5 (sec III-D). The outer bounds are the ends of its travel (always valid);
+   each inner bound holds the slider at its end: the front one (a detent) while the ankle angle
+   is below the release angle, the back one (the groove) while the coupling is pulling. Read as
+   latches: a slider in the front region [front_inner, front_outer] stays there while the front
+   latch holds, one in the back region [back_outer, back_inner] while the back latch holds. */
+typedef struct wm_walkmech_slider_mode {
+    int front_inner, back_inner; /* which latch holds (at most one: the slider is at one end) */
+} wm_walkmech_slider_mode;
+/* The latches for slider position u, ankle angle and whether C2 pulls (the truth table). */
+WM_API wm_walkmech_slider_mode wm_walkmech_slider_logic(const wm_walkmech_t *p, wm_real ankle,
+                                                        int coupling_pulling, wm_real u);
+/* The interval the slider may occupy in this mode. */
+WM_API void wm_walkmech_slider_bounds(const wm_walkmech_t *p, wm_walkmech_slider_mode m,
+                                      wm_real *back, wm_real *front);
+
+/* Heel and toe on the ground (seed 000 eqs 1-12): both circles of the foot, with the printed
+   law (eqs 11-12) or Hunt-Crossley with regularised Coulomb friction. The foot frame has its
+   origin at the ankle, angle theta, velocity v and angular velocity omega. */
+typedef struct wm_walkmech_contact {
+    wm_vec2 force;              /* total ground force on the foot, N */
+    wm_real moment;             /* its moment about the ankle, N m (counter-clockwise) */
+    wm_real power;              /* power of the ground forces on the foot, W */
+    wm_real heel_n, toe_n;      /* normal forces, N */
+    wm_real heel_d, toe_d;      /* penetrations, m (> 0 in contact) */
+} wm_walkmech_contact;
+WM_API wm_walkmech_contact wm_walkmech_foot_contact(const wm_walkmech_t *p, wm_vec2 ankle,
+                                                    wm_real theta, wm_vec2 v, wm_real omega,
+                                                    wm_real ground_z);
+
 /* =============================================================================================
    Implementation
    =========================================================================================== */
@@ -1051,6 +1139,200 @@ WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm
     if (p->tau_max > WM_R(0.0) && wm_fabs(tau) > p->tau_max)
         return wm_force_make_(tau > WM_R(0.0) ? p->tau_max : -p->tau_max, WM_R(0.0), WM_R(0.0));
     return wm_force_make_(tau, -p->kp, -p->kd);
+}
+
+
+/* ---- WalkMECH ---- */
+WM_API wm_walkmech_t wm_walkmech_default(void)
+{
+    wm_walkmech_t p;
+    int i;
+    /* C2: k0 5, k1 10, k2 20, k3 40 kN/m; thresholds 0, 10 mm, 20 mm; zero length 0 */
+    p.c2.n_stages = 3;
+    p.c2.x0 = WM_R(0.0);
+    p.c2.k_low = WM_R(5e3);
+    p.c2.k[0] = WM_R(10e3);
+    p.c2.k[1] = WM_R(20e3);
+    p.c2.k[2] = WM_R(40e3);
+    p.c2.s[0] = WM_R(0.0);
+    p.c2.s[1] = WM_R(0.01);
+    p.c2.s[2] = WM_R(0.02);
+    for (i = 3; i < WM_PROGRESSIVE_MAX_STAGES; ++i) p.c2.k[i] = p.c2.s[i] = WM_R(0.0);
+    p.c2_printed = 0;
+    p.c3_k = WM_R(100e3);   /* with a 5 cm lever: 250 N m/rad, about a human ankle's in stance */
+    p.c3_x0 = WM_R(0.0);
+    p.c3_lever = WM_R(0.05);
+    p.cl_k = WM_R(200.0);
+    p.cl_ratio = WM_R(1.0);
+    p.cl_on = WM_R(0.44);   /* seed 000 sec III-C: about 44-60 % of the stride */
+    p.cl_off = WM_R(0.60);
+    p.slider_back_outer = WM_R(-0.06);
+    p.slider_back_inner = WM_R(-0.05);
+    p.slider_front_inner = WM_R(0.03);
+    p.slider_front_outer = WM_R(0.05);
+    p.release_ankle = WM_R(0.0);
+    p.heel.attach = wm_vec2_make(WM_R(-0.05), WM_R(-0.08)); /* heel 5 cm behind, 8 cm below */
+    p.heel.r = WM_R(0.02);
+    p.toe.attach = wm_vec2_make(WM_R(0.15), WM_R(-0.08));
+    p.toe.r = WM_R(0.015);
+    p.contact_printed = 0;
+    p.ground_k = WM_R(1e5);
+    p.ground_l = WM_R(500.0);
+    p.ground_mu = WM_R(500.0);
+    p.ground_hc.k = WM_R(2e6);
+    p.ground_hc.n = WM_R(1.5);
+    p.ground_hc.lambda = WM_R(2e6); /* Lankarani-Nikravesh: e ~ 0.5 at 0.6 m/s */
+    p.ground_mu_coulomb = WM_R(0.8);
+    p.ground_v_eps = WM_R(0.05);
+    return p;
+}
+
+WM_API wm_status wm_walkmech_check(const wm_walkmech_t *p)
+{
+    wm_status st;
+    if (!p) return WM_EINVAL;
+    if ((st = wm_progressive_check(&p->c2)) != WM_OK) return st;
+    if ((st = wm_hunt_crossley_check(&p->ground_hc)) != WM_OK) return st;
+    if (!wm_isfinite(p->c3_k) || !wm_isfinite(p->c3_x0) || !wm_isfinite(p->c3_lever) ||
+        !wm_isfinite(p->cl_k) || !wm_isfinite(p->cl_ratio) || !wm_isfinite(p->cl_on) ||
+        !wm_isfinite(p->cl_off) || !wm_isfinite(p->slider_back_outer) ||
+        !wm_isfinite(p->slider_back_inner) || !wm_isfinite(p->slider_front_inner) ||
+        !wm_isfinite(p->slider_front_outer) || !wm_isfinite(p->release_ankle) ||
+        !wm_isfinite(p->heel.r) || !wm_isfinite(p->toe.r) || !wm_isfinite(p->ground_k) ||
+        !wm_isfinite(p->ground_l) || !wm_isfinite(p->ground_mu) ||
+        !wm_isfinite(p->ground_mu_coulomb) || !wm_isfinite(p->ground_v_eps))
+        return WM_ENONFINITE;
+    if (p->c3_k < WM_R(0.0) || p->cl_k < WM_R(0.0) || !(p->cl_on < p->cl_off) ||
+        !(p->slider_back_outer <= p->slider_back_inner) ||
+        !(p->slider_back_inner < p->slider_front_inner) ||
+        !(p->slider_front_inner <= p->slider_front_outer) || !(p->heel.r > WM_R(0.0)) ||
+        !(p->toe.r > WM_R(0.0)) || p->ground_k < WM_R(0.0) || p->ground_l < WM_R(0.0) ||
+        p->ground_mu_coulomb < WM_R(0.0) || !(p->ground_v_eps > WM_R(0.0)))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+WM_API wm_force wm_walkmech_c2(const wm_walkmech_t *p, wm_real x)
+{
+    return p->c2_printed ? wm_spring_progressive_printed(&p->c2, x) : wm_spring_progressive(&p->c2, x);
+}
+
+static inline wm_real wm_half_sq_pos_(wm_real u) { return u > WM_R(0.0) ? WM_R(0.5) * u * u : WM_R(0.0); }
+
+WM_API wm_real wm_walkmech_c2_energy(const wm_walkmech_t *p, wm_real x)
+{
+    /* the integral from x0 of the continuous law (DESIGN errata 1), term by term */
+    const wm_progressive_t *c = &p->c2;
+    wm_real e = WM_R(0.5) * c->k[0] * (x - c->x0) * (x - c->x0);
+    int i;
+    for (i = 1; i < c->n_stages; ++i)
+        e += c->k[i] * (wm_half_sq_pos_(x - c->s[i]) - wm_half_sq_pos_(c->x0 - c->s[i]));
+    e += (c->k_low - c->k[0]) * (wm_half_sq_pos_(c->s[0] - x) - wm_half_sq_pos_(c->s[0] - c->x0));
+    return e;
+}
+
+WM_API wm_force wm_walkmech_c3(const wm_walkmech_t *p, wm_real x, wm_real *energy)
+{
+    wm_force f;
+    f.df_dv = WM_R(0.0);
+    if (!(x > WM_R(0.0))) { /* seed 000 sec III-B: F_C3 = k4 (x - x0), x > 0 */
+        f.f = f.df_dx = WM_R(0.0);
+        if (energy) *energy = WM_R(0.0);
+        return f;
+    }
+    f.f = p->c3_k * (x - p->c3_x0);
+    f.df_dx = p->c3_k;
+    /* from x = 0 (where the law starts) to x */
+    if (energy) *energy = WM_R(0.5) * p->c3_k * ((x - p->c3_x0) * (x - p->c3_x0) - p->c3_x0 * p->c3_x0);
+    return f;
+}
+
+WM_API int wm_walkmech_cl_window(const wm_walkmech_t *p, wm_real phase)
+{
+    return phase >= p->cl_on && phase < p->cl_off; /* seed 000 sec III-C */
+}
+
+WM_API wm_real wm_walkmech_cl_torques(const wm_walkmech_t *p, const wm_walkmech_cl_state *s,
+                                      wm_real knee, wm_real ankle, wm_real *tau_knee,
+                                      wm_real *tau_ankle)
+{
+    wm_real delta;
+    if (!s->engaged) {
+        if (tau_knee) *tau_knee = WM_R(0.0);
+        if (tau_ankle) *tau_ankle = WM_R(0.0);
+        return WM_R(0.0);
+    }
+    delta = p->cl_ratio * (knee - s->knee_ref) + (ankle - s->ankle_ref); /* conditional spring */
+    if (tau_knee) *tau_knee = -p->cl_ratio * p->cl_k * delta;
+    if (tau_ankle) *tau_ankle = -p->cl_k * delta; /* plantarflexing when delta > 0 */
+    return WM_R(0.5) * p->cl_k * delta * delta;
+}
+
+WM_API wm_real wm_walkmech_cl_set(const wm_walkmech_t *p, wm_walkmech_cl_state *s, int engage,
+                                  wm_real knee, wm_real ankle)
+{
+    wm_real released = WM_R(0.0);
+    if (engage && !s->engaged) {
+        s->knee_ref = knee;
+        s->ankle_ref = ankle;
+    } else if (!engage && s->engaged) {
+        released = wm_walkmech_cl_torques(p, s, knee, ankle, NULL, NULL);
+    }
+    s->engaged = engage != 0;
+    return released;
+}
+
+WM_API wm_walkmech_slider_mode wm_walkmech_slider_logic(const wm_walkmech_t *p, wm_real ankle,
+                                                        int coupling_pulling, wm_real u)
+{
+    wm_walkmech_slider_mode m; /* seed 000 sec III-D */
+    m.back_inner = coupling_pulling && u <= p->slider_back_inner;
+    m.front_inner = !m.back_inner && ankle < p->release_ankle && u >= p->slider_front_inner;
+    return m;
+}
+
+WM_API void wm_walkmech_slider_bounds(const wm_walkmech_t *p, wm_walkmech_slider_mode m,
+                                      wm_real *back, wm_real *front)
+{
+    *back = m.front_inner ? p->slider_front_inner : p->slider_back_outer;
+    *front = m.back_inner ? p->slider_back_inner : p->slider_front_outer;
+}
+
+WM_API wm_walkmech_contact wm_walkmech_foot_contact(const wm_walkmech_t *p, wm_vec2 ankle,
+                                                    wm_real theta, wm_vec2 v, wm_real omega,
+                                                    wm_real ground_z)
+{
+    wm_walkmech_contact out;
+    const wm_circle_t *circles[2];
+    int i;
+    circles[0] = &p->heel;
+    circles[1] = &p->toe;
+    out.force = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    out.moment = out.power = WM_R(0.0);
+    for (i = 0; i < 2; ++i) {
+        wm_circle_contact c = wm_contact_circle(circles[i], ankle, theta, v, omega, ground_z);
+        wm_real fn, ft;
+        wm_vec2 f;
+        if (p->contact_printed) { /* seed 000 eqs 11-12, vz the point's vertical velocity */
+            fn = wm_contact_walkmech_normal(p->ground_k, p->ground_l, c.dz, c.v_point.z).f;
+            ft = wm_contact_walkmech_friction(p->ground_mu, c.dz, c.v_point.x).f;
+        } else {
+            fn = wm_contact_hunt_crossley(&p->ground_hc, c.d, c.d_dot).f;
+            ft = wm_contact_friction(p->ground_mu_coulomb, p->ground_v_eps, fn, c.v_point.x).f;
+        }
+        f = wm_vec2_make(ft, fn);
+        out.force = wm_vec2_add(out.force, f);
+        out.moment += wm_vec2_cross(wm_vec2_sub(c.point, ankle), f);
+        out.power += wm_vec2_dot(f, c.v_point);
+        if (i == 0) {
+            out.heel_n = fn;
+            out.heel_d = c.d;
+        } else {
+            out.toe_n = fn;
+            out.toe_d = c.d;
+        }
+    }
+    return out;
 }
 
 #ifdef __cplusplus

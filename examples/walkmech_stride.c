@@ -1,0 +1,225 @@
+/* walkmech_stride.c - strides of the WalkMECH prosthesis (seed 000) at normal speed.
+
+   The sagittal WalkMECH leg of prosthesis.h (thigh, shank, foot on a floating hip carrying the
+   rest of a 75 kg body) walks for two strides: the thigh tracks Winter's (1991) natural-cadence
+   hip angle through the PD hip torque of seed 000 sec III-F, the sound leg's ground reaction
+   (Winter's, half a stride later, times the body mass) acts at the hip, and the knee and ankle
+   are passive, driven by the three storage elements C2, C3 and CL, the slider and heel/toe
+   contact with the ground. The core RK4 (20 us: the regularised friction is stiff) stops at every contact change, linkage
+   engagement or release, slider bound and latch change, and stop; the model's mode is updated
+   there. A check run with the contact damping set to zero closes the energy books: the work of
+   all forces minus the change of mechanical energy.
+
+   Our assumptions: the stride lasts 1.1 s and the walk starts at 1.28 m/s (4.6 km/h, seed 000
+   sec IV-A); all element constants, the geometry and the masses are prosthesis.h's and
+   walkmech.h's documented defaults (the paper prints none).
+
+   Usage: walkmech_stride [out.csv]   (angles, torques, powers against Winter; stored energies)
+   Ends with summary lines `name = value unit`. */
+#include <stdio.h>
+
+#include "prosthesis.h"
+#include "winter.h"
+
+typedef struct inputs {
+    wm_fourier_t thigh;   /* of time, rad */
+    double grf_z[51], grf_x[51]; /* Winter natural, N/kg, 2 % steps */
+    double mass, period;
+} inputs;
+
+static void input_fn(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f_sound)
+{
+    const inputs *in = (const inputs *)ctx;
+    double ph = fmod((double)t / in->period + 0.5, 1.0) * 50.0; /* the other leg: half a stride on */
+    int i = (int)ph;
+    double f = ph - i;
+    if (i >= 50) {
+        i = 49;
+        f = 1.0;
+    }
+    *thigh = wm_fourier_eval(&in->thigh, t, rate, NULL);
+    *f_sound = wm_vec2_make((wm_real)(in->mass * (in->grf_x[i] + f * (in->grf_x[i + 1] - in->grf_x[i]))),
+                            (wm_real)(in->mass * (in->grf_z[i] + f * (in->grf_z[i + 1] - in->grf_z[i]))));
+}
+
+typedef struct run_stats {
+    double balance_error, released, e0, e1, work;
+    double knee_max, ankle_min, ankle_max, pushoff_work, pushoff_from_storage, stored_peak;
+    double stored_at_pushoff_start;
+    wm_real grid_thigh[51], grid_knee[51], grid_ankle[51]; /* last stride, deg, 2 % steps */
+    int events, ok, grid_n;
+} run_stats;
+
+/* Runs `strides` strides; writes the last one to csv when given. */
+static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *csv,
+                     const winter_table *w)
+{
+    run_stats r;
+    wm_walkmech_sim sim;
+    wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)], t = WM_R(0.0), t_end, rate;
+    const wm_guard_fn *guards;
+    const int n_guards = wm_walkmech_leg_guards(&guards);
+    const wm_real h = WM_R(2e-5), T = (wm_real)in->period, t_stop = T * (wm_real)strides;
+    wm_rk4 s;
+    wm_walkmech_leg_out o;
+    double next_out = (double)(T * (wm_real)(strides - 1)), storage_prev = 0.0;
+    int i, in_pushoff = 0;
+    r.ok = 0;
+    r.events = 0;
+    r.released = 0.0;
+    r.knee_max = -1e9;
+    r.ankle_min = 1e9;
+    r.ankle_max = -1e9;
+    r.pushoff_work = r.pushoff_from_storage = r.stored_peak = r.stored_at_pushoff_start = 0.0;
+    r.grid_n = 0;
+    sim.model = m;
+    sim.input = input_fn;
+    sim.input_ctx = in;
+    sim.mode.cl.engaged = 0;
+    sim.mode.cl.knee_ref = sim.mode.cl.ankle_ref = WM_R(0.0);
+    sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;
+    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
+    /* heel strike: Winter's thigh, knee straight, ankle neutral, heel on the ground */
+    y[WM_WL_THIGH] = wm_fourier_eval(&in->thigh, WM_R(0.0), &rate, NULL);
+    y[WM_WL_SHANK] = y[WM_WL_FOOT] = y[WM_WL_THIGH];
+    y[WM_WL_W_THIGH] = y[WM_WL_W_SHANK] = y[WM_WL_W_FOOT] = rate;
+    y[WM_WL_SLIDER] = m->dev.slider_back_inner;
+    y[WM_WL_VX] = WM_R(1.28);
+    {
+        wm_walkmech_leg_out o0;
+        (void)wm_walkmech_leg_eval(&sim, WM_R(0.0), y, NULL, &o0);
+        y[WM_WL_Z] = o0.ground.heel_d - WM_R(0.001); /* lift the heel to 1 mm above the ground */
+    }
+    r.released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
+    r.e0 = (double)wm_walkmech_leg_energy(&sim, y);
+    s.n = WM_WL_N;
+    s.rhs = wm_walkmech_leg_rhs;
+    s.ctx = &sim;
+    s.work = work;
+    while (t < t_stop) {
+        int which;
+        wm_status st = wm_rk4_integrate_guards(&s, t, t + h < t_stop ? t + h : t_stop, h, y, NULL,
+                                               guards, n_guards, WM_R(1e-9), &t_end, &which);
+        double storage, ph;
+        if (st < 0) return r;
+        t = t_end;
+        if (st == WM_EVENT) {
+            ++r.events;
+            r.released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
+        }
+        if (wm_walkmech_leg_eval(&sim, t, y, NULL, &o) != WM_OK) return r;
+        if ((double)y[WM_WL_Z] < 0.3) return r; /* fell */
+        storage = (double)(o.c2_energy + o.c3_energy + o.cl_energy);
+        ph = fmod((double)t, (double)T) / (double)T;
+        if ((double)t >= (double)(T * (wm_real)(strides - 1))) {
+            /* the last stride: extremes, push-off (ankle power > 0 from 40 % to 70 %) */
+            double p_ankle = (double)(o.tau_ankle * o.ankle_rate);
+            if ((double)(o.knee / WM_DEG) > r.knee_max) r.knee_max = (double)(o.knee / WM_DEG);
+            if ((double)(o.ankle / WM_DEG) < r.ankle_min) r.ankle_min = (double)(o.ankle / WM_DEG);
+            if ((double)(o.ankle / WM_DEG) > r.ankle_max) r.ankle_max = (double)(o.ankle / WM_DEG);
+            if (storage > r.stored_peak) r.stored_peak = storage;
+            while (r.grid_n <= 50 && ph * 50.0 + 1e-9 >= (double)r.grid_n) {
+                r.grid_thigh[r.grid_n] = y[WM_WL_THIGH] / WM_DEG;
+                r.grid_knee[r.grid_n] = o.knee / WM_DEG;
+                r.grid_ankle[r.grid_n] = o.ankle / WM_DEG;
+                ++r.grid_n;
+            }
+            if (ph > 0.4 && ph < 0.7) {
+                if (!in_pushoff) r.stored_at_pushoff_start = storage;
+                in_pushoff = 1;
+                if (p_ankle > 0.0) r.pushoff_work += p_ankle * (double)h;
+                if (storage < storage_prev) r.pushoff_from_storage += storage_prev - storage;
+            }
+            if (csv && (double)t >= next_out) {
+                int k = (int)(ph * 50.0 + 0.5);
+                if (k > 50) k = 50;
+                fprintf(csv, "%.4f,%.1f,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.4f,%.4f,%.4f,%.4f,%.1f,%.1f\n",
+                        (double)t, 100.0 * ph, (double)(y[WM_WL_THIGH] / WM_DEG), (double)(o.knee / WM_DEG),
+                        (double)(o.ankle / WM_DEG), w->v[k][W91_HIP], w->v[k][W91_KNEE], w->v[k][W91_ANKLE],
+                        (double)o.tau_knee, (double)o.tau_ankle, (double)(o.tau_knee * o.knee_rate),
+                        (double)(o.tau_ankle * o.ankle_rate), (double)o.c2_energy, (double)o.c3_energy,
+                        (double)o.cl_energy, (double)y[WM_WL_SLIDER], (double)o.ground.heel_n,
+                        (double)o.ground.toe_n);
+                next_out += 0.005;
+            }
+        }
+        storage_prev = storage;
+    }
+    r.e1 = (double)wm_walkmech_leg_energy(&sim, y);
+    r.work = (double)(y[WM_WL_WORK_HIP] + y[WM_WL_WORK_SOUND] + y[WM_WL_WORK_GROUND] + y[WM_WL_WORK_OTHER]);
+    r.balance_error = r.work - r.released - (r.e1 - r.e0);
+    r.ok = 1;
+    return r;
+}
+
+int main(int argc, char **argv)
+{
+    static winter_table w;
+    static inputs in;
+    wm_walkmech_leg_t m = wm_walkmech_leg_default(), check;
+    wm_real hip[50];
+    run_stats r, rc;
+    FILE *csv;
+    int i;
+    if (winter_load("data/winter1991_natural_2pct.csv", &w) != 0 || w.rows < 51) return 1;
+    in.mass = 75.0;
+    in.period = (double)m.stride_period;
+    for (i = 0; i < 51; ++i) {
+        in.grf_z[i] = w.v[i][W91_GRF_Z];
+        in.grf_x[i] = w.v[i][W91_GRF_X];
+        if (i < 50) hip[i] = (wm_real)(w.v[i][W91_HIP] * 0.017453292519943295);
+    }
+    if (wm_fourier_fit(hip, 50, m.stride_period, 8, &in.thigh) != WM_OK) return 1;
+    if (wm_walkmech_leg_check(&m) != WM_OK) return 1;
+    csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    if (csv)
+        fprintf(csv, "t_s,pct_stride,thigh_deg,knee_deg,ankle_deg,winter_hip_deg,winter_knee_deg,"
+                     "winter_ankle_deg,tau_knee_Nm,tau_ankle_Nm,p_knee_W,p_ankle_W,E_C2_J,E_C3_J,E_CL_J,"
+                     "slider_m,heel_N,toe_N\n");
+    r = run(&m, &in, 1, csv, &w);
+    if (csv) fclose(csv);
+    check = m;
+    check.dev.ground_hc.lambda = WM_R(0.0); /* the check run: no contact damping */
+    rc = run(&check, &in, 1, NULL, &w);
+    if (!r.ok || !rc.ok) {
+        printf("the stride simulation failed (fell or diverged)\n");
+        return 1;
+    }
+    {
+        /* against Winter's natural-cadence angles on the 2 % grid (the last point, 100 %, is
+           the next heel strike: the grid stops at 98 %) */
+        wm_real wt[50] = {0}, wk[50] = {0}, wa[50] = {0};
+        wm_error_stats et, ek, ea;
+        int n = r.grid_n < 50 ? r.grid_n : 50;
+        for (i = 0; i < n; ++i) {
+            wt[i] = (wm_real)w.v[i][W91_HIP];
+            wk[i] = (wm_real)w.v[i][W91_KNEE];
+            wa[i] = (wm_real)w.v[i][W91_ANKLE];
+        }
+        (void)wm_gait_error(wt, r.grid_thigh, n, &et);
+        (void)wm_gait_error(wk, r.grid_knee, n, &ek);
+        (void)wm_gait_error(wa, r.grid_ankle, n, &ea);
+        printf("%6s %8s %8s %8s %8s %8s %8s\n", "%", "hip", "Winter", "knee", "Winter", "ankle", "Winter");
+        for (i = 0; i < n; i += 5)
+            printf("%6d %8.1f %8.1f %8.1f %8.1f %8.1f %8.1f\n", 2 * i, (double)r.grid_thigh[i],
+                   (double)wt[i], (double)r.grid_knee[i], (double)wk[i], (double)r.grid_ankle[i],
+                   (double)wa[i]);
+        printf("mae_hip_vs_winter_deg = %.2f deg\n", (double)et.mae);
+        printf("mae_knee_vs_winter_deg = %.2f deg\n", (double)ek.mae);
+        printf("mae_ankle_vs_winter_deg = %.2f deg\n", (double)ea.mae);
+    }
+    printf("strides = 1\n");
+    printf("events = %d\n", r.events);
+    printf("knee_max_flexion_deg = %.2f deg\n", r.knee_max);
+    printf("ankle_min_deg = %.2f deg\n", r.ankle_min);
+    printf("ankle_max_deg = %.2f deg\n", r.ankle_max);
+    printf("stored_energy_peak_J = %.3f J\n", r.stored_peak);
+    printf("pushoff_ankle_work_J = %.3f J\n", r.pushoff_work);
+    printf("pushoff_released_storage_J = %.3f J\n", r.pushoff_from_storage);
+    printf("pushoff_from_storage_pct = %.1f %%\n",
+           r.pushoff_work > 0.0 ? 100.0 * r.pushoff_from_storage / r.pushoff_work : 0.0);
+    printf("paper_pushoff_from_storage_pct = 76 %%\n");
+    printf("energy_balance_error_J = %.3e J\n", rc.balance_error);
+    printf("energy_balance_error_with_damping_J = %.3e J\n", r.balance_error);
+    return 0;
+}
