@@ -755,11 +755,83 @@ static void test_metrics(void)
     }
 }
 
+/* Synthetic inputs for the WalkMECH leg: a thigh swinging 0.3 rad about -0.05 rad over 1.1 s and
+   a constant sound-leg support of 40 % body weight. */
+static void wl_inputs(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f)
+{
+    const wm_real w = WM_R(2.0) * WM_PI / WM_R(1.1);
+    (void)ctx;
+    *thigh = WM_R(-0.05) + WM_R(0.3) * wm_cos(w * t);
+    *rate = WM_R(-0.3) * w * wm_sin(w * t);
+    *f = wm_vec2_make(WM_R(0.0), WM_R(0.4) * WM_R(75.0) * WM_R(9.81));
+}
+
+static void test_walkmech_leg(void)
+{
+    wm_walkmech_leg_t m = wm_walkmech_leg_default();
+    wm_walkmech_sim sim;
+    wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)], t = WM_R(0.0), t_end;
+    const wm_guard_fn *guards;
+    const int ng = wm_walkmech_leg_guards(&guards);
+    const wm_real h = TOL(WM_R(2e-5), WM_R(5e-5)), t_stop = WM_R(0.6);
+    wm_walkmech_leg_out o;
+    wm_rk4 s;
+    double e0, e1, released = 0.0, work_sum;
+    int i, events = 0, ok = 1, finite = 1, contact_seen = 0;
+    SECTION("WalkMECH leg: 0.6 s without dissipation, books closed");
+    m.dev.ground_hc.lambda = WM_R(0.0); /* no contact damping (friction stays: it is booked) */
+    CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
+    CHECK_EQ_INT(ng, 8);
+    sim.model = &m;
+    sim.input = wl_inputs;
+    sim.input_ctx = NULL;
+    sim.mode.cl.engaged = 0;
+    sim.mode.cl.knee_ref = sim.mode.cl.ankle_ref = WM_R(0.0);
+    sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;
+    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
+    y[WM_WL_THIGH] = y[WM_WL_SHANK] = y[WM_WL_FOOT] = WM_R(0.25);
+    y[WM_WL_SLIDER] = m.dev.slider_back_inner;
+    y[WM_WL_VX] = WM_R(1.2);
+    (void)wm_walkmech_leg_eval(&sim, WM_R(0.0), y, NULL, &o);
+    y[WM_WL_Z] = o.ground.heel_d - WM_R(0.002);
+    released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
+    e0 = (double)wm_walkmech_leg_energy(&sim, y);
+    s.n = WM_WL_N;
+    s.rhs = wm_walkmech_leg_rhs;
+    s.ctx = &sim;
+    s.work = work;
+    while (t < t_stop && ok) {
+        int which;
+        wm_status st = wm_rk4_integrate_guards(&s, t, t + h < t_stop ? t + h : t_stop, h, y, NULL,
+                                               guards, ng, WM_R(1e-9), &t_end, &which);
+        if (st < 0) ok = 0;
+        t = t_end;
+        if (st == WM_EVENT) {
+            ++events;
+            released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
+        }
+        for (i = 0; i < WM_WL_N; ++i) finite &= wm_isfinite(y[i]) != 0;
+        (void)wm_walkmech_leg_eval(&sim, t, y, NULL, &o);
+        contact_seen |= o.ground.heel_n > WM_R(0.0);
+    }
+    CHECK(ok);
+    CHECK(finite);
+    CHECK(contact_seen);
+    CHECK(events > 2);
+    CHECK(y[WM_WL_Z] > WM_R(0.6)); /* still standing */
+    e1 = (double)wm_walkmech_leg_energy(&sim, y);
+    work_sum = (double)(y[WM_WL_WORK_HIP] + y[WM_WL_WORK_SOUND] + y[WM_WL_WORK_GROUND] +
+                        y[WM_WL_WORK_OTHER]);
+    /* the work of all forces less the booked releases equals the change of mechanical energy */
+    CHECK_NEAR(work_sum - released, e1 - e0, TOL(1e-6, 1e-2)); /* float: 4.5e-4 J seen */
+}
+
 int main(void)
 {
     test_leg_dynamics();
     test_knees();
     test_profiles();
     test_metrics();
+    test_walkmech_leg();
     return CHECK_DONE();
 }

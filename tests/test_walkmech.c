@@ -704,6 +704,121 @@ static void test_derivatives(void)
                 wm_pd_torque(&pd, WM_R(0.5), WM_R(1.0), WM_R(0.2), WM_R(3.0)).df_dv, TOL(1e-8, 1e-3));
 }
 
+static void test_walkmech_elements(void)
+{
+    wm_walkmech_t p = wm_walkmech_default();
+    wm_walkmech_cl_state cl = {0, WM_R(0.0), WM_R(0.0)};
+    wm_walkmech_slider_mode m;
+    wm_real e, tk, ta, lo, hi;
+    int a, b, c, ok;
+    SECTION("WalkMECH C2, C3 (seed 000 sec III-B)");
+    CHECK_EQ_INT(wm_walkmech_check(&p), WM_OK);
+    /* continuous C2 (k1 10, k2 20, k3 40 kN/m at 0, 10, 20 mm): at 15 mm 10k 0.015 + 20k 0.005 =
+       250 N; at 25 mm 250 + 100 + 20k 0.005... = 10k .025 + 20k .015 + 40k .005 = 250+300+200 */
+    CHECK_NEAR(wm_walkmech_c2(&p, WM_R(0.015)).f, 250.0, TOL(1e-10, 1e-3));
+    CHECK_NEAR(wm_walkmech_c2(&p, WM_R(0.025)).f, 750.0, TOL(1e-10, 1e-3));
+    CHECK_NEAR(wm_walkmech_c2(&p, WM_R(-0.01)).f, -50.0, TOL(1e-10, 1e-3)); /* k0 = 5 kN/m */
+    p.c2_printed = 1; /* as printed: (k1 + k2) 0.015 = 450 N */
+    CHECK_NEAR(wm_walkmech_c2(&p, WM_R(0.015)).f, 450.0, TOL(1e-10, 1e-3));
+    p.c2_printed = 0;
+    /* the stored energy is the integral of the continuous law: its derivative is the force;
+       by hand at 15 mm: 10k 0.015^2/2 + 20k 0.005^2/2 = 1.125 + 0.25 J */
+    CHECK_NEAR(wm_walkmech_c2_energy(&p, WM_R(0.015)), 1.375, TOL(1e-12, 1e-6));
+    CHECK_NEAR(wm_walkmech_c2_energy(&p, WM_R(-0.01)), 0.5 * 5000.0 * 1e-4, TOL(1e-12, 1e-7));
+    CHECK_DERIV(wm_walkmech_c2_energy(&p, x), x, WM_R(0.027), WM_R(1e-5),
+                wm_walkmech_c2(&p, WM_R(0.027)).f, TOL(1e-6, 1e-2));
+    CHECK_DERIV(wm_walkmech_c2_energy(&p, x), x, WM_R(-0.004), WM_R(1e-5),
+                wm_walkmech_c2(&p, WM_R(-0.004)).f, TOL(1e-6, 1e-2));
+    /* C3: 100 kN/m, active for x > 0 only: 1 mm gives 100 N and 0.05 J */
+    CHECK_NEAR(wm_walkmech_c3(&p, WM_R(0.001), &e).f, 100.0, TOL(1e-10, 1e-4));
+    CHECK_NEAR(e, 0.05, TOL(1e-12, 1e-7));
+    CHECK_NEAR(wm_walkmech_c3(&p, WM_R(-0.001), &e).f, 0.0, 0.0);
+    CHECK_NEAR(e, 0.0, 0.0);
+
+    SECTION("WalkMECH CL linkage (sec III-C)");
+    CHECK(!wm_walkmech_cl_window(&p, WM_R(0.43)));
+    CHECK(wm_walkmech_cl_window(&p, WM_R(0.44)));
+    CHECK(wm_walkmech_cl_window(&p, WM_R(0.59)));
+    CHECK(!wm_walkmech_cl_window(&p, WM_R(0.60)));
+    /* disengaged: no torque */
+    CHECK_NEAR(wm_walkmech_cl_torques(&p, &cl, WM_R(0.5), WM_R(0.1), &tk, &ta), 0.0, 0.0);
+    CHECK_NEAR(tk, 0.0, 0.0);
+    /* engaged at knee 0.2, ankle 0.1; then knee 0.3, ankle 0.05: delta = 0.1 - 0.05 = 0.05 rad:
+       ankle torque -200 0.05 = -10 N m (plantarflexing), knee -10 N m, energy 0.25 J */
+    CHECK_NEAR(wm_walkmech_cl_set(&p, &cl, 1, WM_R(0.2), WM_R(0.1)), 0.0, 0.0);
+    e = wm_walkmech_cl_torques(&p, &cl, WM_R(0.3), WM_R(0.05), &tk, &ta);
+    CHECK_NEAR(ta, -10.0, TOL(1e-12, 1e-5));
+    CHECK_NEAR(tk, -10.0, TOL(1e-12, 1e-5));
+    CHECK_NEAR(e, 0.25, TOL(1e-13, 1e-6));
+    /* re-engaging does not move the references; releasing returns the stored energy */
+    (void)wm_walkmech_cl_set(&p, &cl, 1, WM_R(0.9), WM_R(0.9));
+    CHECK_NEAR(cl.knee_ref, 0.2, TOL(1e-15, 1e-7));
+    CHECK_NEAR(wm_walkmech_cl_set(&p, &cl, 0, WM_R(0.3), WM_R(0.05)), 0.25, TOL(1e-13, 1e-6));
+    CHECK(!cl.engaged);
+
+    SECTION("WalkMECH slider (sec III-D) truth table");
+    /* a: ankle below the release angle; b: coupling pulling; c: region (0 back, 1 middle,
+       2 front). The back latch holds a pulled slider in the back region; otherwise the front
+       latch holds a slider in the front region while the ankle is below the release angle. */
+    ok = 1;
+    for (a = 0; a < 2; ++a)
+        for (b = 0; b < 2; ++b)
+            for (c = 0; c < 3; ++c) {
+                wm_real ankle = a ? p.release_ankle - WM_R(0.1) : p.release_ankle + WM_R(0.1);
+                wm_real u = c == 0 ? WM_R(-0.055) : (c == 1 ? WM_R(0.0) : WM_R(0.04));
+                int want_back = b && c == 0, want_front = !want_back && a && c == 2;
+                m = wm_walkmech_slider_logic(&p, ankle, b, u);
+                ok &= m.back_inner == want_back && m.front_inner == want_front;
+            }
+    CHECK(ok);
+    m.back_inner = 1;
+    m.front_inner = 0;
+    wm_walkmech_slider_bounds(&p, m, &lo, &hi);
+    CHECK_NEAR(lo, -0.06, TOL(0.0, 1e-8)); /* held in the groove: [back outer, back inner] */
+    CHECK_NEAR(hi, -0.05, TOL(0.0, 1e-8));
+    m.back_inner = 0;
+    m.front_inner = 1;
+    wm_walkmech_slider_bounds(&p, m, &lo, &hi);
+    CHECK_NEAR(lo, 0.03, TOL(0.0, 1e-8));
+    CHECK_NEAR(hi, 0.05, TOL(0.0, 1e-8));
+    m.front_inner = 0;
+    wm_walkmech_slider_bounds(&p, m, &lo, &hi);
+    CHECK_NEAR(lo, -0.06, TOL(0.0, 1e-8));
+    CHECK_NEAR(hi, 0.05, TOL(0.0, 1e-8));
+
+    SECTION("WalkMECH heel and toe contact (eqs 1-12)");
+    {
+        /* foot flat with the ankle 0.079 m up: both circles 1 mm deep: Hunt-Crossley
+           2e6 0.001^1.5 = 63.246 N each; moment about the ankle from heel (-0.05) and toe
+           (+0.15): 63.246 (0.15 - 0.05) = 6.3246 N m */
+        wm_walkmech_contact g = wm_walkmech_foot_contact(&p, wm_vec2_make(WM_R(0.0), WM_R(0.079)),
+                                                         WM_R(0.0), wm_vec2_make(WM_R(0.0), WM_R(0.0)),
+                                                         WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(g.heel_n, 2e6 * pow(0.001, 1.5), TOL(1e-8, 1e-3));
+        CHECK_NEAR(g.toe_n, g.heel_n, TOL(1e-9, 1e-3));
+        CHECK_NEAR(g.force.z, 2.0 * 2e6 * pow(0.001, 1.5), TOL(1e-8, 2e-3));
+        CHECK_NEAR(g.moment, 2e6 * pow(0.001, 1.5) * 0.1, TOL(1e-9, 1e-3));
+        CHECK_NEAR(g.power, 0.0, TOL(1e-12, 1e-6));
+        /* lifted: no force */
+        g = wm_walkmech_foot_contact(&p, wm_vec2_make(WM_R(0.0), WM_R(0.2)), WM_R(0.0),
+                                     wm_vec2_make(WM_R(1.0), WM_R(-1.0)), WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(g.force.z, 0.0, 0.0);
+        CHECK_NEAR(g.force.x, 0.0, 0.0);
+        /* toe up by 10 deg about the ankle: only the heel touches */
+        g = wm_walkmech_foot_contact(&p, wm_vec2_make(WM_R(0.0), WM_R(0.085)), WM_R(10.0) * WM_DEG,
+                                     wm_vec2_make(WM_R(0.0), WM_R(0.0)), WM_R(0.0), WM_R(0.0));
+        CHECK(g.heel_n > WM_R(0.0) && g.toe_n == WM_R(0.0));
+        /* the printed law: sliding forward at 1 m/s, 1 mm deep, friction mu v dz = 500 1 (-0.001) */
+        p.contact_printed = 1;
+        g = wm_walkmech_foot_contact(&p, wm_vec2_make(WM_R(0.0), WM_R(0.079)), WM_R(0.0),
+                                     wm_vec2_make(WM_R(1.0), WM_R(0.0)), WM_R(0.0), WM_R(0.0));
+        CHECK_NEAR(g.heel_n, 100.0, TOL(1e-8, 1e-3)); /* -k dz = 1e5 0.001 */
+        CHECK_NEAR(g.force.x, 2.0 * -0.5, TOL(1e-10, 1e-5));
+        p.slider_front_inner = WM_R(-0.1);
+        CHECK_EQ_INT(wm_walkmech_check(&p), WM_EDOMAIN);
+    }
+}
+
 int main(void)
 {
     test_status();
@@ -715,5 +830,6 @@ int main(void)
     test_contact();
     test_pd();
     test_derivatives();
+    test_walkmech_elements();
     return CHECK_DONE();
 }
