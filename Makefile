@@ -22,7 +22,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench qemu-test headers-check install clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -89,6 +89,28 @@ size:
 	@$(ARM_SIZE) -A build/m4f/firmware_probe.o | grep -E '^\.text\.probe|^section' 
 	@$(ARM_SIZE) build/m4f/firmware_probe.o
 	@echo "stack (bytes, from -fstack-usage):"; sed 's/^.*://' build/m4f/firmware_probe.su
+
+# Instructions per call of the hot-path functions (valgrind callgrind, difference of two counts,
+# gcc -O2, double and float). Timing is not asserted anywhere; this only measures.
+BENCHES := damper_3r60 hunt_crossley atk_knee muscle_derivative cmg_controller trip_step leg3_forward rk4_step_osc
+bench:
+	@mkdir -p build/bench
+	@$(GCC) $(STD) -O2 $(WARN) tests/bench.c -o build/bench/bench_double -lm
+	@$(GCC) $(STD) -O2 $(WARN) $(FLOATW) tests/bench.c -o build/bench/bench_float -lm
+	@command -v valgrind >/dev/null 2>&1 || { echo "SKIP bench: valgrind not found (apt-get install valgrind)"; exit 0; }; \
+	printf '%-20s %14s %14s\n' function "instr/call dbl" "instr/call flt"; \
+	for b in $(BENCHES); do \
+	  row="$$b"; \
+	  for v in double float; do \
+	    for n in 1000 3000; do \
+	      valgrind --tool=callgrind --callgrind-out-file=build/bench/cg.$$v.$$n ./build/bench/bench_$$v $$b $$n >/dev/null 2>&1; \
+	    done; \
+	    i1=$$(grep -m1 '^summary:' build/bench/cg.$$v.1000 | awk '{print $$2}'); \
+	    i3=$$(grep -m1 '^summary:' build/bench/cg.$$v.3000 | awk '{print $$2}'); \
+	    row="$$row $$(( (i3 - i1) / 2000 ))"; \
+	  done; \
+	  echo $$row | awk '{printf "%-20s %14s %14s\n", $$1, $$2, $$3}'; \
+	done
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech

@@ -348,6 +348,7 @@ WM_API wm_status wm_muscle_derivative(const wm_muscle_t *m, const wm_muscle_shap
 {
     wm_real l, e, fse, fbe, fpe, fl, denom, fv, v, a_eff;
     if (!m || !s || !out) return WM_EINVAL;
+    out->l_ce_dot = out->f_mtu = out->f_ce = out->v = out->f_l = out->f_v = out->l = WM_R(0.0);
     if (!wm_isfinite(l_mtu) || !wm_isfinite(l_ce) || !wm_isfinite(a)) return WM_ENONFINITE;
     if (!(l_ce > WM_R(0.0))) return WM_EDOMAIN;
     a_eff = wm_clamp_(a, s->a_min, WM_R(1.0));

@@ -236,6 +236,9 @@ typedef struct wm_rk4 {
     wm_real *work;   /* WM_RK4_WORK_LEN(n) reals, caller-owned */
 } wm_rk4;
 
+/* A solver for dimension n, right-hand side rhs, context ctx, workspace work. */
+WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work);
+
 /* One classic RK4 step of size h > 0 from (t, y) into y_out (y_out may be y).
    WM_EINVAL (NULL, n == 0), WM_EDOMAIN (h <= 0 or not finite), WM_ENONFINITE (t or y not
    finite, or the step produced a non-finite state), or the rhs's own error. */
@@ -679,6 +682,16 @@ static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_real t, wm_real h,
     for (i = 0; i < n; ++i)
         y_out[i] = y[i] + (h / WM_R(6.0)) * (k1[i] + WM_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     return wm_all_finite_(y_out, n) ? WM_OK : WM_ENONFINITE;
+}
+
+WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work)
+{
+    wm_rk4 s;
+    s.n = n;
+    s.rhs = rhs;
+    s.ctx = ctx;
+    s.work = work;
+    return s;
 }
 
 WM_API wm_status wm_rk4_step(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,

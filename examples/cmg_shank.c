@@ -121,10 +121,7 @@ int main(int argc, char **argv)
     y[2] = p.cmg.gamma0;
     y[3] = WM_R(0.0);
     y[4] = WM_R(0.0);
-    s.n = 5;
-    s.rhs = shank_rhs;
-    s.ctx = &p;
-    s.work = work;
+    s = wm_rk4_make(5, shank_rhs, &p, work);
     if (csv) fprintf(csv, "t_s,phi_deg,gamma_deg,gamma_dot_rad_s,tau_gm_Nm,tau_ap_Nm,tau_ml_Nm,dH_Nms,mode\n");
     for (k = 0; k <= steps; ++k) {
         const wm_real t = h * (wm_real)k;

@@ -112,10 +112,7 @@ int main(int argc, char **argv)
     y[3] = WM_R(0.5);
     y[4] = WM_R(0.0);
     y[5] = WM_R(0.0);
-    solver.n = 6;
-    solver.rhs = foot_rhs;
-    solver.ctx = &m;
-    solver.work = work;
+    solver = wm_rk4_make(6, foot_rhs, &m, work);
     e0 = energy(&m, y);
     if (csv)
         fprintf(csv, "t_s,x_m,z_m,theta_rad,heel_penetration_m,toe_penetration_m,heel_normal_N,"

@@ -68,10 +68,7 @@ int main(int argc, char **argv)
     p.t_off = WM_R(0.6);
     y[0] = p.shape.s_min;
     if (wm_muscle_equilibrium(p.m, &p.shape, p.l_mtu, y[0], &y[1]) != WM_OK) return 1;
-    solver.n = 2;
-    solver.rhs = isometric_rhs;
-    solver.ctx = &p;
-    solver.work = work;
+    solver = wm_rk4_make(2, isometric_rhs, &p, work);
     {
         wm_muscle_rate r;
         (void)wm_muscle_derivative(p.m, &p.shape, p.l_mtu, y[1], y[0], &r);

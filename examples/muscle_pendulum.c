@@ -124,10 +124,7 @@ int main(int argc, char **argv)
         }
     }
     y[6] = WM_R(0.0);
-    solver.n = 7;
-    solver.rhs = pendulum_rhs;
-    solver.ctx = &p;
-    solver.work = work;
+    solver = wm_rk4_make(7, pendulum_rhs, &p, work);
     if (csv) fprintf(csv, "t_s,knee_deg,knee_vel_deg_s,tau_muscle_Nm,F_vas_N,F_bfsh_N,a_vas,a_bfsh,E_met_J\n");
     printf("%6s %9s %10s %9s %9s\n", "t (s)", "knee(deg)", "tau (N m)", "F_VAS", "F_BFSH");
     for (k = 0; k < steps; ++k) {

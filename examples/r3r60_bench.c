@@ -61,10 +61,7 @@ static release_result release(bench *b, int passive_clamp, FILE *csv)
     wm_real y[2], work[WM_RK4_WORK_LEN(2)];
     wm_rk4 s;
     long k;
-    s.n = 2;
-    s.rhs = bench_rhs;
-    s.ctx = b;
-    s.work = work;
+    s = wm_rk4_make(2, bench_rhs, b, work);
     b->knee = wm_r3r60_default(passive_clamp);
     b->stance_test = 0;
     y[0] = WM_R(60.0) * WM_DEG;
@@ -112,10 +109,7 @@ int main(int argc, char **argv)
     b.inertia = WM_R(25.96e-5);
     b.lever = WM_R(0.01);
     if (wm_r3r60_check(&b.knee) != WM_OK) return 1;
-    s.n = 2;
-    s.rhs = bench_rhs;
-    s.ctx = &b;
-    s.work = work;
+    s = wm_rk4_make(2, bench_rhs, &b, work);
     if (csv) fprintf(csv, "test,t_s,angle_deg,x_swing_mm,x_stance_mm,f_element_N\n");
 
     /* (a) release, as printed and with the passivity clamp */

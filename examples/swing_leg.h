@@ -96,10 +96,7 @@ static wm_status swing_leg_advance(const swing_leg *p, wm_real *t, wm_real t_goa
                                    wm_real *y, wm_real *work)
 {
     wm_rk4 s;
-    s.n = 2;
-    s.rhs = swing_leg_rhs;
-    s.ctx = (void *)p;
-    s.work = work;
+    s = wm_rk4_make(2, swing_leg_rhs, (void *)p, work);
     while (*t < t_goal) {
         wm_real t_end, to = *t + h < t_goal ? *t + h : t_goal;
         wm_status st = wm_rk4_integrate(&s, *t, to, h, y, NULL, swing_leg_limit_guard,

@@ -92,10 +92,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
     }
     r.released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
     r.e0 = (double)wm_walkmech_leg_energy(&sim, y);
-    s.n = WM_WL_N;
-    s.rhs = wm_walkmech_leg_rhs;
-    s.ctx = &sim;
-    s.work = work;
+    s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
     while (t < t_stop) {
         int which;
         wm_status st = wm_rk4_integrate_guards(&s, t, t + h < t_stop ? t + h : t_stop, h, y, NULL,

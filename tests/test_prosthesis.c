@@ -796,10 +796,7 @@ static void test_walkmech_leg(void)
     y[WM_WL_Z] = o.ground.heel_d - WM_R(0.002);
     released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
     e0 = (double)wm_walkmech_leg_energy(&sim, y);
-    s.n = WM_WL_N;
-    s.rhs = wm_walkmech_leg_rhs;
-    s.ctx = &sim;
-    s.work = work;
+    s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
     while (t < t_stop && ok) {
         int which;
         wm_status st = wm_rk4_integrate_guards(&s, t, t + h < t_stop ? t + h : t_stop, h, y, NULL,
