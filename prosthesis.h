@@ -344,6 +344,10 @@ WM_API wm_status wm_gait_timing_compute(const wm_real *hs, int n_hs, const wm_re
                                         const wm_real *other_to, int n_other_to,
                                         wm_gait_timing *out);
 
+/* Step length at a heel strike of leg A (seed 004 Table II, defined as in its ref. [45]): the
+   forward distance from the other leg's heel to A's heel at that instant (m). */
+WM_API wm_real wm_gait_step_length(wm_real x_heel_a, wm_real x_heel_other);
+
 /* Ground impulses over samples [i0, i1] (trapezoid rule), per kg of body mass (N s/kg, seed 004
    Table III): braking = integral of the negative part of fx, propelling = of the positive part,
    vertical = integral of fz. */
@@ -1323,6 +1327,11 @@ WM_API wm_status wm_gait_timing_compute(const wm_real *hs, int n_hs, const wm_re
     out->step = n_step ? (wm_real)(sp / n_step) : WM_R(0.0);
     out->double_stance = n_ds ? (wm_real)(ds / n_ds) : WM_R(0.0);
     return WM_OK;
+}
+
+WM_API wm_real wm_gait_step_length(wm_real x_heel_a, wm_real x_heel_other)
+{
+    return x_heel_a - x_heel_other; /* positive when A's heel lands ahead */
 }
 
 WM_API wm_status wm_gait_impulses(const wm_real *t, const wm_real *fx, const wm_real *fz, int i0,

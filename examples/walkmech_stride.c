@@ -22,24 +22,19 @@
 #include "winter.h"
 
 typedef struct inputs {
-    wm_fourier_t thigh;   /* of time, rad */
-    double grf_z[51], grf_x[51]; /* Winter natural, N/kg, 2 % steps */
+    wm_fourier_t thigh;          /* of time, rad */
+    wm_profile_t fz, fx;         /* the sound leg's GRF (N), periodic, of time */
+    wm_real knots[51], fz_n[51], fx_n[51];
     double mass, period;
 } inputs;
 
 static void input_fn(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f_sound)
 {
     const inputs *in = (const inputs *)ctx;
-    double ph = fmod((double)t / in->period + 0.5, 1.0) * 50.0; /* the other leg: half a stride on */
-    int i = (int)ph;
-    double f = ph - i;
-    if (i >= 50) {
-        i = 49;
-        f = 1.0;
-    }
+    const wm_real later = t + (wm_real)(0.5 * in->period); /* the other leg: half a stride on */
     *thigh = wm_fourier_eval(&in->thigh, t, rate, NULL);
-    *f_sound = wm_vec2_make((wm_real)(in->mass * (in->grf_x[i] + f * (in->grf_x[i + 1] - in->grf_x[i]))),
-                            (wm_real)(in->mass * (in->grf_z[i] + f * (in->grf_z[i + 1] - in->grf_z[i]))));
+    *f_sound = wm_vec2_make(wm_profile_eval(&in->fx, later, NULL, NULL),
+                            wm_profile_eval(&in->fz, later, NULL, NULL));
 }
 
 typedef struct run_stats {
@@ -162,10 +157,17 @@ int main(int argc, char **argv)
     in.mass = 75.0;
     in.period = (double)m.stride_period;
     for (i = 0; i < 51; ++i) {
-        in.grf_z[i] = w.v[i][W91_GRF_Z];
-        in.grf_x[i] = w.v[i][W91_GRF_X];
+        in.knots[i] = m.stride_period * (wm_real)i / WM_R(50.0);
+        in.fz_n[i] = (wm_real)(in.mass * w.v[i][W91_GRF_Z]);
+        in.fx_n[i] = (wm_real)(in.mass * w.v[i][W91_GRF_X]);
         if (i < 50) hip[i] = (wm_real)(w.v[i][W91_HIP] * 0.017453292519943295);
     }
+    in.fz.t = in.fx.t = in.knots;
+    in.fz.y = in.fz_n;
+    in.fx.y = in.fx_n;
+    in.fz.n = in.fx.n = 51;
+    in.fz.mode = in.fx.mode = WM_PROFILE_LINEAR;
+    in.fz.periodic = in.fx.periodic = 1;
     if (wm_fourier_fit(hip, 50, m.stride_period, 8, &in.thigh) != WM_OK) return 1;
     if (wm_walkmech_leg_check(&m) != WM_OK) return 1;
     csv = argc > 1 ? fopen(argv[1], "w") : NULL;

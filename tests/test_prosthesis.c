@@ -3,6 +3,7 @@
    hand-computed points from the seeds' tables, and every metric on hand-made series. */
 #include "../prosthesis.h"
 #include "check.h"
+#include "winter_natural.h"
 
 /* A three-segment leg of our own numbers (thigh, shank, foot with a forward COM). */
 static wm_leg_t test_leg(int n)
@@ -651,6 +652,8 @@ static void test_metrics(void)
         CHECK_NEAR(g.stride, 1.1, TOL(1e-12, 1e-6));
         CHECK_NEAR(g.step, 0.55, TOL(1e-12, 1e-6));
         CHECK_NEAR(g.double_stance, 0.11, TOL(1e-12, 1e-6));
+        /* heel at 1.35 m landing with the other heel at 0.62 m: a 0.73 m step */
+        CHECK_NEAR(wm_gait_step_length(WM_R(1.35), WM_R(0.62)), 0.73, TOL(1e-15, 1e-6));
         /* fx from -100 to +100 N linearly over 1 s, fz 700 N, body 70 kg: braking
            -100 * 0.5 / 2 / 70 = -0.357143, propelling +0.357143, vertical 10 N s/kg */
         for (i = 0; i <= 10; ++i) {
@@ -755,45 +758,74 @@ static void test_metrics(void)
     }
 }
 
-/* Synthetic inputs for the WalkMECH leg: a thigh swinging 0.3 rad about -0.05 rad over 1.1 s and
-   a constant sound-leg support of 40 % body weight. */
+/* WalkMECH leg inputs from Winter's natural-cadence ensemble: the thigh tracks a Fourier fit
+   of the hip angle over a 1.1 s stride, the sound leg's GRF (75 kg) is the ensemble's, half a
+   stride later (periodic linear profiles). */
+typedef struct wl_inputs_t {
+    wm_fourier_t thigh;
+    wm_profile_t fz, fx;
+    wm_real t_knots[51], fz_n[51], fx_n[51];
+} wl_inputs_t;
+
 static void wl_inputs(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f)
 {
-    const wm_real w = WM_R(2.0) * WM_PI / WM_R(1.1);
-    (void)ctx;
-    *thigh = WM_R(-0.05) + WM_R(0.3) * wm_cos(w * t);
-    *rate = WM_R(-0.3) * w * wm_sin(w * t);
-    *f = wm_vec2_make(WM_R(0.0), WM_R(0.4) * WM_R(75.0) * WM_R(9.81));
+    const wl_inputs_t *in = (const wl_inputs_t *)ctx;
+    const wm_real later = t + WM_R(0.55);
+    *thigh = wm_fourier_eval(&in->thigh, t, rate, NULL);
+    *f = wm_vec2_make(wm_profile_eval(&in->fx, later, NULL, NULL), wm_profile_eval(&in->fz, later, NULL, NULL));
+}
+
+static void wl_inputs_init(wl_inputs_t *in)
+{
+    wm_real hip[50];
+    int i;
+    for (i = 0; i < 51; ++i) {
+        in->t_knots[i] = WM_R(1.1) * (wm_real)i / WM_R(50.0);
+        in->fz_n[i] = WM_R(75.0) * winter_grf_z[i];
+        in->fx_n[i] = WM_R(75.0) * winter_grf_x[i];
+        if (i < 50) hip[i] = winter_hip_deg[i] * WM_DEG;
+    }
+    (void)wm_fourier_fit(hip, 50, WM_R(1.1), 8, &in->thigh);
+    in->fz.t = in->fx.t = in->t_knots;
+    in->fz.y = in->fz_n;
+    in->fx.y = in->fx_n;
+    in->fz.n = in->fx.n = 51;
+    in->fz.mode = in->fx.mode = WM_PROFILE_LINEAR;
+    in->fz.periodic = in->fx.periodic = 1;
 }
 
 static void test_walkmech_leg(void)
 {
     wm_walkmech_leg_t m = wm_walkmech_leg_default();
+    static wl_inputs_t inputs;
     wm_walkmech_sim sim;
     wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)], t = WM_R(0.0), t_end;
     const wm_guard_fn *guards;
     const int ng = wm_walkmech_leg_guards(&guards);
-    const wm_real h = TOL(WM_R(2e-5), WM_R(5e-5)), t_stop = WM_R(0.6);
+    const wm_real h = TOL(WM_R(2e-5), WM_R(5e-5)), t_stop = WM_R(1.1);
     wm_walkmech_leg_out o;
     wm_rk4 s;
     double e0, e1, released = 0.0, work_sum;
     int i, events = 0, ok = 1, finite = 1, contact_seen = 0;
-    SECTION("WalkMECH leg: 0.6 s without dissipation, books closed");
+    SECTION("WalkMECH leg: a 1.1 s stride without contact damping, books closed");
     m.dev.ground_hc.lambda = WM_R(0.0); /* no contact damping (friction stays: it is booked) */
     CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
     CHECK_EQ_INT(ng, 8);
     sim.model = &m;
+    wl_inputs_init(&inputs);
     sim.input = wl_inputs;
-    sim.input_ctx = NULL;
+    sim.input_ctx = &inputs;
     sim.mode.cl.engaged = 0;
     sim.mode.cl.knee_ref = sim.mode.cl.ankle_ref = WM_R(0.0);
     sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;
     for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
-    y[WM_WL_THIGH] = y[WM_WL_SHANK] = y[WM_WL_FOOT] = WM_R(0.25);
+    y[WM_WL_THIGH] = wm_fourier_eval(&inputs.thigh, WM_R(0.0), &y[WM_WL_W_THIGH], NULL);
+    y[WM_WL_SHANK] = y[WM_WL_FOOT] = y[WM_WL_THIGH]; /* heel strike: knee straight */
+    y[WM_WL_W_SHANK] = y[WM_WL_W_FOOT] = y[WM_WL_W_THIGH];
     y[WM_WL_SLIDER] = m.dev.slider_back_inner;
-    y[WM_WL_VX] = WM_R(1.2);
+    y[WM_WL_VX] = WM_R(1.28);
     (void)wm_walkmech_leg_eval(&sim, WM_R(0.0), y, NULL, &o);
-    y[WM_WL_Z] = o.ground.heel_d - WM_R(0.002);
+    y[WM_WL_Z] = o.ground.heel_d - WM_R(0.001);
     released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
     e0 = (double)wm_walkmech_leg_energy(&sim, y);
     s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
