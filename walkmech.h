@@ -6,8 +6,8 @@
    Pure functions for the force laws and the integrator that every walkmech model stands on:
    configuration (real type, math wrappers, linkage), status codes, planar geometry, a
    fixed-step RK4 stepper with zero-crossing event location, spring / damper / friction /
-   contact laws with their partial derivatives, a PD torque law, and (issue 5) the WalkMECH
-   device elements. The modules prosthesis.h, muscle.h and cmg.h include this file.
+   contact laws with their partial derivatives, a PD torque law, and the WalkMECH device
+   elements. The modules prosthesis.h, muscle.h and cmg.h include this file.
 
    CONFIGURATION (define before the first #include)
      WM_FLOAT            wm_real is float (default double). Literals go through WM_R(x).
@@ -44,8 +44,9 @@
    API OVERVIEW
      wm_status_str                      text of a status code
      wm_vec2_*, wm_vec3_make            planar vectors (rotate, add, point velocity); 3-D vector
-     wm_rk4_step, wm_rk4_locate,        fixed-step RK4, locating a guard's zero inside a step,
-     wm_rk4_integrate                   integrating an interval with observer and event guard
+     wm_rk4_make, wm_rk4_step,          fixed-step RK4, locating a guard's zero inside a step,
+     wm_rk4_locate, wm_rk4_integrate,   integrating an interval with an observer and one or
+     wm_rk4_integrate_guards            several event guards
      wm_spring_*                        linear (free length, preload, tension/compression only),
                                         torsional, progressive N-stage (printed and continuous)
      wm_damper_*                        linear, asymmetric, Coulomb + viscous (seed 004 B-1)
@@ -54,6 +55,8 @@
      wm_contact_*                       Hunt-Crossley, WalkMECH eq 11-12 law, Coulomb friction,
                                         circle-on-ground geometry (seed 000 eqs 1-10)
      wm_pd_torque                       PD tracking torque (seed 003 eq 4)
+     wm_walkmech_*                      WalkMECH's C2, C3, CL, slider logic and heel/toe
+                                        contact (seed 000 sec III); the leg is in prosthesis.h
 
    EXAMPLE
      #define WM_FLOAT

@@ -67,6 +67,22 @@ if want headers; then
         total_fail=$((total_fail + 1))
     fi
 fi
+# The README's C examples compile (the firmware one in the float build) and the second runs.
+if want readme; then
+    awk '/^```c$/{n++; f=1; next} /^```$/{f=0} f && n==1' README.md >build/readme_1.c
+    awk '/^```c$/{n++; f=1; next} /^```$/{f=0} f && n==2' README.md >build/readme_2.c
+    if ${GCC:-gcc} -std=c99 -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion \
+            -Wfloat-conversion -I. -c build/readme_1.c -o build/readme_1.o >build/readme.log 2>&1 &&
+        ${GCC:-gcc} -std=c99 -Wall -Wextra -Wpedantic -Werror -I. build/readme_2.c -o build/readme_2 \
+            -lm >>build/readme.log 2>&1 && ./build/readme_2; then
+        echo "readme: 2 passed, 0 failed"
+        total_pass=$((total_pass + 2))
+    else
+        echo "readme: FAILED"
+        cat build/readme.log
+        total_fail=$((total_fail + 1))
+    fi
+fi
 if want gcc-double; then run_build gcc-double "" ""; fi
 if want gcc-float; then run_build gcc-float "" ""; fi
 if want clang-asan; then
