@@ -22,7 +22,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench shared qemu-test headers-check install clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -111,6 +111,14 @@ bench:
 	  done; \
 	  echo $$row | awk '{printf "%-20s %14s %14s\n", $$1, $$2, $$3}'; \
 	done
+
+# A shared object of every header (functions with default visibility), for FFI users.
+shared: build/libwalkmech.so
+build/libwalkmech.so: $(HEADERS)
+	@mkdir -p build
+	@printf '#define WM_API __attribute__((visibility("default")))\n' > build/walkmech_so.c
+	@for h in $(HEADERS); do printf '#include "%s"\n' $$h >> build/walkmech_so.c; done
+	$(GCC) $(STD) -O2 $(WARN) -fPIC -shared -fvisibility=hidden -I. build/walkmech_so.c -o $@ -lm
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech

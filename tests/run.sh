@@ -98,6 +98,20 @@ if want m4f; then
     fi
 fi
 
+# The shared object answers through Python's ctypes.
+if want shared; then
+    if ! have python3; then
+        skip shared python3 python3
+    elif $MAKE -s shared >build/shared.build.log 2>&1; then
+        timeout 120 python3 tests/test_shared.py build/libwalkmech.so >build/shared.log 2>&1
+        tally shared build/shared.log $?
+    else
+        echo "shared: build failed"
+        cat build/shared.build.log
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.
 if want examples; then
     ex_pass=0
