@@ -86,7 +86,7 @@ size:
 	@mkdir -p build/m4f
 	$(ARM_CC) $(STD) -Os $(WARN) $(FLOATW) $(M4F) -ffunction-sections -fstack-usage \
 	    -c $(PROBE) -o build/m4f/firmware_probe.o
-	@$(ARM_SIZE) -A build/m4f/firmware_probe.o | grep -E '^\.text\.probe|^section' 
+	@$(ARM_SIZE) -A build/m4f/firmware_probe.o | grep -E '^\.text|^section'
 	@$(ARM_SIZE) build/m4f/firmware_probe.o
 	@echo "stack (bytes, from -fstack-usage):"; sed 's/^.*://' build/m4f/firmware_probe.su
 

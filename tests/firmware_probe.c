@@ -1,4 +1,4 @@
-/* A firmware-like translation unit: the hot-path laws a prosthesis controller calls at 1 kHz,
+/* A firmware-like translation unit: the hot-path calls a prosthesis controller makes at 1 kHz,
    each behind an external function so that `make size` can measure them on Cortex-M4F and
    `make cross` can compile them for freestanding RISC-V (no libc: math wrappers given as
    compiler builtins, which is how a user substitutes their own). */
@@ -21,6 +21,9 @@
 #define wm_isfinite(x) __builtin_isfinite(x)
 #endif
 #include "../walkmech.h"
+#include "../cmg.h"
+#include "../muscle.h"
+#include "../prosthesis.h"
 
 wm_force probe_damper(const wm_coulomb_viscous_t *p, wm_real v);
 wm_force probe_damper(const wm_coulomb_viscous_t *p, wm_real v)
@@ -53,4 +56,38 @@ wm_status probe_rk4(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y, wm_
 wm_status probe_rk4(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y, wm_real *out)
 {
     return wm_rk4_step(s, t, h, y, out);
+}
+
+wm_status probe_muscle(const wm_muscle_t *m, const wm_muscle_shape_t *s, wm_real l_mtu, wm_real l_ce,
+                       wm_real a, wm_muscle_rate *out);
+wm_status probe_muscle(const wm_muscle_t *m, const wm_muscle_shape_t *s, wm_real l_mtu, wm_real l_ce,
+                       wm_real a, wm_muscle_rate *out)
+{
+    return wm_muscle_derivative(m, s, l_mtu, l_ce, a, out);
+}
+
+wm_real probe_cmg(const wm_cmg_t *c, const wm_cmg_gains_t *g, wm_cmg_pi_state *s, wm_real gamma,
+                  wm_real rate, wm_vec3 w);
+wm_real probe_cmg(const wm_cmg_t *c, const wm_cmg_gains_t *g, wm_cmg_pi_state *s, wm_real gamma,
+                  wm_real rate, wm_vec3 w)
+{
+    return wm_cmg_controller_step(c, g, s, WM_CMG_WALK_SWING, gamma, rate, w, NULL, WM_R(1e-3));
+}
+
+int probe_trip(const wm_trip_t *p, const wm_trip_filters *f, wm_trip_state *s, wm_real ap, wm_real ml);
+int probe_trip(const wm_trip_t *p, const wm_trip_filters *f, wm_trip_state *s, wm_real ap, wm_real ml)
+{
+    return wm_trip_step(p, f, s, ap, ml);
+}
+
+wm_real probe_atk(const wm_atk_t *p, wm_stiction_state *st, wm_real k, wm_real kd, wm_real tau);
+wm_real probe_atk(const wm_atk_t *p, wm_stiction_state *st, wm_real k, wm_real kd, wm_real tau)
+{
+    return wm_atk_torque(p, st, k, kd, tau).tau;
+}
+
+wm_real probe_r3r60(const wm_r3r60_t *p, wm_real k, wm_real kd);
+wm_real probe_r3r60(const wm_r3r60_t *p, wm_real k, wm_real kd)
+{
+    return wm_r3r60_knee(p, k, kd, WM_R(0.0), WM_R(0.0)).tau_knee;
 }
