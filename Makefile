@@ -22,7 +22,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench shared fuzz qemu-test headers-check install clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -119,6 +119,15 @@ build/libwalkmech.so: $(HEADERS)
 	@printf '#define WM_API __attribute__((visibility("default")))\n' > build/walkmech_so.c
 	@for h in $(HEADERS); do printf '#include "%s"\n' $$h >> build/walkmech_so.c; done
 	$(GCC) $(STD) -O2 $(WARN) -fPIC -shared -fvisibility=hidden -I. build/walkmech_so.c -o $@ -lm
+
+# libFuzzer with ASan and UBSan over the laws, muscle, leg and CMG (needs clang and
+# libclang-rt-14-dev); FUZZ_SECONDS bounds the run.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@mkdir -p build/fuzz
+	$(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all tests/fuzz.c -o build/fuzz/fuzz -lm
+	@mkdir -p build/fuzz/corpus
+	./build/fuzz/fuzz -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech

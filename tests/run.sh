@@ -98,6 +98,23 @@ if want m4f; then
     fi
 fi
 
+# A short libFuzzer run (make fuzz runs longer): no NaN or Inf from finite valid input.
+if want fuzz; then
+    if have "${CLANG:-clang}"; then
+        if $MAKE -s fuzz FUZZ_SECONDS=${WM_FUZZ_SECONDS:-10} >build/fuzz.log 2>&1; then
+            runs=$(grep -m1 'stat::number_of_executed_units' build/fuzz.log | awk '{print $2}')
+            echo "fuzz: 1 passed, 0 failed ($runs inputs)"
+            total_pass=$((total_pass + 1))
+        else
+            echo "fuzz: FAILED"
+            tail -n 30 build/fuzz.log
+            total_fail=$((total_fail + 1))
+        fi
+    else
+        skip fuzz clang "clang libclang-rt-14-dev"
+    fi
+fi
+
 # The shared object answers through Python's ctypes.
 if want shared; then
     if ! have python3; then
