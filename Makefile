@@ -22,7 +22,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared fuzz qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench shared fuzz coverage qemu-test headers-check install clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -128,6 +128,22 @@ fuzz:
 	$(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all tests/fuzz.c -o build/fuzz/fuzz -lm
 	@mkdir -p build/fuzz/corpus
 	./build/fuzz/fuzz -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 build/fuzz/corpus
+
+# Line coverage of each header by the test programs (gcc --coverage, double build): a line
+# counts as covered when any test program executed it.
+coverage:
+	@rm -rf build/coverage && mkdir -p build/coverage
+	@for t in $(TESTS); do \
+	  (cd build/coverage && $(GCC) $(STD) -O0 --coverage $(WARN) ../../tests/$$t.c -o $$t -lm && \
+	   ./$$t > $$t.log) || exit 1; \
+	done
+	@cd build/coverage && for t in $(TESTS); do gcov -l -o . $$t >/dev/null 2>&1; done; \
+	for h in $(HEADERS); do \
+	  cat *"##$$h.gcov" | awk -F: -v h=$$h '{ c=$$1; gsub(/ /,"",c); n=$$2+0; \
+	      if (c=="-" || n==0) next; seen[n]=1; if (c!="#####" && c!="=====") hit[n]=1 } \
+	      END { for (k in seen) t++; for (k in hit) v++; \
+	            printf "%-14s %5d / %5d lines  %5.1f %%\n", h, v, t, t ? 100*v/t : 0 }'; \
+	done
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech
