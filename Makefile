@@ -22,7 +22,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared fuzz coverage qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench shared fuzz coverage plots qemu-test headers-check install clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -144,6 +144,14 @@ coverage:
 	      END { for (k in seen) t++; for (k in hit) v++; \
 	            printf "%-14s %5d / %5d lines  %5.1f %%\n", h, v, t, t ? 100*v/t : 0 }'; \
 	done
+
+# PNG figures of the examples' CSV output (gnuplot, Debian's gnuplot-nox) into build/plots.
+PLOTTED := test_platform atknee_swing cmg_shank walkmech_stride muscle_curves
+plots: $(addprefix build/examples/,$(PLOTTED))
+	@command -v gnuplot >/dev/null 2>&1 || { echo "SKIP plots: gnuplot not found (apt-get install gnuplot-nox)"; exit 0; }; \
+	mkdir -p build/plots; \
+	for e in $(PLOTTED); do ./build/examples/$$e build/examples/$$e.csv > /dev/null || exit 1; done; \
+	gnuplot tests/plots/plots.gp && ls build/plots/*.png
 
 install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech

@@ -186,7 +186,7 @@ int main(int argc, char **argv)
     km.spring.mode = WM_SPRING_TENSION_ONLY;
     km.limit = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
     km.limit.k = WM_R(2000.0); /* a firm stop, our assumption */
-    km.limit.c = WM_R(10.0);
+    km.limit.c = WM_R(40.0);  /* about critical for the shank on the stop: 2 sqrt(k I) = 32 */
     km.alignment = WM_R(0.03); /* a stable alignment of a single-axis knee, our assumption */
     km.lever_toe_off = WM_R(0.0);
     p.knee = knee_torque;

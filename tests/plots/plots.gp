@@ -1,0 +1,48 @@
+# plots.gp - figures of the examples' CSV output (make plots). Run from the repository's top
+# folder after `make examples` has written build/examples/*.csv.
+set datafile separator ","
+set terminal pngcairo size 900,560 noenhanced font ",10"
+set grid
+set key top left
+
+set output "build/plots/test_platform.png"
+set title "Test platform (seed 001): knee flexion over the last stride"
+set xlabel "time in stride (s)"; set ylabel "deg"
+plot "build/examples/test_platform.csv" using 1:3 with lines lw 2 title "knee (simulated)", \
+     "" using 1:2 with lines lw 2 title "thigh (prescribed)"
+
+set output "build/plots/atknee_swing.png"
+set title "All-Terrain knee swing (seed 003) against Winter"
+set xlabel "% stride"; set ylabel "knee flexion (deg)"
+plot for [c in "slow natural fast"] "build/examples/atknee_swing.csv" \
+     using (strcol(1) eq c ? $2 : NaN):4 with lines lw 2 title c." (sim)", \
+     for [c in "slow natural fast"] "" using (strcol(1) eq c ? $2 : NaN):5 with points pt 7 ps 0.6 title c." (Winter)"
+
+set output "build/plots/cmg_shank.png"
+set title "CMG in the shank (seed 004 Fig 6 quantities): trip at 1.0 s"
+set xlabel "t (s)"; set ylabel ""
+plot "build/examples/cmg_shank.csv" using 1:3 with lines lw 2 title "gamma (deg)", \
+     "" using 1:5 with lines lw 2 title "tau_GM (N m)", \
+     "" using 1:6 with lines lw 2 title "tau_AP (N m)", \
+     "" using 1:($8*10) with lines lw 2 title "|dH| x 10 (N m s)"
+
+set output "build/plots/walkmech_stride.png"
+set title "WalkMECH stride (seed 000 Fig 10): angles against Winter"
+set xlabel "% stride"; set ylabel "deg"
+plot "build/examples/walkmech_stride.csv" using 2:3 with lines lw 2 title "hip", \
+     "" using 2:4 with lines lw 2 title "knee", "" using 2:5 with lines lw 2 title "ankle", \
+     "" using 2:6 with lines dt 2 title "hip (Winter)", "" using 2:7 with lines dt 2 title "knee (Winter)", \
+     "" using 2:8 with lines dt 2 title "ankle (Winter)"
+
+set output "build/plots/walkmech_energy.png"
+set title "WalkMECH stride: energy stored in C2, C3 and CL; ankle power"
+set xlabel "% stride"; set ylabel "J, W/10"
+plot "build/examples/walkmech_stride.csv" using 2:13 with lines lw 2 title "C2 (J)", \
+     "" using 2:14 with lines lw 2 title "C3 (J)", "" using 2:15 with lines lw 2 title "CL (J)", \
+     "" using 2:($12/10) with lines lw 2 title "ankle power / 10 (W)"
+
+set output "build/plots/muscle_curves.png"
+set title "Geyer muscle curves (seed 004 Figs C-2..C-4)"
+set xlabel "l_CE/l_opt, strain or v/v_max"; set ylabel "F/F_max"
+plot for [c in "f_l f_pe f_be f_se f_v"] "build/examples/muscle_curves.csv" \
+     using (strcol(1) eq c ? $2 : NaN):3 with lines lw 2 title c
