@@ -17,7 +17,7 @@ FLAGSHIP ?= test_platform
 
 STD      := -std=c99
 WARN     := -Wall -Wextra -Wpedantic -Werror
-FLOATW   := -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion
+FLOATW   := -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion -Wconversion
 M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
@@ -57,7 +57,7 @@ headers-check:
 	@for h in $(HEADERS); do \
 	  printf '#include "%s"\n' $$h > build/hdr_check.c; \
 	  $(GCC) $(STD) $(WARN) -I. -fsyntax-only build/hdr_check.c || exit 1; \
-	  $(GCC) $(STD) $(WARN) $(FLOATW) -I. -fsyntax-only build/hdr_check.c || exit 1; \
+	  $(GCC) $(STD) $(WARN) $(FLOATW) -Wsign-conversion -I. -fsyntax-only build/hdr_check.c || exit 1; \
 	  $(GXX) -std=c++11 $(WARN) -I. -x c++ -fsyntax-only build/hdr_check.c || exit 1; \
 	  $(GXX) -std=c++11 $(WARN) -DWM_FLOAT -I. -x c++ -fsyntax-only build/hdr_check.c || exit 1; \
 	  echo "header $$h: alone in C99, C99 float and C++11: ok"; \
