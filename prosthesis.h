@@ -1773,15 +1773,18 @@ WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const 
 WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y)
 {
     const wm_walkmech_leg_t *m = s->model;
-    wm_walkmech_leg_out o;
+    const wm_real knee = y[WM_WL_THIGH] - y[WM_WL_SHANK], ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    wm_vec2 top, bottom, rail;
+    wm_real c3_energy;
     wm_hip_t hip;
     hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
     hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
     hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
-    (void)wm_walkmech_leg_eval(s, WM_R(0.0), y, NULL, &o);
+    (void)wm_walkmech_c3(&m->dev, m->dev.c3_lever * ankle, &c3_energy);
     return wm_leg_energy(&m->leg, &hip, y + WM_WL_THIGH, y + WM_WL_W_THIGH) +
            WM_R(0.5) * m->m_hip * wm_vec2_dot(hip.v, hip.v) + m->m_hip * m->leg.gravity * hip.p.z +
-           o.c2_energy + o.c3_energy + o.cl_energy;
+           wm_walkmech_c2_energy(&m->dev, wm_wl_c2_geometry_(m, y, &top, &bottom, &rail) - m->c2_rest) +
+           c3_energy + wm_walkmech_cl_torques(&m->dev, &s->mode.cl, knee, ankle, NULL, NULL);
 }
 
 #ifdef __cplusplus
