@@ -494,7 +494,8 @@ WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards);
    returns the energy the switch releases (J, a CL release), to be booked as a loss. */
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y);
 /* Mechanical energy: kinetic + gravitational + C2 + C3 + CL (J). Its change over a run equals
-   the four work integrals of the state minus the booked releases. */
+   the four work integrals of the state minus the booked releases (with the continuous C2 law:
+   the printed one jumps at its thresholds and has no potential). */
 WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y);
 
 /* =============================================================================================
