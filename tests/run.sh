@@ -155,5 +155,5 @@ if [ "${WM_REQUIRE_ALL:-0}" = 1 ] && [ "$skips" -ne 0 ]; then
     echo "WM_REQUIRE_ALL=1: $skips build(s) skipped"
     total_fail=$((total_fail + skips))
 fi
-echo "all builds: $total_pass passed, $total_fail failed"
+echo "total: $total_pass passed, $total_fail failed"
 [ "$total_fail" -eq 0 ]
