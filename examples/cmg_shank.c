@@ -168,7 +168,7 @@ int main(int argc, char **argv)
     printf("swing_parasitic_tau_ap_max_Nm = %.5f N m\n", swing_ap_max);
     printf("trip_detected_at_s = %.3f s\n", t_detect);
     printf("trip_detection_delay_ms = %.1f ms\n", 1e3 * (t_detect - (double)p.trip_t0));
-    printf("fall_peak_tau_ap_Nm = %.3f N m\n", fall_ap_max);
+    printf("peak_tau_ap_Nm = %.3f N m\n", fall_ap_max);
     printf("peak_tau_gm_Nm = %.3f N m\n", gm_max);
     printf("peak_gimbal_rate_rad_s = %.3f rad/s\n", rate_max);
     printf("gamma_range_deg = %.2f deg\n", (gamma_max - gamma_min) / (double)WM_DEG);

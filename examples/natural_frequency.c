@@ -21,7 +21,7 @@ static double report(const char *name, const wm_body_t *parts, int n)
     if (wm_pendulum_frequency(&b, WM_R(9.81), &w) != WM_OK) return -1.0;
     printf("I_%s_kgm2 = %.5f kg m^2\n", name, (double)b.inertia);
     printf("d_%s_m = %.4f m\n", name, (double)b.d);
-    printf("omega_%s_rad_s = %.4f rad/s\n", name, (double)w);
+    printf("omega_%s = %.4f rad/s\n", name, (double)w);
     return (double)w;
 }
 
@@ -44,8 +44,8 @@ int main(void)
     if (report("H", healthy, 2) < 0.0 || report("P", prosthetic, 2) < 0.0 ||
         report("C", prosthetic, 3) < 0.0)
         return 1;
-    printf("omega_H_printed_rad_s = 5.22 rad/s\n");
-    printf("omega_P_printed_rad_s = 4.74 rad/s\n");
-    printf("omega_C_printed_rad_s = 5.27 rad/s\n");
+    printf("omega_H_printed = 5.22 rad/s\n");
+    printf("omega_P_printed = 4.74 rad/s\n");
+    printf("omega_C_printed = 5.27 rad/s\n");
     return 0;
 }
