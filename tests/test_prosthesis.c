@@ -244,6 +244,38 @@ static void test_leg_dynamics(void)
         CHECK_REL((last - first) / 4.0, T, 2e-3); /* descending crossings: one per period */
     }
 
+    SECTION("leg: thigh driven by a PD hip torque (seed 000 III-F, seed 003 eq 4)");
+    {
+        /* a two-segment leg on a fixed hip, its thigh tracking 0.3 rad by PD (K 400, C 40):
+           after 3 s the thigh sits at the reference minus the static gravity error, which is
+           the gravity torque of the hanging leg at that angle over K (solved here by
+           iterating theta = ref - G(theta)/K) */
+        wm_leg_t leg = test_leg(2);
+        wm_hip_t hip = hip_at(WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0));
+        wm_pd_t pd = {WM_R(400.0), WM_R(40.0), WM_R(0.0)};
+        wm_real q[2] = {WM_R(0.0), WM_R(0.0)}, qd[2] = {WM_R(0.0), WM_R(0.0)}, qdd[2];
+        double th = 0.3;
+        int step, it;
+        hip.v = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+        for (step = 0; step < 30000; ++step) { /* semi-implicit Euler, 0.1 ms, shank damped */
+            wm_real tau[2], Q[2] = {WM_R(0.0), WM_R(0.0)};
+            tau[0] = wm_pd_torque(&pd, WM_R(0.3), WM_R(0.0), q[0], qd[0]).f;
+            tau[1] = WM_R(-2.0) * (qd[1] - qd[0]); /* a little knee damping settles the shank */
+            wm_leg_add_joint_torques(&leg, tau, Q);
+            (void)wm_leg_forward_dynamics(&leg, &hip, q, qd, Q, NULL, qdd, NULL);
+            qd[0] += WM_R(1e-4) * qdd[0];
+            qd[1] += WM_R(1e-4) * qdd[1];
+            q[0] += WM_R(1e-4) * qd[0];
+            q[1] += WM_R(1e-4) * qd[1];
+        }
+        /* at rest the shank hangs vertically (theta2 = 0): thigh gravity torque
+           (8.5 0.2 + 3.5 0.46) 9.81 sin(theta) balances 400 (0.3 - theta) */
+        for (it = 0; it < 100; ++it) th = 0.3 - (8.5 * 0.2 + 3.5 * 0.46) * 9.81 * sin(th) / 400.0;
+        CHECK_NEAR(q[0], th, TOL(1e-6, 1e-4));
+        CHECK_NEAR(q[1], 0.0, TOL(1e-6, 1e-4));
+    }
+
     SECTION("leg: floating hip");
     {
         /* (1) the floating solution satisfies the prescribed-hip equations with its own hip
