@@ -193,6 +193,7 @@ typedef struct wm_trip_state {
 } wm_trip_state;
 
 WM_API wm_trip_t wm_trip_default(void);
+WM_API wm_status wm_trip_check(const wm_trip_t *p);
 /* Designs the band-pass and zeroes the state. */
 WM_API wm_status wm_trip_init(const wm_trip_t *p, wm_trip_filters *f, wm_trip_state *s);
 /* One accelerometer sample (AP and ML components, m/s^2). Returns 1 on the sample where a trip
@@ -451,13 +452,23 @@ WM_API wm_trip_t wm_trip_default(void)
     return p;
 }
 
+WM_API wm_status wm_trip_check(const wm_trip_t *p)
+{
+    wm_biquad_t probe;
+    wm_status st;
+    if (!p) return WM_EINVAL;
+    if (!wm_isfinite(p->threshold)) return WM_ENONFINITE;
+    if (!(p->threshold > WM_R(0.0)) || !(p->f_highpass < p->f_lowpass)) return WM_EDOMAIN;
+    if ((st = wm_biquad_highpass(p->f_highpass, p->fs, &probe)) != WM_OK) return st;
+    return wm_biquad_lowpass(p->f_lowpass, p->fs, &probe);
+}
+
 WM_API wm_status wm_trip_init(const wm_trip_t *p, wm_trip_filters *f, wm_trip_state *s)
 {
     wm_status st;
     int i;
     if (!p || !f || !s) return WM_EINVAL;
-    if (!wm_isfinite(p->threshold)) return WM_ENONFINITE;
-    if (!(p->threshold > WM_R(0.0)) || !(p->f_highpass < p->f_lowpass)) return WM_EDOMAIN;
+    if ((st = wm_trip_check(p)) != WM_OK) return st;
     if ((st = wm_biquad_highpass(p->f_highpass, p->fs, &f->hp)) != WM_OK) return st;
     if ((st = wm_biquad_lowpass(p->f_lowpass, p->fs, &f->lp)) != WM_OK) return st;
     for (i = 0; i < 2; ++i) s->hp[i].z1 = s->hp[i].z2 = s->lp[i].z1 = s->lp[i].z2 = WM_R(0.0);

@@ -386,6 +386,7 @@ typedef struct wm_body_t {
 /* The bodies combined about one pivot (parallel-axis theorem, D-15, D-18, D-21): total mass,
    centre-of-mass distance (D-16, D-19, D-22) and inertia about the pivot. Bodies must lie on
    one line through the pivot (as the seed's shank-foot does). */
+WM_API wm_status wm_body_check(const wm_body_t *b);
 WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n);
 /* omega_n = sqrt(m g d / I) with I about the pivot (D-14), rad/s. */
 WM_API wm_status wm_pendulum_frequency(const wm_body_t *about_pivot, wm_real g, wm_real *omega);
@@ -1390,6 +1391,13 @@ WM_API wm_status wm_gait_cost(const wm_gait_cost_weights *w, const wm_gait_cost_
 }
 
 /* ---- natural frequency ---- */
+WM_API wm_status wm_body_check(const wm_body_t *b)
+{
+    if (!b) return WM_EINVAL;
+    if (!wm_isfinite(b->mass) || !wm_isfinite(b->inertia) || !wm_isfinite(b->d)) return WM_ENONFINITE;
+    return b->mass >= WM_R(0.0) && b->inertia >= WM_R(0.0) ? WM_OK : WM_EDOMAIN;
+}
+
 WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n)
 {
     wm_body_t r;

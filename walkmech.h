@@ -466,6 +466,7 @@ typedef struct wm_circle_contact {
     wm_real dz;       /* seed 000 eq 10: point.z - ground_z = -d */
 } wm_circle_contact;
 
+WM_API wm_status wm_circle_check(const wm_circle_t *c);
 /* origin, theta: the body frame's position (m) and angle (rad, counter-clockwise);
    v, omega: its velocity (m/s) and angular velocity (rad/s). */
 WM_API wm_circle_contact wm_contact_circle(const wm_circle_t *c, wm_vec2 origin, wm_real theta,
@@ -1103,6 +1104,14 @@ WM_API wm_force wm_contact_friction(wm_real mu, wm_real v_eps, wm_real f_n, wm_r
     return wm_force_make_(-mu * f_n * s, -mu * s, -mu * f_n * ds);
 }
 
+WM_API wm_status wm_circle_check(const wm_circle_t *c)
+{
+    if (!c) return WM_EINVAL;
+    if (!wm_isfinite(c->attach.x) || !wm_isfinite(c->attach.z) || !wm_isfinite(c->r))
+        return WM_ENONFINITE;
+    return c->r > WM_R(0.0) ? WM_OK : WM_EDOMAIN;
+}
+
 WM_API wm_circle_contact wm_contact_circle(const wm_circle_t *c, wm_vec2 origin, wm_real theta,
                                            wm_vec2 v, wm_real omega, wm_real ground_z)
 {
@@ -1209,20 +1218,21 @@ WM_API wm_status wm_walkmech_check(const wm_walkmech_t *p)
     if (!p) return WM_EINVAL;
     if ((st = wm_progressive_check(&p->c2)) != WM_OK) return st;
     if ((st = wm_hunt_crossley_check(&p->ground_hc)) != WM_OK) return st;
+    if ((st = wm_circle_check(&p->heel)) != WM_OK) return st;
+    if ((st = wm_circle_check(&p->toe)) != WM_OK) return st;
     if (!wm_isfinite(p->c3_k) || !wm_isfinite(p->c3_x0) || !wm_isfinite(p->c3_lever) ||
         !wm_isfinite(p->cl_k) || !wm_isfinite(p->cl_ratio) || !wm_isfinite(p->cl_on) ||
         !wm_isfinite(p->cl_off) || !wm_isfinite(p->slider_back_outer) ||
         !wm_isfinite(p->slider_back_inner) || !wm_isfinite(p->slider_front_inner) ||
         !wm_isfinite(p->slider_front_outer) || !wm_isfinite(p->release_ankle) ||
-        !wm_isfinite(p->heel.r) || !wm_isfinite(p->toe.r) || !wm_isfinite(p->ground_k) ||
+        !wm_isfinite(p->ground_k) ||
         !wm_isfinite(p->ground_l) || !wm_isfinite(p->ground_mu) ||
         !wm_isfinite(p->ground_mu_coulomb) || !wm_isfinite(p->ground_v_eps))
         return WM_ENONFINITE;
     if (p->c3_k < WM_R(0.0) || p->cl_k < WM_R(0.0) || !(p->cl_on < p->cl_off) ||
         !(p->slider_back_outer <= p->slider_back_inner) ||
         !(p->slider_back_inner < p->slider_front_inner) ||
-        !(p->slider_front_inner <= p->slider_front_outer) || !(p->heel.r > WM_R(0.0)) ||
-        !(p->toe.r > WM_R(0.0)) || p->ground_k < WM_R(0.0) || p->ground_l < WM_R(0.0) ||
+        !(p->slider_front_inner <= p->slider_front_outer) || p->ground_k < WM_R(0.0) || p->ground_l < WM_R(0.0) ||
         p->ground_mu_coulomb < WM_R(0.0) || !(p->ground_v_eps > WM_R(0.0)))
         return WM_EDOMAIN;
     return WM_OK;

@@ -207,8 +207,12 @@ static void test_trip(void)
     }
     CHECK(fired && s.detected);
     CHECK(s.detected_at >= 10000 && s.detected_at < 10005);
+    CHECK_EQ_INT(wm_trip_check(&p), WM_OK);
     p.threshold = WM_R(-1.0);
     CHECK_EQ_INT(wm_trip_init(&p, &f, &s), WM_EDOMAIN);
+    p = wm_trip_default();
+    p.f_lowpass = WM_R(600.0); /* above Nyquist at 1 kHz */
+    CHECK_EQ_INT(wm_trip_check(&p), WM_EDOMAIN);
 }
 
 static void test_natural_frequency(void)

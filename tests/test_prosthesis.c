@@ -745,6 +745,9 @@ static void test_metrics(void)
         CHECK_NEAR(b.d, (0.04 + 0.253 + 0.25) / 1.75, TOL(1e-12, 1e-6)); /* D-22 */
         b.inertia = WM_R(0.0);
         CHECK_EQ_INT(wm_pendulum_frequency(&b, WM_R(9.81), &w), WM_EDOMAIN);
+        CHECK_EQ_INT(wm_body_check(&healthy[0]), WM_OK);
+        b.mass = WM_R(-1.0);
+        CHECK_EQ_INT(wm_body_check(&b), WM_EDOMAIN);
     }
 
     SECTION("segment distance (seed 004 E-1..E-8)");

@@ -629,6 +629,11 @@ static void test_contact(void)
     CHECK_NEAR(cc.d_dot, -0.8, TOL(1e-12, 1e-6));
     CHECK_NEAR(cc.d, 0.035, TOL(1e-12, 1e-6));
 
+    heel.r = WM_R(0.0);
+    CHECK_EQ_INT(wm_circle_check(&heel), WM_EDOMAIN);
+    heel.r = WM_R(0.02);
+    CHECK_EQ_INT(wm_circle_check(&heel), WM_OK);
+
     SECTION("WalkMECH contact law as printed (seed 000 eqs 11-12)");
     /* k = 1e5 N/m, l = 1e3 N s/m, dz = -1 cm: spring 1000 N; rising at 0.1 m/s adds 100 N */
     CHECK_NEAR(wm_contact_walkmech_normal(WM_R(1e5), WM_R(1e3), WM_R(-0.01), WM_R(-0.1)).f,
