@@ -9,13 +9,16 @@
        Jacobians, mass matrix, Coriolis/centrifugal, gravity and hip-acceleration terms,
        generalised forces of joint torques and of a force at any body point, inverse and forward
        dynamics (any coordinates may be prescribed, e.g. the thigh of a test platform), energy;
+       and the same leg on a floating hip that carries the rest of the body (seed 000's joint 0);
      - the Otto Bock 3R60's hydraulic elements (seed 004 Table B-1) and a knee-level reduced model;
      - the All-Terrain knee's variable friction and extension assist (seed 003 ch 5);
      - soft joint limits (seed 004 Table A-2, seed 001's 0-70 deg knee);
      - motion profiles: keyframes (seed 001's event-based motion) and fitted Fourier series;
      - gait metrics: MAE, RMSE, SI, ASI, stride resampling and segmentation, Zeni toe-off,
        cadence, cyclogram, seed 004's gait parameters and cost of transport, natural frequencies
-       (D-14..D-23), segment distance (E-1..E-8) and a rough-terrain generator (E-2).
+       (D-14..D-23), segment distance (E-1..E-8) and a rough-terrain generator (E-2);
+     - the sagittal WalkMECH leg (seed 000): the walkmech.h elements on the floating-hip chain,
+       with its guards and energy books.
 
    CONVENTIONS
      Sagittal plane x forward, z up, angles counter-clockwise (walkmech.h). The leg's generalised
@@ -32,7 +35,7 @@
      the KNEE-FLEXION sense (positive flexes); the joint torque of the leg is its negative.
 
    API (prefixes)
-     wm_leg_*        planar leg dynamics
+     wm_leg_*        planar leg dynamics; wm_leg_floating_* with the hip free
      wm_r3r60_*      3R60 hydraulic elements and knee
      wm_atk_*        All-Terrain knee
      wm_limit_*      soft joint limits
@@ -41,6 +44,13 @@
      wm_pendulum_*   natural frequency and parallel-axis combination (seed 004 D-14..D-23)
      wm_segment_distance, wm_rng_*, wm_terrain_*   seed 004 App. E
      wm_walkmech_leg_*  the sagittal WalkMECH leg (seed 000) on the floating-hip chain
+
+   EXAMPLE
+     wm_leg_t leg = ...;                       // segments: mass, inertia, COM, distal joint
+     wm_hip_t hip = {{0, 0.9}, {1.2, 0}, {0, 0}};
+     wm_real q[2] = {0.3, 0.1}, qd[2] = {0, 0}, Q[2] = {0, 0}, qdd[2], tau[2] = {0, -2.0};
+     wm_leg_add_joint_torques(&leg, tau, Q);   // 2 N m of knee flexion torque on the shank
+     wm_leg_forward_dynamics(&leg, &hip, q, qd, Q, NULL, qdd, NULL);
 */
 #ifndef WM_PROSTHESIS_H
 #define WM_PROSTHESIS_H
