@@ -2,7 +2,7 @@
 
    A rigid foot (1 kg, 0.01 kg m^2 about its centre of mass) has a heel and a toe circle of
    2 cm radius, 6 cm below its centre of mass, 6 cm behind and 12 cm ahead of it. It starts
-   at rest vertically, pitched 5 deg toe-up, with its heel 5 cm above the ground and moving
+   at rest vertically, pitched 5 deg toe-up, with its heel 2 cm above the ground and moving
    forward at 0.5 m/s. The ground is Hunt-Crossley (walkmech.h) with regularised Coulomb
    friction; the foot is integrated by the core RK4 at 0.1 ms, and event location stops the
    integrator exactly where a circle touches down or lifts off, so that no step straddles a
@@ -104,7 +104,7 @@ int main(int argc, char **argv)
     m.v_eps = WM_R(0.05); /* wide enough that friction is not stiff at h = 0.1 ms */
     if (wm_hunt_crossley_check(&m.ground) != WM_OK) return 1;
 
-    /* pitched toe-up by 5 deg, the heel's lowest point is 5 cm above the ground */
+    /* pitched toe-up by 5 deg, the heel's lowest point is 2 cm above the ground */
     y[0] = WM_R(0.0);
     y[2] = WM_R(5.0) * WM_DEG;
     y[1] = WM_R(0.0);
