@@ -1634,14 +1634,39 @@ static inline wm_real wm_wl_phase_(const wm_walkmech_leg_t *m, wm_real t)
     return ph < WM_R(0.0) ? ph + WM_R(1.0) : ph;
 }
 
+/* The ground on the foot (the guards need only this). */
+static inline wm_walkmech_contact wm_wl_ground_(const wm_walkmech_leg_t *m, const wm_real *y)
+{
+    wm_hip_t hip;
+    wm_vec2 ankle, v;
+    hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
+    hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
+    hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    ankle = wm_leg_point(&m->leg, &hip, y + WM_WL_THIGH, y + WM_WL_W_THIGH, 2,
+                         wm_vec2_make(WM_R(0.0), WM_R(0.0)), &v);
+    return wm_walkmech_foot_contact(&m->dev, ankle, y[WM_WL_FOOT], v, y[WM_WL_W_FOOT], m->ground_z);
+}
+
+/* C2's force and extension (the tension guard needs only this). */
+static inline wm_force wm_wl_c2_(const wm_walkmech_leg_t *m, const wm_real *y, wm_real *x,
+                                 wm_vec2 *dir, wm_vec2 *rail)
+{
+    wm_vec2 top, bottom;
+    wm_real len = wm_wl_c2_geometry_(m, y, &top, &bottom, rail);
+    *x = len - m->c2_rest;
+    *dir = len > WM_R(0.0) ? wm_vec2_scale(wm_vec2_sub(top, bottom), WM_R(1.0) / len)
+                           : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    return wm_walkmech_c2(&m->dev, *x);
+}
+
 WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const wm_real *y,
                                       wm_real *dy, wm_walkmech_leg_out *out)
 {
     const wm_walkmech_leg_t *m = s->model;
     const wm_real *q = y + WM_WL_THIGH, *qd = y + WM_WL_W_THIGH;
     wm_real Q[5] = {WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0), WM_R(0.0)}, acc[5], tau[3];
-    wm_real ref, ref_rate, len, lo, hi, f_along, f_stop, u_rate, cl_k, cl_a, lever;
-    wm_vec2 top, bottom, rail, dir, ankle_p, foot_v;
+    wm_real ref, ref_rate, lo, hi, f_along, f_stop, u_rate, cl_k, cl_a, lever;
+    wm_vec2 rail, dir;
     wm_hip_t hip;
     wm_force c2, c3, ks, as;
     wm_walkmech_leg_out o;
@@ -1658,13 +1683,9 @@ WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const
     o.ankle = q[2] - q[1];
     o.ankle_rate = qd[2] - qd[1];
     /* C2 between the thigh point and the slider (seed 000 sec III-B), tension-positive */
-    len = wm_wl_c2_geometry_(m, y, &top, &bottom, &rail);
-    o.c2_x = len - m->c2_rest;
-    c2 = wm_walkmech_c2(&m->dev, o.c2_x);
+    c2 = wm_wl_c2_(m, y, &o.c2_x, &dir, &rail);
     o.c2_force = c2.f;
     o.c2_energy = wm_walkmech_c2_energy(&m->dev, o.c2_x);
-    dir = len > WM_R(0.0) ? wm_vec2_scale(wm_vec2_sub(top, bottom), WM_R(1.0) / len)
-                          : wm_vec2_make(WM_R(0.0), WM_R(0.0));
     wm_leg_floating_add_point_force(&m->leg, q, 2, wm_vec2_make(y[WM_WL_SLIDER], m->rail_z),
                                     wm_vec2_scale(dir, c2.f), Q);
     wm_leg_floating_add_point_force(&m->leg, q, 0, m->c2_top, wm_vec2_scale(dir, -c2.f), Q);
@@ -1690,8 +1711,7 @@ WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const
     tau[2] = o.tau_ankle; /* a dorsiflexion torque turns the foot counter-clockwise */
     wm_leg_add_joint_torques(&m->leg, tau, Q + 2);
     /* ground at heel and toe (eqs 1-12), the sound leg's reaction at the hip */
-    ankle_p = wm_leg_point(&m->leg, &hip, q, qd, 2, wm_vec2_make(WM_R(0.0), WM_R(0.0)), &foot_v);
-    o.ground = wm_walkmech_foot_contact(&m->dev, ankle_p, q[2], foot_v, qd[2], m->ground_z);
+    o.ground = wm_wl_ground_(m, y);
     wm_leg_floating_add_point_force(&m->leg, q, 2, wm_vec2_make(WM_R(0.0), WM_R(0.0)), o.ground.force, Q);
     Q[4] += o.ground.moment; /* the moment about the ankle acts on the foot */
     Q[0] += o.f_sound.x;
@@ -1720,14 +1740,16 @@ WM_API wm_status wm_walkmech_leg_rhs(wm_real t, const wm_real *y, wm_real *dy, v
 }
 
 /* Guards: each changes sign where a law switches branch or a mode must be re-evaluated. */
-static inline wm_walkmech_leg_out wm_wl_out_(wm_real t, const wm_real *y, void *ctx)
+static inline wm_real wm_wl_g_heel_(wm_real t, const wm_real *y, void *ctx)
 {
-    wm_walkmech_leg_out o;
-    (void)wm_walkmech_leg_eval((const wm_walkmech_sim *)ctx, t, y, NULL, &o);
-    return o;
+    (void)t;
+    return wm_wl_ground_(((const wm_walkmech_sim *)ctx)->model, y).heel_d;
 }
-static inline wm_real wm_wl_g_heel_(wm_real t, const wm_real *y, void *ctx) { return wm_wl_out_(t, y, ctx).ground.heel_d; }
-static inline wm_real wm_wl_g_toe_(wm_real t, const wm_real *y, void *ctx) { return wm_wl_out_(t, y, ctx).ground.toe_d; }
+static inline wm_real wm_wl_g_toe_(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)t;
+    return wm_wl_ground_(((const wm_walkmech_sim *)ctx)->model, y).toe_d;
+}
 static inline wm_real wm_wl_g_knee_(wm_real t, const wm_real *y, void *ctx)
 {
     (void)t;
@@ -1765,7 +1787,10 @@ static inline wm_real wm_wl_g_release_(wm_real t, const wm_real *y, void *ctx)
 }
 static inline wm_real wm_wl_g_pull_(wm_real t, const wm_real *y, void *ctx)
 {
-    return wm_wl_out_(t, y, ctx).c2_force;
+    wm_real x;
+    wm_vec2 dir, rail;
+    (void)t;
+    return wm_wl_c2_(((const wm_walkmech_sim *)ctx)->model, y, &x, &dir, &rail).f;
 }
 
 WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards)
@@ -1780,12 +1805,13 @@ WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards)
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y)
 {
     const wm_walkmech_leg_t *m = s->model;
-    wm_walkmech_leg_out o;
-    wm_real released;
-    (void)wm_walkmech_leg_eval(s, t, y, NULL, &o);
-    released = wm_walkmech_cl_set(&m->dev, &s->mode.cl, wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)),
-                                  o.knee, o.ankle);
-    s->mode.slider = wm_walkmech_slider_logic(&m->dev, o.ankle, o.c2_force > WM_R(0.0), y[WM_WL_SLIDER]);
+    const wm_real knee = y[WM_WL_THIGH] - y[WM_WL_SHANK], ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    wm_real released, x;
+    wm_vec2 dir, rail;
+    int pulling = wm_wl_c2_(m, y, &x, &dir, &rail).f > WM_R(0.0);
+    released = wm_walkmech_cl_set(&m->dev, &s->mode.cl,
+                                  wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)), knee, ankle);
+    s->mode.slider = wm_walkmech_slider_logic(&m->dev, ankle, pulling, y[WM_WL_SLIDER]);
     return released;
 }
 
@@ -1793,16 +1819,17 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
 {
     const wm_walkmech_leg_t *m = s->model;
     const wm_real knee = y[WM_WL_THIGH] - y[WM_WL_SHANK], ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
-    wm_vec2 top, bottom, rail;
-    wm_real c3_energy;
+    wm_vec2 dir, rail;
+    wm_real c3_energy, x;
     wm_hip_t hip;
     hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
     hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
     hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     (void)wm_walkmech_c3(&m->dev, m->dev.c3_lever * ankle, &c3_energy);
+    (void)wm_wl_c2_(m, y, &x, &dir, &rail);
     return wm_leg_energy(&m->leg, &hip, y + WM_WL_THIGH, y + WM_WL_W_THIGH) +
            WM_R(0.5) * m->m_hip * wm_vec2_dot(hip.v, hip.v) + m->m_hip * m->leg.gravity * hip.p.z +
-           wm_walkmech_c2_energy(&m->dev, wm_wl_c2_geometry_(m, y, &top, &bottom, &rail) - m->c2_rest) +
+           wm_walkmech_c2_energy(&m->dev, x) +
            c3_energy + wm_walkmech_cl_torques(&m->dev, &s->mode.cl, knee, ankle, NULL, NULL);
 }
 
