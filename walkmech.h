@@ -1277,6 +1277,14 @@ WM_API int wm_mb_angle_index(const wm_mb_t *m, int frame)
 }
 
 /* The kinematics pass without checks (the models built on the tree call it directly). */
+/* The angle is passed by value: read through q after a store to the frame, it could alias,
+   and the compiler could not fuse the two calls into one sincos. */
+static inline void wm_mb_sincos_(wm_real angle, wm_mb_frame *f)
+{
+    f->c = wm_cos(angle);
+    f->s = wm_sin(angle);
+}
+
 static inline void wm_mb_kinematics_raw_(const wm_mb_t *m, const wm_mb_base_motion *base,
                                          const wm_real *q, const wm_real *qd, wm_mb_frame *kin)
 {
@@ -1286,14 +1294,12 @@ static inline void wm_mb_kinematics_raw_(const wm_mb_t *m, const wm_mb_base_moti
         kin[0].o = wm_vec2_make(q[0], q[1]);
         kin[0].v = qd ? wm_vec2_make(qd[0], qd[1]) : wm_vec2_make(WM_R(0.0), WM_R(0.0));
         kin[0].w = qd ? qd[2] : WM_R(0.0);
-        kin[0].c = wm_cos(q[2]);
-        kin[0].s = wm_sin(q[2]);
+        wm_mb_sincos_(q[2], &kin[0]);
     } else if (m->base == WM_MB_PRESCRIBED) {
         kin[0].o = base->p;
         kin[0].v = base->v;
         kin[0].w = base->omega;
-        kin[0].c = wm_cos(base->theta);
-        kin[0].s = wm_sin(base->theta);
+        wm_mb_sincos_(base->theta, &kin[0]);
     } else {
         kin[0].o = kin[0].v = wm_vec2_make(WM_R(0.0), WM_R(0.0));
         kin[0].w = kin[0].s = WM_R(0.0);
@@ -1307,8 +1313,7 @@ static inline void wm_mb_kinematics_raw_(const wm_mb_t *m, const wm_mb_base_moti
         f->o = wm_vec2_add(pf->o, r);
         f->v = wm_vec2_add(pf->v, wm_vec2_scale(wm_vec2_perp(r), pf->w));
         f->w = qd ? qd[off + i] : WM_R(0.0);
-        f->c = wm_cos(q[off + i]);
-        f->s = wm_sin(q[off + i]);
+        wm_mb_sincos_(q[off + i], f);
     }
 }
 
@@ -1404,38 +1409,44 @@ WM_API void wm_mb_point_jacobian(const wm_mb_t *m, const wm_mb_frame *kin, int f
     for (k = 0; k < L; ++k) J[idx[k]] = col[k];
 }
 
-WM_API void wm_mb_mass_matrix(const wm_mb_t *m, const wm_mb_frame *kin, wm_real *M)
+/* M and h in one walk of each body's path (either may be NULL); the rows of the coordinates
+   marked in `skip` (may be NULL) are left zero: the forward dynamics of a partly prescribed
+   model needs only the free rows. */
+static inline void wm_mb_rows_(const wm_mb_t *m, const wm_mb_base_motion *base,
+                               const wm_mb_frame *kin, const int *skip, wm_real *M, wm_real *h)
 {
     const int nq = wm_mb_dof(m);
-    int idx[WM_MB_MAX_DOF], f, a, b, L, ia;
-    wm_vec2 col[WM_MB_MAX_DOF], com;
+    int idx[WM_MB_MAX_DOF], f, a, b, L, ia, r;
+    wm_vec2 col[WM_MB_MAX_DOF], com, a0;
     wm_real mass, inertia;
-    for (a = 0; a < nq * nq; ++a) M[a] = WM_R(0.0);
+    for (a = 0; M && a < nq * nq; ++a) M[a] = WM_R(0.0);
+    for (a = 0; h && a < nq; ++a) h[a] = WM_R(0.0);
     for (f = 0; f <= m->n; ++f) {
-        /* kinetic energy 1/2 m |J qd|^2 + 1/2 I w^2 (seed 001 eqs 9-12) */
         if (!wm_mb_massive_(m, f, &mass, &inertia, &com)) continue;
-        L = wm_mb_path_(m, NULL, kin, f, wm_mb_point(kin, f, com, NULL), idx, col, NULL);
-        for (a = 0; a < L; ++a)
-            for (b = 0; b < L; ++b) M[idx[a] * nq + idx[b]] += mass * wm_vec2_dot(col[a], col[b]);
+        L = wm_mb_path_(m, base, kin, f, wm_mb_point(kin, f, com, NULL), idx, col, &a0);
+        a0.z += m->gravity;
+        for (a = 0; a < L; ++a) {
+            r = idx[a];
+            if (skip && skip[r]) continue;
+            /* kinetic energy 1/2 m |J qd|^2 + 1/2 I w^2 (seed 001 eqs 9-12) */
+            for (b = 0; M && b < L; ++b) M[r * nq + idx[b]] += mass * wm_vec2_dot(col[a], col[b]);
+            /* h = sum m J^T (a at qdd = 0 + g z) (seed 001 eq 12) */
+            if (h) h[r] += mass * wm_vec2_dot(col[a], a0);
+        }
         ia = wm_mb_angle_index(m, f); /* every massive frame has an angle coordinate */
-        M[ia * nq + ia] += inertia;
+        if (M && !(skip && skip[ia])) M[ia * nq + ia] += inertia;
     }
+}
+
+WM_API void wm_mb_mass_matrix(const wm_mb_t *m, const wm_mb_frame *kin, wm_real *M)
+{
+    wm_mb_rows_(m, NULL, kin, NULL, M, NULL);
 }
 
 WM_API void wm_mb_bias(const wm_mb_t *m, const wm_mb_base_motion *base, const wm_mb_frame *kin,
                        wm_real *h)
 {
-    int idx[WM_MB_MAX_DOF], f, a, L;
-    wm_vec2 col[WM_MB_MAX_DOF], com, a0;
-    wm_real mass, inertia;
-    for (a = 0; a < wm_mb_dof(m); ++a) h[a] = WM_R(0.0);
-    for (f = 0; f <= m->n; ++f) {
-        /* h = sum m J^T (a at qdd = 0 + g z) (seed 001 eq 12) */
-        if (!wm_mb_massive_(m, f, &mass, &inertia, &com)) continue;
-        L = wm_mb_path_(m, base, kin, f, wm_mb_point(kin, f, com, NULL), idx, col, &a0);
-        a0.z += m->gravity;
-        for (a = 0; a < L; ++a) h[idx[a]] += mass * wm_vec2_dot(col[a], a0);
-    }
+    wm_mb_rows_(m, base, kin, NULL, NULL, h);
 }
 
 WM_API void wm_mb_add_joint_torque(const wm_mb_t *m, int body, wm_real tau, wm_real *Q)
@@ -1516,8 +1527,6 @@ WM_API wm_status wm_mb_forward_dynamics(const wm_mb_t *m, const wm_mb_base_motio
     L = M + nq * nq;
     h = L + nq * nq;
     b = h + nq;
-    wm_mb_mass_matrix(m, kin, M);
-    wm_mb_bias(m, base, kin, h);
     for (i = 0; i < nq; ++i) {
         if (!wm_isfinite(Q[i])) return WM_ENONFINITE;
         if (prescribed && prescribed[i]) {
@@ -1526,6 +1535,7 @@ WM_API wm_status wm_mb_forward_dynamics(const wm_mb_t *m, const wm_mb_base_motio
             fr[nf++] = i;
         }
     }
+    wm_mb_rows_(m, base, kin, Q_out ? NULL : prescribed, M, h); /* the holding forces need all rows */
     /* the free block: M_ff qdd_f = Q_f - h_f - M_fp qdd_p */
     for (i = 0; i < nf; ++i) {
         b[i] = Q[fr[i]] - h[fr[i]];

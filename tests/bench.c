@@ -141,6 +141,8 @@ static double b_rk4(long n)
    right-hand side of the same equations ---- */
 typedef struct {
     wm_leg_t leg;
+    wm_mb_body_t body[2]; /* the same leg as a multibody, built once */
+    wm_mb_t mb;
 } swing_ctx;
 
 static void hip_thigh_(wm_real t, wm_hip_t *hip, wm_real *th, wm_real *thd, wm_real *thdd)
@@ -166,6 +168,31 @@ static wm_status swing_generic(wm_real t, const wm_real *y, wm_real *dy, void *c
     qd[1] = y[1];
     qdd[1] = WM_R(0.0);
     st = wm_leg_forward_dynamics(&c->leg, &hip, q, qd, Q, presc, qdd, NULL);
+    dy[0] = y[1];
+    dy[1] = qdd[1];
+    return st;
+}
+
+/* the generic multibody itself: kinematics once, forward dynamics with the thigh prescribed */
+static wm_status swing_mb(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    const swing_ctx *c = (const swing_ctx *)ctx;
+    wm_hip_t hip;
+    wm_mb_base_motion bm;
+    wm_mb_frame kin[WM_MB_FRAMES(2)];
+    wm_real q[2], qd[2], qdd[2], Q[2] = {WM_R(0.0), WM_R(0.0)}, work[WM_MB_FD_WORK_LEN(2)];
+    const int presc[2] = {1, 0};
+    wm_status st;
+    hip_thigh_(t, &hip, &q[0], &qd[0], &qdd[0]);
+    q[1] = y[0];
+    qd[1] = y[1];
+    qdd[1] = WM_R(0.0);
+    bm.p = hip.p;
+    bm.v = hip.v;
+    bm.a = hip.a;
+    bm.theta = bm.omega = bm.alpha = WM_R(0.0);
+    st = wm_mb_kinematics(&c->mb, &bm, q, qd, kin);
+    if (st == WM_OK) st = wm_mb_forward_dynamics(&c->mb, &bm, kin, Q, presc, qdd, NULL, work);
     dy[0] = y[1];
     dy[1] = qdd[1];
     return st;
@@ -200,8 +227,21 @@ static double b_swing(long n, wm_rhs_fn f)
     wm_rk4 s;
     long k;
     double acc = 0.0;
+    int i;
+    memset(&c, 0, sizeof c);
     c.leg = leg3_();
     c.leg.n = 2;
+    for (i = 0; i < 2; ++i) {
+        c.body[i].parent = i - 1;
+        c.body[i].joint = i ? c.leg.seg[0].distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        c.body[i].mass = c.leg.seg[i].mass;
+        c.body[i].inertia = c.leg.seg[i].inertia;
+        c.body[i].com = c.leg.seg[i].com;
+    }
+    c.mb.n = 2;
+    c.mb.body = c.body;
+    c.mb.base = WM_MB_PRESCRIBED;
+    c.mb.gravity = c.leg.gravity;
     s = wm_rk4_make(2, f, &c, work);
     for (k = 0; k < n; ++k) {
         y[0] = WM_R(0.1);
@@ -213,6 +253,7 @@ static double b_swing(long n, wm_rhs_fn f)
 }
 static double b_swing_generic(long n) { return b_swing(n, swing_generic); }
 static double b_swing_hand(long n) { return b_swing(n, swing_hand); }
+static double b_swing_mb(long n) { return b_swing(n, swing_mb); }
 
 /* one RK4 step of the WalkMECH leg (right-hand side of the stride example's kind) */
 static void wl_input(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f)
@@ -253,6 +294,7 @@ static const bench_t benches[] = {
     {"damper_3r60", b_damper},   {"hunt_crossley", b_contact},        {"atk_knee", b_atk},
     {"muscle_derivative", b_muscle}, {"cmg_controller", b_cmg},       {"trip_step", b_trip},
     {"leg3_forward", b_leg3},    {"rk4_step_osc", b_rk4},             {"swing_leg2_generic_1s", b_swing_generic},
+    {"swing_leg2_multibody_1s", b_swing_mb},
     {"swing_leg2_handwritten_1s", b_swing_hand}, {"walkmech_rk4_step", b_walkmech_step}};
 
 int main(int argc, char **argv)
