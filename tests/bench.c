@@ -7,11 +7,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef WM_BENCH_GSL /* make bench's GSL peer (Debian's libgsl-dev), double only */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#endif
+
 #include "../cmg.h"
 #include "../muscle.h"
 #include "../prosthesis.h"
 
 static volatile double sink;
+static double final_state[2]; /* the swing leg's last state: `bench NAME COUNT print` shows it */
 
 /* a cheap varying input in [0, 1) (a Weyl sequence: no libm, no table) */
 static wm_real vary(long i) { return WM_CAST(wm_real, (WM_CAST(unsigned long, i) * 2654435761UL) % 1000003UL) / WM_R(1000003.0); }
@@ -220,6 +226,25 @@ static wm_status swing_hand(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
     return WM_OK;
 }
 
+static void swing_ctx_init_(swing_ctx *c)
+{
+    int i;
+    memset(c, 0, sizeof *c);
+    c->leg = leg3_();
+    c->leg.n = 2;
+    for (i = 0; i < 2; ++i) {
+        c->body[i].parent = i - 1;
+        c->body[i].joint = i ? c->leg.seg[0].distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        c->body[i].mass = c->leg.seg[i].mass;
+        c->body[i].inertia = c->leg.seg[i].inertia;
+        c->body[i].com = c->leg.seg[i].com;
+    }
+    c->mb.n = 2;
+    c->mb.body = c->body;
+    c->mb.base = WM_MB_PRESCRIBED;
+    c->mb.gravity = c->leg.gravity;
+}
+
 static double b_swing(long n, wm_rhs_fn f)
 {
     swing_ctx c;
@@ -227,21 +252,7 @@ static double b_swing(long n, wm_rhs_fn f)
     wm_rk4 s;
     long k;
     double acc = 0.0;
-    int i;
-    memset(&c, 0, sizeof c);
-    c.leg = leg3_();
-    c.leg.n = 2;
-    for (i = 0; i < 2; ++i) {
-        c.body[i].parent = i - 1;
-        c.body[i].joint = i ? c.leg.seg[0].distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
-        c.body[i].mass = c.leg.seg[i].mass;
-        c.body[i].inertia = c.leg.seg[i].inertia;
-        c.body[i].com = c.leg.seg[i].com;
-    }
-    c.mb.n = 2;
-    c.mb.body = c.body;
-    c.mb.base = WM_MB_PRESCRIBED;
-    c.mb.gravity = c.leg.gravity;
+    swing_ctx_init_(&c);
     s = wm_rk4_make(2, f, &c, work);
     for (k = 0; k < n; ++k) {
         y[0] = WM_R(0.1);
@@ -249,11 +260,53 @@ static double b_swing(long n, wm_rhs_fn f)
         (void)wm_rk4_integrate(&s, WM_R(0.0), WM_R(1.0), WM_R(5e-4), y, NULL, NULL, WM_R(0.0), &t_end);
         acc += (double)y[0];
     }
+    final_state[0] = (double)y[0];
+    final_state[1] = (double)y[1];
     return acc;
 }
 static double b_swing_generic(long n) { return b_swing(n, swing_generic); }
 static double b_swing_hand(long n) { return b_swing(n, swing_hand); }
 static double b_swing_mb(long n) { return b_swing(n, swing_mb); }
+
+#ifdef WM_BENCH_GSL
+/* GSL's gsl_odeiv2_step_rk4 on the same hand-written right-hand side. GSL's RK4 estimates its
+   error by step doubling: one step of h and two of h/2 (11 evaluations a step, counted here),
+   and returns the two half steps' result. */
+static long gsl_rhs_calls;
+static int gsl_swing_rhs(double t, const double *y, double *dy, void *ctx)
+{
+    ++gsl_rhs_calls;
+    return swing_hand(t, y, dy, ctx) == WM_OK ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+
+static double b_swing_gsl(long n)
+{
+    swing_ctx c;
+    double y[2], yerr[2], t;
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_step *st = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk4, 2);
+    long k, i;
+    double acc = 0.0;
+    swing_ctx_init_(&c);
+    sys.function = gsl_swing_rhs;
+    sys.jacobian = NULL;
+    sys.dimension = 2;
+    sys.params = &c;
+    for (k = 0; k < n; ++k) {
+        y[0] = 0.1;
+        y[1] = 0.0;
+        for (i = 0; i < 2000; ++i) { /* t from the step index, as the library's clock */
+            t = 5e-4 * (double)i;
+            if (gsl_odeiv2_step_apply(st, t, 5e-4, y, yerr, NULL, NULL, &sys) != GSL_SUCCESS) break;
+        }
+        acc += y[0];
+    }
+    gsl_odeiv2_step_free(st);
+    final_state[0] = y[0];
+    final_state[1] = y[1];
+    return acc;
+}
+#endif
 
 /* one RK4 step of the WalkMECH leg (right-hand side of the stride example's kind) */
 static void wl_input(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec2 *f)
@@ -295,6 +348,9 @@ static const bench_t benches[] = {
     {"muscle_derivative", b_muscle}, {"cmg_controller", b_cmg},       {"trip_step", b_trip},
     {"leg3_forward", b_leg3},    {"rk4_step_osc", b_rk4},             {"swing_leg2_generic_1s", b_swing_generic},
     {"swing_leg2_multibody_1s", b_swing_mb},
+#ifdef WM_BENCH_GSL
+    {"swing_leg2_gsl_rk4_1s", b_swing_gsl},
+#endif
     {"swing_leg2_handwritten_1s", b_swing_hand}, {"walkmech_rk4_step", b_walkmech_step}};
 
 int main(int argc, char **argv)
@@ -305,6 +361,11 @@ int main(int argc, char **argv)
     for (i = 0; i < sizeof benches / sizeof benches[0]; ++i)
         if (!strcmp(name, benches[i].name)) { /* chosen once, then the loop alone */
             sink = benches[i].fn(n);
+            if (argc > 3 && !strcmp(argv[3], "print")) printf("%.17g %.17g\n", final_state[0], final_state[1]);
+#ifdef WM_BENCH_GSL
+            if (argc > 3 && !strcmp(argv[3], "print") && gsl_rhs_calls)
+                printf("gsl_rhs_calls_per_step = %.2f\n", (double)gsl_rhs_calls / (2000.0 * (double)n));
+#endif
             return 0;
         }
     if (!strcmp(name, "list")) {

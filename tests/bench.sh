@@ -6,12 +6,28 @@ set -eu
 GCC=${GCC:-gcc}
 d=build/bench
 mkdir -p $d
-$GCC -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror tests/bench.c -o $d/bench_double -lm
+# the peers, where their Debian packages are installed (skipped with a line that names it)
+gsl_def= gsl_lib=
+if [ -f /usr/include/gsl/gsl_odeiv2.h ]; then gsl_def=-DWM_BENCH_GSL; gsl_lib="-lgsl -lgslcblas"
+else echo "SKIP GSL peer: libgsl-dev not installed (apt-get install libgsl-dev)"; fi
+$GCC -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror $gsl_def tests/bench.c -o $d/bench_double $gsl_lib -lm
+have_mj=0
+if [ -f /usr/include/mujoco/mujoco.h ]; then
+    $GCC -std=c99 -O2 -Wall -Wextra tests/peers/mujoco_leg2.c -o $d/bench_mujoco -lmujoco -lm && have_mj=1
+else echo "SKIP MuJoCo peer: libmujoco-dev not installed (apt-get install libmujoco-dev)"; fi
+py=/usr/bin/python3
+have_np=0; have_sp=0
+if $py -c 'import numpy' 2>/dev/null; then have_np=1
+else echo "SKIP numpy peer: python3-numpy not installed for $py (apt-get install python3-numpy)"; fi
+if [ $have_np = 1 ] && $py -c 'import scipy.integrate' 2>/dev/null; then have_sp=1
+else echo "SKIP scipy peer: python3-scipy not installed for $py (apt-get install python3-scipy)"; fi
 $GCC -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion \
     -Wconversion tests/bench.c -o $d/bench_float -lm
 have_vg=1
 command -v valgrind >/dev/null 2>&1 || { have_vg=0; echo "SKIP instructions: valgrind not found (apt-get install valgrind)"; }
 
+# the float build has no GSL bench; a bench missing from a build gets "-"
+has() { ./$d/bench_$1 list | grep -qx "$2"; }
 count() { # $1 build, $2 bench, $3 n: instructions of the whole run
     valgrind --tool=callgrind --callgrind-out-file=$d/cg.out ./$d/bench_$1 "$2" "$3" >/dev/null 2>&1
     grep -m1 '^summary:' $d/cg.out | awk '{print $2}'
@@ -31,32 +47,81 @@ for b in $(./$d/bench_double list); do
     esac
     row="$b"
     for v in double float; do
-        if [ $have_vg = 1 ]; then
+        if [ $have_vg = 1 ] && has $v $b; then
             i1=$(count $v $b $n1); i2=$(count $v $b $n2)
             row="$row $(( (i2 - i1) / (n2 - n1) ))"
         else
             row="$row -"
         fi
     done
-    for v in double float; do row="$row $(ns_per_call $v $b $nt)"; done
+    for v in double float; do if has $v $b; then row="$row $(ns_per_call $v $b $nt)"; else row="$row -"; fi; done
     echo "$row" | awk '{printf "%-28s %14s %14s %12s %12s\n", $1, $2, $3, $4, $5}'
     echo "$row" >>$d/rows.txt
 done
-awk '
-    $1 == "swing_leg2_generic_1s" { g = $4 }
-    $1 == "swing_leg2_handwritten_1s" { hw = $4 }
+
+# The 2-segment swing leg (thigh prescribed, shank free, one simulated second, dt 5e-4 for the
+# fixed-step schemes) beside its peers, in the same run: microseconds per simulated second
+# (the least of seven runs), instructions per simulated second, and the largest difference of
+# the final state (shank angle in rad, rate in rad/s) from the library's generic multibody.
+ref=$(./$d/bench_double swing_leg2_multibody_1s 1 print | head -1)
+us_per_s() { # $1 command, $2 runs per timing: the least of seven, microseconds per simulated
+    # second (the least: on a shared machine the others carry other tenants' load)
+    for r in 1 2 3 4 5 6 7; do
+        s=$(date +%s%N); $1 >/dev/null; e=$(date +%s%N)
+        echo $(( (e - s) / 1000 / $2 ))
+    done | sort -n | sed -n 1p
+}
+maxdiff() { echo "$1" | awk -v ref="$ref" '{ split(ref, r, " "); a = $1 - r[1]; b = $2 - r[2];
+    a = a < 0 ? -a : a; b = b < 0 ? -b : b; printf "%.1e", (a > b) ? a : b }'; }
+peer_row() { printf '%-34s %12s %14s %16s\n' "$1" "$2" "$3" "$4"; echo "$1 $2" >>$d/peers.txt; }
+rm -f $d/peers.txt
+printf '%-34s %12s %14s %16s\n' "swing leg, 1 simulated s" "us/sim-s" "instr/sim-s" "max |state diff|"
+for b in swing_leg2_multibody_1s swing_leg2_generic_1s swing_leg2_handwritten_1s swing_leg2_gsl_rk4_1s; do
+    has double $b || continue
+    ins=-
+    [ $have_vg = 1 ] && ins=$(( $(count double $b 4) - $(count double $b 2) )) && ins=$(( ins / 2 ))
+    peer_row "library $b" "$(us_per_s "./$d/bench_double $b 20" 20)" "$ins" \
+        "$(maxdiff "$(./$d/bench_double $b 1 print | head -1)")"
+done
+if [ $have_mj = 1 ]; then
+    ins=-
+    [ $have_vg = 1 ] && ins=$(( ($(count mujoco swing_leg2_mujoco_1s 4) - $(count mujoco swing_leg2_mujoco_1s 2)) / 2 ))
+    peer_row "mujoco_2.2_rk4" "$(us_per_s "./$d/bench_mujoco swing_leg2_mujoco_1s 20" 20)" "$ins" \
+        "$(maxdiff "$(./$d/bench_mujoco swing_leg2_mujoco_1s 1 print)")"
+fi
+for p in numpy scipy; do
+    [ $p = numpy ] && [ $have_np = 0 ] && continue
+    [ $p = scipy ] && [ $have_sp = 0 ] && continue
+    out=$($py tests/peers/leg2.py $p 5)
+    name=numpy_rk4; [ $p = scipy ] && name=scipy_solve_ivp_rk45
+    peer_row "$name" "$(echo "$out" | awk '$1 == "us_per_simulated_s" { print $3 }')" - "$(maxdiff "$(echo "$out" | sed -n 2p)")"
+done
+gsl_evals=$(./$d/bench_double swing_leg2_gsl_rk4_1s 1 print 2>/dev/null | awk '$1 == "gsl_rhs_calls_per_step" { print $3 }')
+cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
+    $1 == "swing_leg2_handwritten_1s" { hw_call = $4 }
     $1 == "muscle_derivative" { md = $2 }
     $1 == "walkmech_rk4_step" { ws = $4 }
+    $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3 }
+    $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3 }
+    $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3 }
+    $1 == "library" && $2 == "swing_leg2_gsl_rk4_1s" { gsl = $3 }
+    $1 == "mujoco_2.2_rk4" { mj = $2 }
+    $1 == "numpy_rk4" { np = $2 }
+    $1 == "scipy_solve_ivp_rk45" { sp = $2 }
     END {
-        printf "leg2_generic_us_per_simulated_s = %.0f us\n", g / 1000
-        printf "leg2_handwritten_us_per_simulated_s = %.0f us\n", hw / 1000
-        printf "leg2_generic_vs_handwritten = %.2f\n", g / hw
+        printf "leg2_multibody_us_per_simulated_s = %.0f us\n", mb
+        printf "leg2_handwritten_us_per_simulated_s = %.0f us\n", hw
+        printf "leg2_generic_vs_handwritten = %.2f (the multibody API; through wm_leg_forward_dynamics: %.2f)\n", mb / hw, lg / hw
+        if (mj) printf "leg2_speedup_vs_mujoco = %.1f\n", mj / mb; else print "leg2_speedup_vs_mujoco = - (libmujoco-dev missing)"
+        if (np) printf "leg2_speedup_vs_numpy = %.0f\n", np / mb
+        if (sp) printf "leg2_speedup_vs_scipy = %.0f\n", sp / mb
+        if (gsl) printf "rk4_speedup_vs_gsl = %.2f (GSL rk4 makes %s evaluations a step by step doubling, the library 4)\n", gsl / hw, ge
+        else print "rk4_speedup_vs_gsl = - (libgsl-dev missing)"
         printf "muscle_derivative_instructions = %s\n", md
         printf "walkmech_rk4_step_ns = %d ns\n", ws
         printf "walkmech_rk4_step_realtime_factor = %.1f (RK4 at 20 us, guards and events not counted)\n", 1e9 / (50000 * ws)
-        print "peers (GSL, MuJoCo 2.2, numpy, scipy): not measured yet"
-    }' $d/rows.txt
-rm -f $d/rows.txt
+    }'
+rm -f $d/rows.txt $d/peers.txt
 
 # Every example, whole (wall time of one run, output to /dev/null; it prints its simulated time as
 # `simulated_s = X s`, all its runs included): real-time factor = simulated / wall.
