@@ -633,18 +633,27 @@ typedef struct wm_walkmech_leg_mode {
 typedef void (*wm_walkmech_input_fn)(void *ctx, wm_real t, wm_real *thigh, wm_real *thigh_rate,
                                      wm_vec2 *f_sound);
 
-/* Everything the right-hand side needs: the model, its discrete mode, the inputs. This is the
-   ctx of wm_walkmech_leg_rhs and of the guards. */
+/* Everything the right-hand side needs: the model, its discrete mode, the inputs, and an optional
+   knee of the knee interface (section 5) acting at the knee beside the device's own elements
+   (CL and the hyperextension stop): a 3R60 swing damper, the All-Terrain knee, a spring knee, a
+   user law. Its torque's power goes to the "other" work integral; a sticking knee holds what
+   the rest of the leg applies (tau_rest of the out record). This is the ctx of
+   wm_walkmech_leg_rhs and of the guards. */
 typedef struct wm_walkmech_sim {
     const wm_walkmech_leg_t *model;
     wm_walkmech_leg_mode mode;
     wm_walkmech_input_fn input;
     void *input_ctx;
+    const wm_knee_t *knee;      /* NULL: the device's knee alone */
+    wm_knee_state knee_state;   /* wm_knee_state_init(); wm_walkmech_leg_update_mode advances it */
 } wm_walkmech_sim;
 
 typedef struct wm_walkmech_leg_out {
     wm_real knee, knee_rate, ankle, ankle_rate; /* flexion / dorsiflexion, rad, rad/s */
     wm_real tau_knee, tau_ankle;  /* device torques, knee-flexion / dorsiflexion sense, N m */
+    wm_real tau_knee_added;       /* the sim's knee (0 without one), knee-flexion sense, N m */
+    wm_real tau_rest;             /* with a sim knee: the flexion torque of the rest of the leg
+                                     (the knee torque -tau_rest holds the knee still), N m */
     wm_real tau_hip;              /* PD torque on the thigh, N m */
     wm_real c2_x, c2_force;       /* C2 extension (m) and force (N) */
     wm_real c2_energy, c3_energy, cl_energy; /* J */
@@ -665,10 +674,11 @@ WM_API wm_status wm_walkmech_leg_eval(const wm_walkmech_sim *s, wm_real t, const
                                       wm_real *dy, wm_walkmech_leg_out *out);
 WM_API wm_status wm_walkmech_leg_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx);
 /* The model's guards for wm_rk4_integrate_guards (heel, toe, knee stop, ankle stops, slider
-   bounds, CL window, release angle, C2 tension); returns their number. */
+   bounds, CL window, release angle, C2 tension, the sim knee's stops); returns their number. */
 WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards);
-/* Sets the discrete mode from the state at t (CL engagement in its window, slider latches);
-   returns the energy the switch releases (J, a CL release), to be booked as a loss. */
+/* Sets the discrete mode from the state at t (CL engagement in its window, slider latches, the
+   sim knee's state by wm_knee_update); returns the energy the switch releases (J, a CL
+   release), to be booked as a loss. */
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y);
 /* Mechanical energy: kinetic + gravitational + C2 + C3 + CL (J). Its change over a run equals
    the four work integrals of the state minus the booked releases (with the continuous C2 law:
@@ -2209,6 +2219,31 @@ static inline wm_status wm_wl_accelerations_(const wm_wl_kin_ *k, const wm_real 
     return wm_mb_forward_dynamics(&k->mb, NULL, k->f, Q, NULL, acc, NULL, work);
 }
 
+/* The sim's knee: the accelerations are affine in a knee torque, acc = acc0 + tau du (du the
+   response to a unit flexion torque, by a second solve), so the flexion acceleration without
+   it gives the rest torque that a sticking knee cancels, and its torque is added to acc. */
+static inline wm_status wm_wl_added_knee_(const wm_walkmech_sim *s, const wm_wl_kin_ *kp,
+                                          const wm_real *Q, wm_real *acc, wm_walkmech_leg_out *o)
+{
+    wm_real Qu[WM_WL_NQ], du[WM_WL_NQ], per_torque;
+    wm_status st;
+    int i;
+    for (i = 0; i < WM_WL_NQ; ++i) Qu[i] = Q[i];
+    wm_mb_add_joint_torque(&kp->mb, 0, -WM_R(1.0), Qu); /* a unit flexion torque on the knee */
+    if ((st = wm_wl_accelerations_(kp, Qu, du)) != WM_OK) return st;
+    for (i = 0; i < WM_WL_NQ; ++i) du[i] -= acc[i];
+    per_torque = du[WM_WL_Q_THIGH] - du[WM_WL_Q_SHANK]; /* 1 / the knee's effective inertia, > 0 */
+    if (!(per_torque > WM_R(0.0))) return WM_ESINGULAR;
+    o->tau_rest = (acc[WM_WL_Q_THIGH] - acc[WM_WL_Q_SHANK]) / per_torque;
+    o->tau_knee_added = wm_knee_torque(s->knee, &s->knee_state, o->knee, o->knee_rate, o->tau_rest).f;
+    for (i = 0; i < WM_WL_NQ; ++i) acc[i] += o->tau_knee_added * du[i];
+    o->power_other += o->tau_knee_added * o->knee_rate;
+    if (!wm_isfinite(o->tau_rest + o->tau_knee_added + o->power_other) ||
+        !wm_all_finite_(acc, WM_CAST(size_t, WM_WL_NQ)))
+        return WM_ERANGE;
+    return WM_OK;
+}
+
 /* The evaluation proper, on the state's kinematics k (its own frame: the caller's holds k). */
 static inline wm_status wm_wl_eval_(const wm_walkmech_sim *s, const wm_wl_kin_ *kp, wm_real t,
                                     const wm_real *y, wm_real *dy, wm_walkmech_leg_out *out)
@@ -2279,15 +2314,21 @@ static inline wm_status wm_wl_eval_(const wm_walkmech_sim *s, const wm_wl_kin_ *
     o.power_sound = wm_vec2_dot(o.f_sound, hip.v);
     /* stops' power, and C2's work on the slider (drained by the rail: -f_along u') */
     o.power_other = ks.f * o.knee_rate + as.f * o.ankle_rate - f_along * u_rate;
-    if (out) *out = o;
+    o.tau_knee_added = o.tau_rest = WM_R(0.0);
     /* finite states far beyond the leg's (rates of 1e6 rad/s, a stiffness of 1e12) can
        overflow: say so rather than hand back Inf */
     if (!wm_isfinite(o.tau_hip + o.tau_knee + o.tau_ankle + o.c2_force + o.slider_u_rate +
                      o.ground.force.x + o.ground.force.z + o.ground.moment + o.power_hip +
                      o.power_sound + o.power_other + o.ground.power + o.f_sound.x + o.f_sound.z))
         return WM_ERANGE;
-    if (!dy) return WM_OK;
+    if (!dy && !s->knee) {
+        if (out) *out = o;
+        return WM_OK;
+    }
     if ((st = wm_wl_accelerations_(kp, Q, acc)) != WM_OK) return st;
+    if (s->knee && (st = wm_wl_added_knee_(s, kp, Q, acc, &o)) != WM_OK) return st;
+    if (out) *out = o;
+    if (!dy) return WM_OK;
     for (i = 0; i < WM_WL_NQ; ++i) dy[WM_WL_X + i] = y[WM_WL_VX + i]; /* positions, then rates */
     dy[WM_WL_SLIDER] = u_rate;
     for (i = 0; i < WM_WL_NQ; ++i) dy[WM_WL_VX + i] = acc[i];
@@ -2402,13 +2443,25 @@ static inline wm_real wm_wl_g_pull_(wm_real t, const wm_real *y, void *ctx)
     return wm_wl_c2_at_((WM_CAST(const wm_walkmech_sim *, ctx))->model, y, &x).f;
 }
 
+static inline wm_real wm_wl_g_added_knee_(wm_real t, const wm_real *y, void *ctx)
+{
+    const wm_knee_t *k = (WM_CAST(const wm_walkmech_sim *, ctx))->knee;
+    wm_real roots[2];
+    int n = 0;
+    (void)t;
+    if (!k) return WM_R(1.0); /* no sim knee: never crosses */
+    if (k->stop.has_lo) roots[n++] = k->stop.lo;
+    if (k->stop.has_hi) roots[n++] = k->stop.hi;
+    return wm_wl_distinct_product_(y[WM_WL_THIGH] - y[WM_WL_SHANK], roots, n);
+}
+
 WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards)
 {
-    static const wm_guard_fn list[8] = {wm_wl_g_heel_,  wm_wl_g_toe_,    wm_wl_g_knee_,
+    static const wm_guard_fn list[9] = {wm_wl_g_heel_,  wm_wl_g_toe_,    wm_wl_g_knee_,
                                         wm_wl_g_ankle_, wm_wl_g_slider_, wm_wl_g_cl_,
-                                        wm_wl_g_release_, wm_wl_g_pull_};
+                                        wm_wl_g_release_, wm_wl_g_pull_, wm_wl_g_added_knee_};
     if (guards) *guards = list;
-    return 8;
+    return 9;
 }
 
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y)
@@ -2420,6 +2473,12 @@ WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const 
     released = wm_walkmech_cl_set(&m->dev, &s->mode.cl,
                                   wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)), knee, ankle);
     s->mode.slider = wm_walkmech_slider_logic(&m->dev, ankle, pulling, y[WM_WL_SLIDER]);
+    if (s->knee) {
+        wm_real dy[WM_WL_N];
+        wm_walkmech_leg_out o;
+        if (wm_walkmech_leg_eval(s, t, y, dy, &o) == WM_OK)
+            wm_knee_update(s->knee, &s->knee_state, o.knee, o.knee_rate, o.tau_rest);
+    }
     return released;
 }
 

@@ -365,7 +365,7 @@ WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_re
    n_guards == 0): the run ends at the earliest crossing of any of them, and *which (may be
    NULL) tells its index (-1 when no guard fired). A hybrid model keeps one guard per switch
    (heel contact, toe contact, linkage engagement, slider bound, ...). */
-#define WM_RK4_MAX_GUARDS 8
+#define WM_RK4_MAX_GUARDS 16
 WM_API wm_status wm_rk4_integrate_guards(const wm_rk4 *s, wm_real t0, wm_real t1, wm_real h,
                                          wm_real *y, wm_observer_fn observe,
                                          const wm_guard_fn *guards, int n_guards,

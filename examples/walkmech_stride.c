@@ -78,6 +78,8 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
     sim.model = m;
     sim.input = input_fn;
     sim.input_ctx = in;
+    sim.knee = NULL; /* the device's knee alone */
+    sim.knee_state = wm_knee_state_init();
     sim.mode.cl.engaged = 0;
     sim.mode.cl.knee_ref = sim.mode.cl.ankle_ref = WM_R(0.0);
     sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;

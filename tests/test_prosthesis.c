@@ -5,6 +5,8 @@
 #include "check.h"
 #include "winter_natural.h"
 
+#include <string.h>
+
 /* A three-segment leg of our own numbers (thigh, shank, foot with a forward COM). */
 static wm_leg_t test_leg(int n)
 {
@@ -845,7 +847,8 @@ static void test_walkmech_leg(void)
     SECTION("WalkMECH leg: a 1.1 s stride without contact damping, books closed");
     m.dev.ground_hc.lambda = WM_R(0.0); /* no contact damping (friction stays: it is booked) */
     CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
-    CHECK_EQ_INT(ng, 8);
+    CHECK_EQ_INT(ng, 9);
+    memset(&sim, 0, sizeof sim); /* no sim knee */
     sim.model = &m;
     wl_inputs_init(&inputs);
     sim.input = wl_inputs;
@@ -890,6 +893,106 @@ static void test_walkmech_leg(void)
     CHECK_NEAR(work_sum - released, e1 - e0, TOL(1e-6, 1e-2)); /* float: 4.5e-4 J seen */
 }
 
+/* a user knee of constant torque (ctx: the torque) */
+static wm_force const_knee_(void *ctx, wm_real kappa, wm_real kappa_dot)
+{
+    wm_force f;
+    (void)kappa;
+    (void)kappa_dot;
+    f.f = *(const wm_real *)ctx;
+    f.df_dx = f.df_dv = WM_R(0.0);
+    return f;
+}
+
+/* the stride's start (heel strike, knee straight) mid-swing-like: a flexed knee, off the ground */
+static void wl_knee_state_(const wm_walkmech_leg_t *m, wm_real *y)
+{
+    int i;
+    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
+    y[WM_WL_Z] = WM_R(1.2); /* the foot clear of the ground */
+    y[WM_WL_THIGH] = WM_R(0.3);
+    y[WM_WL_SHANK] = WM_R(-0.2);
+    y[WM_WL_FOOT] = WM_R(-0.1);
+    y[WM_WL_VX] = WM_R(1.2);
+    y[WM_WL_W_THIGH] = WM_R(1.5);
+    y[WM_WL_W_SHANK] = WM_R(-2.0);
+    y[WM_WL_SLIDER] = m->dev.slider_back_inner;
+}
+
+static void test_walkmech_leg_knee(void)
+{
+    wm_walkmech_leg_t m = wm_walkmech_leg_default();
+    static wl_inputs_t inputs;
+    wm_walkmech_sim sim;
+    wm_knee_t user = wm_knee_default(WM_KNEE_USER), atk = wm_knee_default(WM_KNEE_ATK);
+    wm_real tau = WM_R(0.0), y[WM_WL_N], dy0[WM_WL_N], dy[WM_WL_N], M[25], Mda[5], da[5];
+    const wm_guard_fn *guards;
+    wm_walkmech_leg_out o;
+    int i, j, same = 1;
+    SECTION("WalkMECH leg with a knee of the knee interface");
+    memset(&sim, 0, sizeof sim);
+    wl_inputs_init(&inputs);
+    sim.model = &m;
+    sim.input = wl_inputs;
+    sim.input_ctx = &inputs;
+    sim.knee_state = wm_knee_state_init();
+    wl_knee_state_(&m, y);
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy0, NULL), WM_OK);
+    /* a knee of zero torque changes nothing, to the last bit */
+    user.user = const_knee_;
+    user.user_ctx = &tau;
+    user.stop.has_lo = user.stop.has_hi = 0;
+    sim.knee = &user;
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy, &o), WM_OK);
+    for (i = 0; i < WM_WL_N; ++i) same &= wm_exactly_(dy[i], dy0[i]);
+    CHECK(same);
+    CHECK_NEAR(o.tau_knee_added, 0.0, 0.0);
+    /* a 10 N m flexion torque: M (a - a0) is the torque's generalised force, +10 on the thigh and
+       -10 on the shank (knee flexion turns the shank back against the thigh), by the floating
+       leg's mass matrix, a second route to M */
+    tau = WM_R(10.0);
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy, &o), WM_OK);
+    CHECK_NEAR(o.tau_knee_added, 10.0, 0.0);
+    for (i = 0; i < 5; ++i) da[i] = dy[WM_WL_VX + i] - dy0[WM_WL_VX + i];
+    wm_leg_floating_mass_matrix(&m.leg, m.m_hip, y + WM_WL_THIGH, M);
+    for (i = 0; i < 5; ++i) {
+        Mda[i] = WM_R(0.0);
+        for (j = 0; j < 5; ++j) Mda[i] += M[5 * i + j] * da[j];
+    }
+    CHECK_NEAR(Mda[0], 0.0, TOL(1e-9, 2e-3));
+    CHECK_NEAR(Mda[1], 0.0, TOL(1e-9, 2e-3));
+    CHECK_NEAR(Mda[2], 10.0, TOL(1e-9, 2e-3));
+    CHECK_NEAR(Mda[3], -10.0, TOL(1e-9, 2e-3));
+    CHECK_NEAR(Mda[4], 0.0, TOL(1e-9, 2e-3));
+    /* its power is booked as "other" work */
+    CHECK_NEAR(dy[WM_WL_WORK_OTHER] - dy0[WM_WL_WORK_OTHER], 10.0 * (1.5 - -2.0), TOL(1e-9, 1e-4));
+    /* the rest torque: the knee torque -tau_rest stops the flexion acceleration */
+    tau = -o.tau_rest;
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy, &o), WM_OK);
+    CHECK_NEAR(dy[WM_WL_W_THIGH] - dy[WM_WL_W_SHANK], 0.0, TOL(1e-9, 1e-3));
+    /* a stuck All-Terrain knee holds the knee: no flexion acceleration; the update releases it
+       when the rate is not zero (Karnopp: stuck only at rest) */
+    sim.knee = &atk;
+    sim.knee_state.stiction.mode = WM_STICK;
+    y[WM_WL_W_SHANK] = y[WM_WL_W_THIGH]; /* knee at rest */
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy, &o), WM_OK);
+    CHECK_NEAR(dy[WM_WL_W_THIGH] - dy[WM_WL_W_SHANK], 0.0, TOL(1e-9, 1e-3));
+    CHECK_NEAR(o.tau_knee_added, -o.tau_rest, TOL(1e-9, 1e-3));
+    CHECK(o.tau_rest < WM_R(0.0) || o.tau_rest > WM_R(0.0)); /* something to hold */
+    y[WM_WL_W_SHANK] = WM_R(-2.0);
+    (void)wm_walkmech_leg_update_mode(&sim, WM_R(0.3), y);
+    CHECK_EQ_INT(sim.knee_state.stiction.mode, WM_SLIP);
+    /* the ninth guard crosses zero at the sim knee's stops (ATK default: 0 and 70 deg) */
+    CHECK_EQ_INT(wm_walkmech_leg_guards(&guards), 9);
+    y[WM_WL_THIGH] = WM_R(0.3);
+    y[WM_WL_SHANK] = WM_R(0.3) - WM_R(0.5) * atk.stop.hi;
+    CHECK(guards[8](WM_R(0.0), y, &sim) < WM_R(0.0)); /* inside the range */
+    y[WM_WL_SHANK] = WM_R(0.3) - WM_R(1.5) * atk.stop.hi;
+    CHECK(guards[8](WM_R(0.0), y, &sim) > WM_R(0.0)); /* past the upper stop */
+    sim.knee = NULL;
+    CHECK_NEAR(guards[8](WM_R(0.0), y, &sim), 1.0, 0.0); /* no knee: never crosses */
+}
+
 int main(void)
 {
     test_leg_dynamics();
@@ -897,5 +1000,6 @@ int main(void)
     test_profiles();
     test_metrics();
     test_walkmech_leg();
+    test_walkmech_leg_knee();
     return CHECK_DONE();
 }

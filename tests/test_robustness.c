@@ -812,7 +812,7 @@ static void test_hidden_events(void)
         const wm_guard_fn *guards;
         wm_real ys[WM_WL_N], gl, gh;
         int n = wm_walkmech_leg_guards(&guards), i;
-        CHECK_EQ_INT(n, 8);
+        CHECK_EQ_INT(n, 9);
         memset(&sim, 0, sizeof sim);
         sim.model = &m;
         sim.input = wl_input;

@@ -797,7 +797,7 @@ static void test_walkmech_leg_statuses(void)
     /* the stride phase of a negative time wraps into [0, 1): the CL guard is finite there */
     {
         const wm_guard_fn *g;
-        CHECK_EQ_INT(wm_walkmech_leg_guards(NULL), 8);
+        CHECK_EQ_INT(wm_walkmech_leg_guards(NULL), 9);
         (void)wm_walkmech_leg_guards(&g);
         CHECK(wm_isfinite(g[5](WM_R(-0.3), y, &sim)));
         CHECK_NEAR(g[5](WM_R(-0.3), y, &sim), (0.8 / 1.1 * 0 + (1.1 - 0.3) / 1.1 - 0.44) * (0.60 - (1.1 - 0.3) / 1.1),

@@ -174,8 +174,8 @@ static void test_rk4(void)
                      WM_EVENT);
         CHECK_EQ_INT(which, 0);
         CHECK_NEAR(tend, 1.5707963267948966, TOL(1e-9, 2e-6));
-        CHECK_EQ_INT(wm_rk4_integrate_guards(&s, tend, WM_R(3.0), WM_R(1e-2), y, NULL, both, 9,
-                                             WM_R(1e-9), &tend, &which),
+        CHECK_EQ_INT(wm_rk4_integrate_guards(&s, tend, WM_R(3.0), WM_R(1e-2), y, NULL, both,
+                                             WM_RK4_MAX_GUARDS + 1, WM_R(1e-9), &tend, &which),
                      WM_EINVAL); /* more than WM_RK4_MAX_GUARDS */
     }
 

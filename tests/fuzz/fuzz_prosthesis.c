@@ -425,6 +425,7 @@ static void fuzz_walkmech_leg(fz_t *f)
     wm_walkmech_leg_t m = wm_walkmech_leg_default();
     wm_walkmech_sim sim;
     wm_walkmech_leg_out o;
+    wm_knee_t knee;
     const wm_guard_fn *guards;
     wm_real y[WM_WL_N], dy[WM_WL_N], u[4], *fields[] = {&m.m_hip, &m.c2_top.x, &m.c2_top.z,
         &m.rail_z, &m.c2_rest, &m.rail_damping, &m.rail_stop_k, &m.stride_period, &m.ground_z,
@@ -449,6 +450,11 @@ static void fuzz_walkmech_leg(fz_t *f)
     for (i = 0; i < WM_WL_N; ++i) y[i] = fz_range(f, -1.0, 1.0);
     for (k = 0; k < 4; ++k) y[WM_WL_VX + k] = fz_real(f);
     y[WM_WL_Z] = fz_range(f, 0.7, 1.0);
+    if (fz_int(f, 0, 1)) { /* a knee of the interface beside the device's, stuck or slipping */
+        knee = wm_knee_default(WM_CAST(wm_knee_kind, fz_int(f, 0, 2)));
+        sim.knee = &knee;
+        sim.knee_state.stiction.mode = fz_int(f, 0, 1) ? WM_STICK : WM_SLIP;
+    }
     /* the evaluation answers any model with a status; a checked one gives finite results */
     st = wm_walkmech_leg_eval(&sim, fz_real(f), y, dy, &o);
     if (st == WM_OK)

@@ -51,7 +51,8 @@ static int sys_observe(wm_real t, const wm_real *y, void *ctx)
 
 static void fuzz_rk4(fz_t *f)
 {
-    static const wm_guard_fn guards[WM_RK4_MAX_GUARDS + 1] = {g0_, g1_, g2_, g3_, g0_, g1_, g2_, g3_, g0_};
+    static const wm_guard_fn guards[WM_RK4_MAX_GUARDS + 1] = {g0_, g1_, g2_, g3_, g0_, g1_, g2_, g3_, g0_,
+                                                              g1_, g2_, g3_, g0_, g1_, g2_, g3_, g0_};
     sys_t s;
     wm_real y[4], y0[4], ye[4], work[WM_RK4_WORK_LEN(4)], t0, h, dur, tol, t_end = 0, t_ev = 0;
     wm_rk4 r;
