@@ -99,6 +99,8 @@ typedef struct wm_hip_t {
     wm_vec2 p, v, a;   /* position (m), velocity (m/s), acceleration (m/s^2) */
 } wm_hip_t;
 
+/* Seed 004 Table A-1's intact thigh and shank (wm_segment_seed004), gravity 9.81 m/s^2. */
+WM_API wm_leg_t wm_leg_default(void);
 WM_API wm_status wm_leg_check(const wm_leg_t *leg);
 
 /* Segments of a body of mass body_mass (kg) and height (m) from Winter's anthropometry (Winter
@@ -116,6 +118,24 @@ typedef enum wm_winter_segment {
 } wm_winter_segment;
 WM_API wm_status wm_segment_winter(wm_winter_segment which, wm_real body_mass, wm_real height,
                                    wm_segment_t *out);
+/* Seed 004 Table A-1's segments (the 80 kg model of Geyer & Herr 2010 that seed 004 extends):
+   mass, length, and the inertia about the medio-lateral axis (the table's second entry: its
+   axes are x forward, y lateral, z up). The table prints no centre of mass: the thighs and the
+   intact shank take Winter 2009 Table 4.1's 0.433 of the length from the proximal joint, the
+   prosthetic shank (a pylon) its middle, the feet Geyer & Herr's 0.02 m in front of the ankle
+   on the sole line (the ankle 0.04 m from the heel of the 0.2 m foot: distal is the ball), the
+   HAT Geyer & Herr's 0.35 m above the hip (the HAT points up: distal is (0, +0.8 m)). */
+typedef enum wm_seed004_segment {
+    WM_SEED004_HAT = 0,            /* 53.5 kg, 0.8 m, 2.5 kg m^2 */
+    WM_SEED004_THIGH_INTACT,       /* 8.5 kg, 0.46 m, 0.15 kg m^2 */
+    WM_SEED004_THIGH_RESIDUAL,     /* 7.5 kg, 0.35 m, 0.15 kg m^2 */
+    WM_SEED004_SHANK_INTACT,       /* 3.5 kg, 0.46 m, 0.05 kg m^2 */
+    WM_SEED004_SHANK_PROSTHETIC,   /* 0.2 kg, 0.36 m, 0.002 kg m^2 */
+    WM_SEED004_FOOT_INTACT,        /* 1.25 kg, 0.2 m, 0.005 kg m^2 */
+    WM_SEED004_FOOT_PROSTHETIC     /* 0.55 kg, 0.2 m, 0.0016667 kg m^2 */
+} wm_seed004_segment;
+/* WM_EINVAL (NULL out), WM_EDOMAIN (an unknown segment). */
+WM_API wm_status wm_segment_seed004(wm_seed004_segment which, wm_segment_t *out);
 /* Position of a point at `local` in segment s's frame; *v_out (may be NULL) its velocity. */
 WM_API wm_vec2 wm_leg_point(const wm_leg_t *leg, const wm_hip_t *hip, const wm_real *q,
                             const wm_real *qd, int s, wm_vec2 local, wm_vec2 *v_out);
@@ -445,6 +465,8 @@ typedef struct wm_profile_t {
     int periodic;
 } wm_profile_t;
 
+/* A linear, non-periodic profile through the caller's n keyframes t[], y[] (not copied). */
+WM_API wm_profile_t wm_profile_make(const wm_real *t, const wm_real *y, int n);
 WM_API wm_status wm_profile_check(const wm_profile_t *p);
 /* Value at time tm; *yd, *ydd (may be NULL) its first and second time derivatives. */
 WM_API wm_real wm_profile_eval(const wm_profile_t *p, wm_real tm, wm_real *yd, wm_real *ydd);
@@ -537,6 +559,9 @@ typedef struct wm_gait_cost_terms {
 typedef struct wm_gait_cost_weights {
     wm_real alpha, beta, gamma, delta, epsilon;
 } wm_gait_cost_weights;
+/* Seed 004 Table I: alpha 1 s^2/m, beta 100 s/m, gamma 0.01, delta 1e5, epsilon 0 for the
+   amputee gait; epsilon 15 for the fall-prevention optimisation (fall_prevention != 0). */
+WM_API wm_gait_cost_weights wm_gait_cost_weights_default(int fall_prevention);
 WM_API wm_status wm_gait_cost_weights_check(const wm_gait_cost_weights *w);
 /* WM_EINVAL (NULL), WM_ENONFINITE (a NaN or Inf weight or term), WM_EDOMAIN (a negative
    weight), WM_ESINGULAR (t_end <= 0), WM_ERANGE (the sum overflows). */
@@ -557,6 +582,9 @@ typedef struct wm_body_t {
    one line through the pivot (as the seed's shank-foot does). */
 WM_API wm_status wm_body_check(const wm_body_t *b);
 WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n);
+/* A leg segment as a pendulum body about its proximal joint: its mass and inertia, d = |com|
+   (the segment's own mass properties, not a second copy to keep in step); all zero for NULL. */
+WM_API wm_body_t wm_body_of_segment(const wm_segment_t *seg);
 /* omega_n = sqrt(m g d / I) with I about the pivot (D-14), rad/s. */
 WM_API wm_status wm_pendulum_frequency(const wm_body_t *about_pivot, wm_real g, wm_real *omega);
 
@@ -691,6 +719,48 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
    =========================================================================================== */
 
 /* ---- planar leg ---- */
+WM_API wm_status wm_segment_seed004(wm_seed004_segment which, wm_segment_t *out)
+{
+    /* seed 004 Table A-1: mass (kg), length (m), inertia about y (kg m^2); then the centre of
+       mass (x forward, z along the segment from its proximal joint, m) of the declaration */
+    static const wm_real table[7][5] = {
+        {WM_R(53.5), WM_R(0.8), WM_R(2.5), WM_R(0.0), WM_R(0.35)},
+        {WM_R(8.5), WM_R(0.46), WM_R(0.15), WM_R(0.0), WM_R(-0.433) * WM_R(0.46)},
+        {WM_R(7.5), WM_R(0.35), WM_R(0.15), WM_R(0.0), WM_R(-0.433) * WM_R(0.35)},
+        {WM_R(3.5), WM_R(0.46), WM_R(0.05), WM_R(0.0), WM_R(-0.433) * WM_R(0.46)},
+        {WM_R(0.2), WM_R(0.36), WM_R(0.002), WM_R(0.0), WM_R(-0.18)},
+        {WM_R(1.25), WM_R(0.2), WM_R(0.005), WM_R(0.02), WM_R(0.0)},
+        {WM_R(0.55), WM_R(0.2), WM_R(0.0016667), WM_R(0.02), WM_R(0.0)},
+    };
+    const wm_real *r;
+    const unsigned i = WM_CAST(unsigned, which);
+    if (!out) return WM_EINVAL;
+    if (i > 6u) return WM_EDOMAIN;
+    r = table[i];
+    out->mass = r[0];
+    out->inertia = r[2];
+    out->com = wm_vec2_make(r[3], r[4]);
+    if (i == 0u) out->distal = wm_vec2_make(WM_R(0.0), r[1]);                /* up from the hip */
+    else if (i >= 5u) out->distal = wm_vec2_make(WM_R(0.16), WM_R(0.0));     /* the ball */
+    else out->distal = wm_vec2_make(WM_R(0.0), -r[1]);
+    return WM_OK;
+}
+
+WM_API wm_leg_t wm_leg_default(void)
+{
+    wm_leg_t leg;
+    int k;
+    leg.n = 2;
+    leg.gravity = WM_R(9.81);
+    for (k = 0; k < WM_LEG_MAX_SEGMENTS; ++k) {
+        leg.seg[k].mass = leg.seg[k].inertia = WM_R(0.0);
+        leg.seg[k].com = leg.seg[k].distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    }
+    (void)wm_segment_seed004(WM_SEED004_THIGH_INTACT, &leg.seg[0]);
+    (void)wm_segment_seed004(WM_SEED004_SHANK_INTACT, &leg.seg[1]);
+    return leg;
+}
+
 WM_API wm_status wm_segment_winter(wm_winter_segment which, wm_real body_mass, wm_real height,
                                    wm_segment_t *out)
 {
@@ -1218,10 +1288,7 @@ WM_API wm_atk_t wm_atk_default(wm_atk_spring spring)
     p.profile.a[1] = WM_R(0.02);
     p.profile.b[1] = WM_R(0.03);
     p.profile_v_eps = WM_R(0.05);                /* rad/s */
-    p.uniform.f_static = WM_R(0.25);
-    p.uniform.f_kinetic = WM_R(0.2);
-    p.uniform.c = WM_R(0.0);
-    p.uniform.v_stick = WM_R(1e-3);
+    p.uniform = wm_stiction_default();
     p.assist.k = rates[WM_CAST(unsigned, spring) < 3u ? WM_CAST(unsigned, spring) : 1u];
     p.assist_top = wm_vec2_make(WM_R(0.012), WM_R(0.01)); /* in front of and above the axis */
     p.assist_bottom = wm_vec2_make(WM_R(0.0), WM_R(-0.06));
@@ -1439,28 +1506,10 @@ WM_API void wm_knee_update(const wm_knee_t *k, wm_knee_state *s, wm_real kappa, 
 WM_API wm_swing_leg_t wm_swing_leg_default(void)
 {
     wm_swing_leg_t m;
-    int k;
-    m.leg.n = 2;
-    m.leg.gravity = WM_R(9.81);
-    for (k = 0; k < WM_LEG_MAX_SEGMENTS; ++k) {
-        m.leg.seg[k].mass = m.leg.seg[k].inertia = WM_R(0.0);
-        m.leg.seg[k].com = m.leg.seg[k].distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
-    }
-    /* seed 004 Table A-1, intact thigh: 8.5 kg, 0.46 m, 0.15 kg m^2; shank 3.5 kg, 0.46 m,
-       0.05 kg m^2; COMs at 0.433 of the length (Winter 2009, Table 4.1) */
-    m.leg.seg[0].mass = WM_R(8.5);
-    m.leg.seg[0].inertia = WM_R(0.15);
-    m.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.433) * WM_R(0.46));
-    m.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
-    m.leg.seg[1].mass = WM_R(3.5);
-    m.leg.seg[1].inertia = WM_R(0.05);
-    m.leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.433) * WM_R(0.46));
-    m.leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
-    m.thigh.n = m.hip_z.n = 0;
-    m.thigh.a0 = WM_R(0.0);
+    m.leg = wm_leg_default(); /* seed 004 Table A-1's intact thigh and shank */
+    m.thigh = m.hip_z = wm_fourier_default();
     m.hip_z.a0 = WM_R(0.9);
     m.thigh.w = m.hip_z.w = WM_R(2.0) * WM_PI; /* a 1 s stride when harmonics are added */
-    for (k = 0; k < WM_FOURIER_MAX_TERMS; ++k) m.thigh.a[k] = m.thigh.b[k] = m.hip_z.a[k] = m.hip_z.b[k] = WM_R(0.0);
     m.load = NULL;
     m.load_ctx = NULL;
     return m;
@@ -1577,6 +1626,17 @@ WM_API wm_status wm_swing_leg_advance(wm_swing_sim *s, wm_real *t, wm_real t_goa
 WM_API wm_real wm_leg_knee_flexion_rate(const wm_real *qd) { return qd ? qd[0] - qd[1] : WM_R(0.0); }
 
 /* ---- motion profiles ---- */
+WM_API wm_profile_t wm_profile_make(const wm_real *t, const wm_real *y, int n)
+{
+    wm_profile_t p;
+    p.t = t;
+    p.y = y;
+    p.n = n;
+    p.mode = WM_PROFILE_LINEAR;
+    p.periodic = 0;
+    return p;
+}
+
 WM_API wm_status wm_profile_check(const wm_profile_t *p)
 {
     int i;
@@ -1920,6 +1980,17 @@ WM_API wm_status wm_gait_cost_of_transport(wm_real energy, wm_real mass, wm_real
     return WM_OK;
 }
 
+WM_API wm_gait_cost_weights wm_gait_cost_weights_default(int fall_prevention)
+{
+    wm_gait_cost_weights w;
+    w.alpha = WM_R(1.0); /* seed 004 Table I */
+    w.beta = WM_R(100.0);
+    w.gamma = WM_R(0.01);
+    w.delta = WM_R(1e5);
+    w.epsilon = fall_prevention ? WM_R(15.0) : WM_R(0.0);
+    return w;
+}
+
 WM_API wm_status wm_gait_cost_weights_check(const wm_gait_cost_weights *w)
 {
     if (!w) return WM_EINVAL;
@@ -1954,6 +2025,17 @@ WM_API wm_status wm_body_check(const wm_body_t *b)
     if (!b) return WM_EINVAL;
     if (!wm_isfinite(b->mass) || !wm_isfinite(b->inertia) || !wm_isfinite(b->d)) return WM_ENONFINITE;
     return b->mass >= WM_R(0.0) && b->inertia >= WM_R(0.0) ? WM_OK : WM_EDOMAIN;
+}
+
+WM_API wm_body_t wm_body_of_segment(const wm_segment_t *seg)
+{
+    wm_body_t b;
+    b.mass = b.inertia = b.d = WM_R(0.0);
+    if (!seg) return b; /* the empty body */
+    b.mass = seg->mass;
+    b.inertia = seg->inertia;
+    b.d = wm_vec2_norm(seg->com);
+    return b;
 }
 
 WM_API wm_body_t wm_pendulum_combine(const wm_body_t *bodies, int n)
@@ -2132,9 +2214,7 @@ WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
     m.ankle_stop = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
     m.ankle_stop.k = WM_R(500.0);
     m.ankle_stop.c = WM_R(5.0);
-    m.hip_pd.kp = WM_R(600.0); /* ours */
-    m.hip_pd.kd = WM_R(40.0);
-    m.hip_pd.tau_max = WM_R(0.0);
+    m.hip_pd = wm_pd_default(); /* ours */
     m.stride_period = WM_R(1.1);
     m.ground_z = WM_R(0.0);
     return m;

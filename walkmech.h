@@ -439,6 +439,8 @@ typedef struct wm_mb_frame {
 } wm_mb_frame;
 #define WM_MB_FRAMES(n) ((n) + 1)
 
+/* An empty tree on a fixed base with Earth's gravity (9.81 m/s^2): set body and n (and base). */
+WM_API wm_mb_t wm_mb_default(void);
 WM_API wm_status wm_mb_check(const wm_mb_t *m);
 /* Coordinates and the index in q of frame f's angle (-1 for a base that is not floating). */
 WM_API int wm_mb_dof(const wm_mb_t *m);
@@ -503,6 +505,8 @@ typedef struct wm_spring_t {
     wm_spring_mode mode;
 } wm_spring_t;
 
+/* Bidirectional, k = 0, no preload, free length 0: the neutral spring, to fill in. */
+WM_API wm_spring_t wm_spring_default(void);
 WM_API wm_status wm_spring_check(const wm_spring_t *p);
 /* f = preload + k (x - x0), then cut to the sign the mode allows (Hooke). */
 WM_API wm_force wm_spring_linear(const wm_spring_t *p, wm_real x);
@@ -523,6 +527,9 @@ typedef struct wm_progressive_t {
                                               the engagement points of stages 1.. (seed s1, s2) */
 } wm_progressive_t;
 
+/* Seed 000 sec III-B's C2 as printed: k0 5, k1 10, k2 20, k3 40 kN/m, thresholds 0, 10, 20 mm,
+   zero length 0. */
+WM_API wm_progressive_t wm_progressive_default(void);
 WM_API wm_status wm_progressive_check(const wm_progressive_t *p);
 /* As printed in seed 000 sec III-B: in the band s[j] < x <= s[j+1] the force is
    (k[0] + ... + k[j]) (x - x0); below s[0] it is k_low (x - x0). It jumps at every threshold
@@ -560,6 +567,9 @@ typedef struct wm_coulomb_viscous_t {
     int passive_clamp; /* 0: as printed; non-zero: never inject energy */
 } wm_coulomb_viscous_t;
 
+/* No force (a = b = 0, to fill in), v_eps 1e-5 m/s (the 3R60 elements' width, our choice),
+   as printed (no clamp). */
+WM_API wm_coulomb_viscous_t wm_coulomb_viscous_default(void);
 WM_API wm_status wm_coulomb_viscous_check(const wm_coulomb_viscous_t *p);
 WM_API wm_force wm_damper_coulomb_viscous(const wm_coulomb_viscous_t *p, wm_real v);
 
@@ -581,6 +591,9 @@ typedef struct wm_stribeck_t {
     wm_real v_eps;    /* sign regularisation width, m/s, > 0 */
 } wm_stribeck_t;
 
+/* No force (f_c = f_s = c = 0, to fill in); v_s 0.01 m/s and v_eps 1e-4 m/s are OUR
+   ASSUMPTIONS (Stribeck velocities of lubricated contacts run 1e-3 .. 1e-2 m/s). */
+WM_API wm_stribeck_t wm_stribeck_default(void);
 WM_API wm_status wm_stribeck_check(const wm_stribeck_t *p);
 WM_API wm_force wm_friction_stribeck(const wm_stribeck_t *p, wm_real v);
 
@@ -609,6 +622,9 @@ typedef struct wm_stiction_state {
     wm_real v_prev;     /* velocity at the previous step (for the sign-change test) */
 } wm_stiction_state;
 
+/* The All-Terrain knee's uniform friction (OUR ILLUSTRATIVE CHOICE, seed 003 prints none):
+   0.25 N m static, 0.2 N m kinetic, no viscous part, stick window 1e-3 rad/s. */
+WM_API wm_stiction_t wm_stiction_default(void);
 WM_API wm_status wm_stiction_check(const wm_stiction_t *p);
 /* Updates *st and returns the friction; st is in/out, nothing else is touched. */
 WM_API wm_force wm_friction_stiction(const wm_stiction_t *p, wm_stiction_state *st, wm_real v,
@@ -627,6 +643,8 @@ typedef struct wm_fourier_t {
     wm_real b[WM_FOURIER_MAX_TERMS];    /* sine coefficients */
 } wm_fourier_t;
 
+/* The zero series: n = 0, a0 = 0, w = 1, every coefficient 0. */
+WM_API wm_fourier_t wm_fourier_default(void);
 WM_API wm_status wm_fourier_check(const wm_fourier_t *p);
 /* Returns f(q); *d1 = f'(q) and *d2 = f''(q) when not NULL. */
 WM_API wm_real wm_fourier_eval(const wm_fourier_t *p, wm_real q, wm_real *d1, wm_real *d2);
@@ -653,6 +671,9 @@ typedef struct wm_hunt_crossley_t {
                          lambda = 3 k (1 - e^2) / (4 v_impact) for a restitution e */
 } wm_hunt_crossley_t;
 
+/* The WalkMECH leg's ground (OUR ASSUMPTION): k = 2e6 N/m^1.5, n = 1.5 (Hertz), lambda =
+   2e6 N s/m^2.5 (Lankarani-Nikravesh: a restitution of about 0.5 at 0.6 m/s). */
+WM_API wm_hunt_crossley_t wm_hunt_crossley_default(void);
 WM_API wm_status wm_hunt_crossley_check(const wm_hunt_crossley_t *p);
 WM_API wm_force wm_contact_hunt_crossley(const wm_hunt_crossley_t *p, wm_real d, wm_real d_dot);
 
@@ -681,6 +702,9 @@ typedef struct wm_circle_contact {
     wm_real dz;       /* seed 000 eq 10: point.z - ground_z = -d */
 } wm_circle_contact;
 
+/* The WalkMECH foot's heel (OUR ASSUMPTION): r = 2 cm, attached 5 cm behind and 8 cm below the
+   ankle. */
+WM_API wm_circle_t wm_circle_default(void);
 WM_API wm_status wm_circle_check(const wm_circle_t *c);
 /* origin, theta: the body frame's position (m) and angle (rad, counter-clockwise);
    v, omega: its velocity (m/s) and angular velocity (rad/s). */
@@ -710,6 +734,9 @@ typedef struct wm_pd_t {
     wm_real tau_max;  /* |tau| limit, N m, > 0; 0 means no limit */
 } wm_pd_t;
 
+/* The WalkMECH leg's hip tracking (OUR ASSUMPTION): K = 600 N m/rad, C = 40 N m s/rad, no
+   saturation. */
+WM_API wm_pd_t wm_pd_default(void);
 WM_API wm_status wm_pd_check(const wm_pd_t *p);
 /* The torque applied to the joint (drives q towards q_ref); df_dx = d tau/d q,
    df_dv = d tau/d q' (zero while saturated). */
@@ -1931,21 +1958,112 @@ WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm
 /* ---- WalkMECH ---- */
 /* Fills *p with the defaults (the leg's default builds its device in place with it, which keeps
    that function's frame under 1 KiB even at -O0). */
+/* ---- parameter defaults (their sources are in the declarations) ---- */
+WM_API wm_mb_t wm_mb_default(void)
+{
+    wm_mb_t m;
+    m.n = 0;
+    m.body = NULL;
+    m.base = WM_MB_FIXED;
+    m.base_mass = m.base_inertia = WM_R(0.0);
+    m.base_com = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    m.gravity = WM_R(9.81);
+    return m;
+}
+
+WM_API wm_spring_t wm_spring_default(void)
+{
+    wm_spring_t p;
+    p.k = p.x0 = p.preload = WM_R(0.0);
+    p.mode = WM_SPRING_BIDIRECTIONAL;
+    return p;
+}
+
+WM_API wm_progressive_t wm_progressive_default(void)
+{
+    wm_progressive_t p;
+    int i;
+    p.n_stages = 3; /* seed 000 sec III-B */
+    p.x0 = WM_R(0.0);
+    p.k_low = WM_R(5e3);
+    for (i = 0; i < WM_PROGRESSIVE_MAX_STAGES; ++i) p.k[i] = p.s[i] = WM_R(0.0);
+    p.k[0] = WM_R(10e3);
+    p.k[1] = WM_R(20e3);
+    p.k[2] = WM_R(40e3);
+    p.s[1] = WM_R(0.01);
+    p.s[2] = WM_R(0.02);
+    return p;
+}
+
+WM_API wm_coulomb_viscous_t wm_coulomb_viscous_default(void)
+{
+    wm_coulomb_viscous_t p;
+    p.a_comp = p.b_comp = p.a_ext = p.b_ext = WM_R(0.0);
+    p.v_eps = WM_R(1e-5);
+    p.passive_clamp = 0;
+    return p;
+}
+
+WM_API wm_stribeck_t wm_stribeck_default(void)
+{
+    wm_stribeck_t p;
+    p.f_c = p.f_s = p.c = WM_R(0.0);
+    p.v_s = WM_R(0.01);
+    p.v_eps = WM_R(1e-4);
+    return p;
+}
+
+WM_API wm_stiction_t wm_stiction_default(void)
+{
+    wm_stiction_t p;
+    p.f_static = WM_R(0.25);
+    p.f_kinetic = WM_R(0.2);
+    p.c = WM_R(0.0);
+    p.v_stick = WM_R(1e-3);
+    return p;
+}
+
+WM_API wm_fourier_t wm_fourier_default(void)
+{
+    wm_fourier_t p;
+    int k;
+    p.n = 0;
+    p.a0 = WM_R(0.0);
+    p.w = WM_R(1.0);
+    for (k = 0; k < WM_FOURIER_MAX_TERMS; ++k) p.a[k] = p.b[k] = WM_R(0.0);
+    return p;
+}
+
+WM_API wm_hunt_crossley_t wm_hunt_crossley_default(void)
+{
+    wm_hunt_crossley_t p;
+    p.k = WM_R(2e6);
+    p.n = WM_R(1.5);
+    p.lambda = WM_R(2e6);
+    return p;
+}
+
+WM_API wm_circle_t wm_circle_default(void)
+{
+    wm_circle_t c;
+    c.attach = wm_vec2_make(WM_R(-0.05), WM_R(-0.08));
+    c.r = WM_R(0.02);
+    return c;
+}
+
+WM_API wm_pd_t wm_pd_default(void)
+{
+    wm_pd_t p;
+    p.kp = WM_R(600.0);
+    p.kd = WM_R(40.0);
+    p.tau_max = WM_R(0.0);
+    return p;
+}
+
 static inline void wm_walkmech_fill_default_(wm_walkmech_t *p_)
 {
 #define p (*p_)
-    int i;
-    /* C2: k0 5, k1 10, k2 20, k3 40 kN/m; thresholds 0, 10 mm, 20 mm; zero length 0 */
-    p.c2.n_stages = 3;
-    p.c2.x0 = WM_R(0.0);
-    p.c2.k_low = WM_R(5e3);
-    p.c2.k[0] = WM_R(10e3);
-    p.c2.k[1] = WM_R(20e3);
-    p.c2.k[2] = WM_R(40e3);
-    p.c2.s[0] = WM_R(0.0);
-    p.c2.s[1] = WM_R(0.01);
-    p.c2.s[2] = WM_R(0.02);
-    for (i = 3; i < WM_PROGRESSIVE_MAX_STAGES; ++i) p.c2.k[i] = p.c2.s[i] = WM_R(0.0);
+    p.c2 = wm_progressive_default(); /* seed 000 sec III-B */
     p.c2_printed = 0;
     p.c3_k = WM_R(100e3);   /* with a 5 cm lever: 250 N m/rad, about a human ankle's in stance */
     p.c3_x0 = WM_R(0.0);
@@ -1959,17 +2077,14 @@ static inline void wm_walkmech_fill_default_(wm_walkmech_t *p_)
     p.slider_front_inner = WM_R(0.03);
     p.slider_front_outer = WM_R(0.05);
     p.release_ankle = WM_R(0.0);
-    p.heel.attach = wm_vec2_make(WM_R(-0.05), WM_R(-0.08)); /* heel 5 cm behind, 8 cm below */
-    p.heel.r = WM_R(0.02);
+    p.heel = wm_circle_default(); /* heel 5 cm behind, 8 cm below */
     p.toe.attach = wm_vec2_make(WM_R(0.15), WM_R(-0.08));
     p.toe.r = WM_R(0.015);
     p.contact_printed = 0;
     p.ground_k = WM_R(1e5);
     p.ground_l = WM_R(500.0);
     p.ground_mu = WM_R(500.0);
-    p.ground_hc.k = WM_R(2e6);
-    p.ground_hc.n = WM_R(1.5);
-    p.ground_hc.lambda = WM_R(2e6); /* Lankarani-Nikravesh: e ~ 0.5 at 0.6 m/s */
+    p.ground_hc = wm_hunt_crossley_default(); /* Lankarani-Nikravesh: e ~ 0.5 at 0.6 m/s */
     p.ground_mu_coulomb = WM_R(0.8);
     p.ground_v_eps = WM_R(0.05);
 #undef p

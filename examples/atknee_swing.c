@@ -60,16 +60,18 @@ static swing_result run_cadence(const char *name, const char *path, double caden
     if (n_to < 1) return res;
     res.toe_off_pct = 2.0 * to_idx[0];
 
-    p.leg.seg[0].mass = WM_R(8.75); /* Table 6-1; prescribed */
-    p.leg.seg[0].inertia = WM_R(0.15);
-    p.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.19));
-    p.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.44));
-    parts[0].mass = WM_R(0.7646); /* shank: uniform rod of 0.407 m */
-    parts[0].d = WM_R(0.2035);
-    parts[0].inertia = WM_R(0.7646) * WM_R(0.407) * WM_R(0.407) / WM_R(12.0);
-    parts[1].mass = WM_R(0.98); /* foot: 0.25 x 0.094 m box */
-    parts[1].d = WM_R(0.44);
-    parts[1].inertia = WM_R(0.98) * (WM_R(0.0625) + WM_R(0.008836)) / WM_R(12.0);
+    p.leg.seg[0] = (wm_segment_t){/* Table 6-1; prescribed */
+                                  .mass = WM_R(8.75), .inertia = WM_R(0.15),
+                                  .com = {.x = WM_R(0.0), .z = WM_R(-0.19)},
+                                  .distal = {.x = WM_R(0.0), .z = WM_R(-0.44)}};
+    /* shank: uniform rod of 0.407 m */
+    parts[0] = (wm_body_t){.mass = WM_R(0.7646),
+                           .inertia = WM_R(0.7646) * WM_R(0.407) * WM_R(0.407) / WM_R(12.0),
+                           .d = WM_R(0.2035)};
+    /* foot: 0.25 x 0.094 m box */
+    parts[1] = (wm_body_t){.mass = WM_R(0.98),
+                           .inertia = WM_R(0.98) * (WM_R(0.0625) + WM_R(0.008836)) / WM_R(12.0),
+                           .d = WM_R(0.44)};
     shank = wm_pendulum_combine(parts, 2);
     p.leg.seg[1].mass = shank.mass;
     p.leg.seg[1].com = wm_vec2_make(WM_R(0.0), -shank.d);

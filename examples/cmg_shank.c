@@ -96,15 +96,10 @@ int main(int argc, char **argv)
     p.cmg = wm_cmg_default();
     p.gains = wm_cmg_gains_default();
     wm_cmg_inertia_matrix(&p.cmg, p.cmg.gamma0, I);
-    parts[0].mass = WM_R(0.2); /* Table A-1, D-18 */
-    parts[0].inertia = WM_R(0.002);
-    parts[0].d = WM_R(0.2);
-    parts[1].mass = WM_R(0.55);
-    parts[1].inertia = WM_R(0.0016667);
-    parts[1].d = WM_R(0.46);
-    parts[2].mass = p.cmg.mass;
-    parts[2].inertia = I[4];
-    parts[2].d = WM_R(0.2) + p.cmg.d_below_com;
+    /* Table A-1 and D-18: the prosthetic shank, the foot, the CMG */
+    parts[0] = (wm_body_t){.mass = WM_R(0.2), .inertia = WM_R(0.002), .d = WM_R(0.2)};
+    parts[1] = (wm_body_t){.mass = WM_R(0.55), .inertia = WM_R(0.0016667), .d = WM_R(0.46)};
+    parts[2] = (wm_body_t){.mass = p.cmg.mass, .inertia = I[4], .d = WM_R(0.2) + p.cmg.d_below_com};
     all = wm_pendulum_combine(parts, 3);
     p.inertia = all.inertia;
     p.mgd = all.mass * WM_R(9.81) * all.d;

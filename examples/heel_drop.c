@@ -94,14 +94,14 @@ int main(int argc, char **argv)
     m.mass = WM_R(1.0);
     m.inertia = WM_R(0.01);
     m.g = WM_R(9.81);
-    m.heel.attach = wm_vec2_make(WM_R(-0.06), WM_R(-0.06)); /* circle centre at (-0.06, -0.04) */
-    m.heel.r = WM_R(0.02);
-    m.toe.attach = wm_vec2_make(WM_R(0.12), WM_R(-0.06));
-    m.toe.r = WM_R(0.02);
-    m.ground.k = WM_R(1e6);      /* N/m^1.5: about 4 mm of sole compression at 1 m/s */
-    m.ground.n = WM_R(1.5);      /* Hertz */
-    /* N s/m^2.5: Lankarani & Nikravesh 3 k (1 - e^2) / (4 v) for e = 0.3 at 0.6 m/s */
-    m.ground.lambda = WM_R(1.1e6);
+    /* heel circle centre at (-0.06, -0.04) */
+    m.heel = (wm_circle_t){.attach = {.x = WM_R(-0.06), .z = WM_R(-0.06)}, .r = WM_R(0.02)};
+    m.toe = (wm_circle_t){.attach = {.x = WM_R(0.12), .z = WM_R(-0.06)}, .r = WM_R(0.02)};
+    m.ground = (wm_hunt_crossley_t){
+        .k = WM_R(1e6), /* N/m^1.5: about 4 mm of sole compression at 1 m/s */
+        .n = WM_R(1.5), /* Hertz */
+        /* N s/m^2.5: Lankarani & Nikravesh 3 k (1 - e^2) / (4 v) for e = 0.3 at 0.6 m/s */
+        .lambda = WM_R(1.1e6)};
     m.mu = WM_R(0.8);
     m.v_eps = WM_R(0.05); /* wide enough that friction is not stiff at h = 0.1 ms */
     if (wm_hunt_crossley_check(&m.ground) != WM_OK) return 1;

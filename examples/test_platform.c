@@ -174,10 +174,10 @@ int main(int argc, char **argv)
         ref_thigh[i] = (double)et[i];
     }
 
-    p.leg.seg[0].mass = WM_R(8.5); /* prescribed: its mass does not move the shank */
-    p.leg.seg[0].inertia = WM_R(0.15);
-    p.leg.seg[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
-    p.leg.seg[0].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.46));
+    p.leg.seg[0] = (wm_segment_t){/* prescribed: its mass does not move the shank */
+                                  .mass = WM_R(8.5), .inertia = WM_R(0.15),
+                                  .com = {.x = WM_R(0.0), .z = WM_R(-0.2)},
+                                  .distal = {.x = WM_R(0.0), .z = WM_R(-0.46)}};
     p.leg.seg[1].mass = WM_R(0.75);
     p.leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.293) / WM_R(0.75)); /* D-19: 0.3907 m */
     /* about its own COM: D-18's 0.128047 kg m^2 about the knee minus m d^2 */

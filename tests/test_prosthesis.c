@@ -993,6 +993,61 @@ static void test_walkmech_leg_knee(void)
     CHECK_NEAR(guards[8](WM_R(0.0), y, &sim), 1.0, 0.0); /* no knee: never crosses */
 }
 
+/* The parameter defaults and presets of prosthesis.h, with their sources' numbers by hand. */
+static void test_prosthesis_defaults(void)
+{
+    const wm_leg_t leg = wm_leg_default();
+    const wm_gait_cost_weights w = wm_gait_cost_weights_default(0), wf = wm_gait_cost_weights_default(1);
+    const wm_real t[2] = {WM_R(0.0), WM_R(1.0)}, yk[2] = {WM_R(0.0), WM_R(2.0)};
+    const wm_profile_t pr = wm_profile_make(t, yk, 2);
+    const wm_gait_cost_terms c = {WM_R(0.5), WM_R(1.1), WM_R(1.2), WM_R(3.0), WM_R(30.0), WM_R(30.0), WM_R(2.0)};
+    wm_segment_t sg;
+    wm_body_t b;
+    wm_real j = WM_R(0.0);
+    SECTION("prosthesis defaults: seed 004 Table A-1 segments, Table I weights, profiles, bodies");
+    CHECK_EQ_INT(wm_segment_seed004(WM_SEED004_THIGH_INTACT, &sg), WM_OK);
+    CHECK_NEAR(sg.mass, 8.5, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.inertia, 0.15, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.com.z, -0.433 * 0.46, TOL(1e-15, 1e-7));
+    CHECK_NEAR(sg.distal.z, -0.46, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_segment_seed004(WM_SEED004_HAT, &sg), WM_OK);
+    CHECK_NEAR(sg.mass, 53.5, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.inertia, 2.5, TOL(0.0, 1e-5)); /* about the medio-lateral axis */
+    CHECK_NEAR(sg.com.z, 0.35, TOL(0.0, 1e-5));  /* above the hip (Geyer & Herr 2010) */
+    CHECK_NEAR(sg.distal.z, 0.8, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_segment_seed004(WM_SEED004_SHANK_PROSTHETIC, &sg), WM_OK);
+    CHECK_NEAR(sg.mass, 0.2, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.com.z, -0.18, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_segment_seed004(WM_SEED004_FOOT_PROSTHETIC, &sg), WM_OK);
+    CHECK_NEAR(sg.mass, 0.55, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.com.x, 0.02, TOL(0.0, 1e-5));
+    CHECK_NEAR(sg.distal.x, 0.16, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_segment_seed004(WM_CAST(wm_seed004_segment, 7), &sg), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_segment_seed004(WM_SEED004_HAT, NULL), WM_EINVAL);
+    /* the default leg: the intact thigh and shank */
+    CHECK_EQ_INT(wm_leg_check(&leg), WM_OK);
+    CHECK_EQ_INT(leg.n, 2);
+    CHECK_NEAR(leg.seg[1].mass, 3.5, TOL(0.0, 1e-5));
+    CHECK_NEAR(leg.seg[1].inertia, 0.05, TOL(0.0, 1e-5));
+    /* a segment as a pendulum body: d = 0.433 x 0.46 = 0.19918 m */
+    b = wm_body_of_segment(&leg.seg[0]);
+    CHECK_EQ_INT(wm_body_check(&b), WM_OK);
+    CHECK_NEAR(b.d, 0.19918, TOL(1e-12, 1e-6));
+    CHECK_NEAR(b.mass, 8.5, TOL(0.0, 1e-5));
+    b = wm_body_of_segment(NULL);
+    CHECK_NEAR(b.mass + b.inertia + b.d, 0.0, 0.0);
+    /* Table I; J = 1 x 0.5 + 100 x |1.1 - 1.2| + 0.01 x 3 + 1e5 x (30/30 - 1) + 0 = 10.53 */
+    CHECK_EQ_INT(wm_gait_cost_weights_check(&w), WM_OK);
+    CHECK_NEAR(w.beta, 100.0, TOL(0.0, 1e-5));
+    CHECK_NEAR(w.epsilon, 0.0, 0.0);
+    CHECK_NEAR(wf.epsilon, 15.0, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_gait_cost(&w, &c, &j), WM_OK);
+    CHECK_NEAR(j, 10.53, TOL(1e-9, 1e-4));
+    /* a linear profile through (0, 0), (1, 2): 1 at 0.5 */
+    CHECK_EQ_INT(wm_profile_check(&pr), WM_OK);
+    CHECK_NEAR(wm_profile_eval(&pr, WM_R(0.5), NULL, NULL), 1.0, TOL(1e-15, 1e-7));
+}
+
 int main(void)
 {
     test_leg_dynamics();
@@ -1001,5 +1056,6 @@ int main(void)
     test_metrics();
     test_walkmech_leg();
     test_walkmech_leg_knee();
+    test_prosthesis_defaults();
     return CHECK_DONE();
 }

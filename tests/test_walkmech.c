@@ -828,6 +828,68 @@ static void test_walkmech_elements(void)
     }
 }
 
+/* The parameter defaults: each passes its check, with the numbers of its source by hand. */
+static void test_defaults(void)
+{
+    const wm_spring_t sp = wm_spring_default();
+    const wm_progressive_t pr = wm_progressive_default();
+    const wm_coulomb_viscous_t cv = wm_coulomb_viscous_default();
+    const wm_stribeck_t sb = wm_stribeck_default();
+    const wm_stiction_t sc = wm_stiction_default();
+    const wm_fourier_t fo = wm_fourier_default();
+    const wm_hunt_crossley_t hc = wm_hunt_crossley_default();
+    const wm_circle_t ci = wm_circle_default();
+    const wm_pd_t pd = wm_pd_default();
+    const wm_walkmech_t dev = wm_walkmech_default();
+    wm_mb_t mb = wm_mb_default();
+    wm_mb_body_t body;
+    int i, same = 1;
+    SECTION("parameter defaults");
+    CHECK_EQ_INT(wm_spring_check(&sp), WM_OK);
+    CHECK_NEAR(wm_spring_linear(&sp, WM_R(0.3)).f, 0.0, 0.0); /* neutral */
+    CHECK_EQ_INT(wm_progressive_check(&pr), WM_OK);
+    /* seed 000 C2 (continuous reading): 10e3 x 0.015 + 20e3 x (0.015 - 0.01) = 250 N; below
+       zero k0 = 5e3: 5e3 x -0.01 = -50 N; 0.025: 250 + 100 + 300 + 40e3 x 0.005 = 850 N */
+    CHECK_NEAR(wm_spring_progressive(&pr, WM_R(0.015)).f, 250.0, TOL(1e-9, 1e-3));
+    CHECK_NEAR(wm_spring_progressive(&pr, -WM_R(0.01)).f, -50.0, TOL(1e-9, 1e-3));
+    CHECK_NEAR(wm_spring_progressive(&pr, WM_R(0.025)).f, 10e3 * 0.025 + 20e3 * 0.015 + 40e3 * 0.005,
+               TOL(1e-9, 1e-3));
+    /* the WalkMECH device's C2 is this one (one place) */
+    same &= dev.c2.n_stages == pr.n_stages && wm_exactly_(dev.c2.k_low, pr.k_low);
+    for (i = 0; i < WM_PROGRESSIVE_MAX_STAGES; ++i)
+        same &= wm_exactly_(dev.c2.k[i], pr.k[i]) && wm_exactly_(dev.c2.s[i], pr.s[i]);
+    CHECK(same);
+    CHECK_EQ_INT(wm_coulomb_viscous_check(&cv), WM_OK);
+    CHECK_NEAR(wm_damper_coulomb_viscous(&cv, WM_R(0.01)).f, 0.0, 0.0);
+    CHECK_NEAR(cv.v_eps, 1e-5, TOL(0.0, 1e-12));
+    CHECK_EQ_INT(wm_stribeck_check(&sb), WM_OK);
+    CHECK_NEAR(wm_friction_stribeck(&sb, WM_R(0.01)).f, 0.0, 0.0);
+    CHECK_EQ_INT(wm_stiction_check(&sc), WM_OK);
+    CHECK_NEAR(sc.f_static, 0.25, TOL(0.0, 1e-5));
+    CHECK_NEAR(sc.f_kinetic, 0.2, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_fourier_check(&fo), WM_OK);
+    CHECK_NEAR(wm_fourier_eval(&fo, WM_R(1.3), NULL, NULL), 0.0, 0.0);
+    CHECK_EQ_INT(wm_hunt_crossley_check(&hc), WM_OK);
+    /* 2e6 (1e-3)^1.5 = 63.2456 N at rest */
+    CHECK_NEAR(wm_contact_hunt_crossley(&hc, WM_R(1e-3), WM_R(0.0)).f, 63.245553203367585, TOL(1e-9, 1e-3));
+    CHECK_NEAR(dev.ground_hc.k, 2e6, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_circle_check(&ci), WM_OK);
+    CHECK_NEAR(ci.r, 0.02, TOL(0.0, 1e-5));
+    CHECK_NEAR(dev.heel.attach.x, -0.05, TOL(0.0, 1e-5));
+    CHECK_EQ_INT(wm_pd_check(&pd), WM_OK);
+    CHECK_NEAR(wm_pd_torque(&pd, WM_R(0.1), WM_R(0.0), WM_R(0.0), WM_R(0.0)).f, 60.0, TOL(1e-12, 1e-5));
+    /* the empty tree needs its bodies; one pendulum body makes it whole */
+    CHECK_EQ_INT(wm_mb_check(&mb), WM_EDOMAIN);
+    CHECK_NEAR(mb.gravity, 9.81, TOL(0.0, 1e-5));
+    memset(&body, 0, sizeof body);
+    body.parent = -1;
+    body.mass = WM_R(1.0);
+    body.com = wm_vec2_make(WM_R(0.0), -WM_R(0.5));
+    mb.body = &body;
+    mb.n = 1;
+    CHECK_EQ_INT(wm_mb_check(&mb), WM_OK);
+}
+
 int main(void)
 {
     test_status();
@@ -840,5 +902,6 @@ int main(void)
     test_pd();
     test_derivatives();
     test_walkmech_elements();
+    test_defaults();
     return CHECK_DONE();
 }

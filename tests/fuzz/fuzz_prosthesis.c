@@ -373,7 +373,32 @@ static void fuzz_series(fz_t *f)
 
 static void fuzz_misc(fz_t *f)
 {
-    const int op = fz_int(f, 0, 2);
+    const int op = fz_int(f, 0, 3);
+    if (op == 3) { /* the defaults and presets */
+        const wm_leg_t leg = wm_leg_default();
+        const wm_gait_cost_weights w = wm_gait_cost_weights_default(fz_int(f, 0, 1));
+        wm_real t[FZ_MAXN], y[FZ_MAXN];
+        wm_profile_t p;
+        wm_segment_t sg;
+        wm_body_t b;
+        int i, n = fz_int(f, -1, FZ_MAXN);
+        FZ_MUST(wm_leg_check(&leg) == WM_OK && wm_gait_cost_weights_check(&w) == WM_OK);
+        sg.mass = fz_real(f);
+        sg.inertia = fz_real(f);
+        sg.com = wm_vec2_make(fz_real(f), fz_real(f));
+        sg.distal = wm_vec2_make(fz_real(f), fz_real(f));
+        if (wm_segment_seed004(WM_CAST(wm_seed004_segment, fz_int(f, -1, 8)), &sg) == WM_OK)
+            FZ_MUST(fz_finite(sg.mass) && sg.mass > 0 && fz_finite(sg.com.z) && fz_finite(sg.distal.x));
+        b = wm_body_of_segment(&sg);
+        FZ_FINITE_IF_PHYSICAL(f, b.d);
+        for (i = 0; i < FZ_MAXN; ++i) {
+            t[i] = fz_real(f);
+            y[i] = fz_real(f);
+        }
+        p = wm_profile_make(t, y, n);
+        if (wm_profile_check(&p) == WM_OK) FZ_FINITE_IF_PHYSICAL(f, wm_profile_eval(&p, fz_real(f), NULL, NULL));
+        return;
+    }
     if (op == 0) {
         wm_body_t bodies[4], c;
         wm_real w;

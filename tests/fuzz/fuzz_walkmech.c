@@ -191,11 +191,40 @@ static void fuzz_multibody(fz_t *f)
     for (i = 0; i < m.n; ++i) FZ_FINITE_IF_PHYSICAL(f, ab[i] - q[i]);
 }
 
+/* every default passes its check, and its law answers fuzzed inputs with finite values */
+static void fuzz_defaults(fz_t *f, wm_real x, wm_real v)
+{
+    const wm_spring_t sp = wm_spring_default();
+    const wm_progressive_t pr = wm_progressive_default();
+    const wm_coulomb_viscous_t cv = wm_coulomb_viscous_default();
+    const wm_stribeck_t sb = wm_stribeck_default();
+    const wm_stiction_t sc = wm_stiction_default();
+    const wm_fourier_t fo = wm_fourier_default();
+    const wm_hunt_crossley_t hc = wm_hunt_crossley_default();
+    const wm_circle_t ci = wm_circle_default();
+    const wm_pd_t pd = wm_pd_default();
+    const wm_mb_t mb = wm_mb_default();
+    wm_stiction_state st = {WM_SLIP, WM_R(0.0)};
+    FZ_MUST(wm_spring_check(&sp) == WM_OK && wm_progressive_check(&pr) == WM_OK &&
+            wm_coulomb_viscous_check(&cv) == WM_OK && wm_stribeck_check(&sb) == WM_OK &&
+            wm_stiction_check(&sc) == WM_OK && wm_fourier_check(&fo) == WM_OK &&
+            wm_hunt_crossley_check(&hc) == WM_OK && wm_circle_check(&ci) == WM_OK &&
+            wm_pd_check(&pd) == WM_OK && wm_mb_check(&mb) == WM_EDOMAIN);
+    fz_force(f, wm_spring_linear(&sp, x));
+    fz_force(f, wm_spring_progressive(&pr, x));
+    fz_force(f, wm_damper_coulomb_viscous(&cv, v));
+    fz_force(f, wm_friction_stribeck(&sb, v));
+    fz_force(f, wm_friction_stiction(&sc, &st, v, x));
+    FZ_FINITE_IF_PHYSICAL(f, wm_fourier_eval(&fo, x, NULL, NULL));
+    fz_force(f, wm_contact_hunt_crossley(&hc, x, v));
+    fz_force(f, wm_pd_torque(&pd, x, v, fz_real(f), fz_real(f)));
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fz_t f = fz_begin(data, size);
-    const int which = fz_int(&f, 0, 11);
+    const int which = fz_int(&f, 0, 12);
     wm_real x = fz_real(&f), v = fz_real(&f);
     switch (which) {
     case 0: {
@@ -384,6 +413,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         break;
     }
     case 10: fuzz_multibody(&f); break;
+    case 12: fuzz_defaults(&f, x, v); break;
     default: fuzz_rk4(&f); break;
     }
     return 0;
