@@ -387,7 +387,8 @@ WM_API wm_status wm_rk4_advance(const wm_rk4 *s, wm_time *t, wm_real duration, w
    o_i + R(theta_i) local, where o_i is body i's joint and R the planar rotation; a body's frame
    coincides with the world's when theta_i = 0, so a segment hanging straight down has its
    distal joint at (0, -L). Relative joint angles (MuJoCo's, OpenSim's hinges) are
-   theta_i - theta_parent: wm_mb_relative / wm_mb_absolute convert.
+   theta_i - theta_parent: wm_mb_relative / wm_mb_absolute convert. In MuJoCo (x forward, z up)
+   that is a hinge about axis 0 -1 0; a hinge about +y turns the other way (negate).
    The base (frame 0) is
      WM_MB_FIXED       at the origin, angle 0;
      WM_MB_PRESCRIBED  moving as wm_mb_base_motion says (position, velocity, acceleration, angle,

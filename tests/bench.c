@@ -154,9 +154,12 @@ typedef struct {
 static void hip_thigh_(wm_real t, wm_hip_t *hip, wm_real *th, wm_real *thd, wm_real *thdd)
 {
     const wm_real w = WM_R(2.0) * WM_PI; /* 1 Hz: a stride */
-    hip->p = wm_vec2_make(WM_R(1.2) * t, WM_R(0.9) + WM_R(0.02) * wm_sin(WM_R(2.0) * w * t));
-    hip->v = wm_vec2_make(WM_R(1.2), WM_R(0.04) * w * wm_cos(WM_R(2.0) * w * t));
-    hip->a = wm_vec2_make(WM_R(0.0), -WM_R(0.08) * w * w * wm_sin(WM_R(2.0) * w * t));
+    /* the hip surges and bobs twice a stride (the surge breaks the fore-aft mirror symmetry, so
+       that a peer with the opposite angle sense would disagree) */
+    const wm_real s2 = wm_sin(WM_R(2.0) * w * t), c2 = wm_cos(WM_R(2.0) * w * t);
+    hip->p = wm_vec2_make(WM_R(1.2) * t + WM_R(0.01) * s2, WM_R(0.9) + WM_R(0.02) * s2);
+    hip->v = wm_vec2_make(WM_R(1.2) + WM_R(0.02) * w * c2, WM_R(0.04) * w * c2);
+    hip->a = wm_vec2_make(-WM_R(0.04) * w * w * s2, -WM_R(0.08) * w * w * s2);
     *th = WM_R(0.4) * wm_sin(w * t);
     *thd = WM_R(0.4) * w * wm_cos(w * t);
     *thdd = -WM_R(0.4) * w * w * wm_sin(w * t);

@@ -32,7 +32,8 @@ def perp(v):
 
 
 def rhs(t, y):
-    a_hip = np.array([0.0, -0.08 * W * W * np.sin(2.0 * W * t)])
+    s2 = np.sin(2.0 * W * t)
+    a_hip = np.array([-0.04 * W * W * s2, -0.08 * W * W * s2])
     th = 0.4 * np.sin(W * t)
     thd = 0.4 * W * np.cos(W * t)
     thdd = -0.4 * W * W * np.sin(W * t)

@@ -7,7 +7,8 @@
    applies the generalised forces that give those joints the prescribed accelerations
    (partitioned equations of motion, the same split the library's forward dynamics makes); the
    knee is free. MuJoCo's hinges are relative: the shank's absolute angle is thigh + knee. The
-   axis 0 -1 0 makes a positive angle counter-clockwise in the x-z plane, as the library's.
+   axis 0 -1 0 makes a positive angle counter-clockwise in the x-z plane, as the library's (the
+   hip's surge makes the motion lopsided fore and aft, so the other sense would not agree).
 
    usage: mujoco_leg2 swing_leg2_mujoco_1s RUNS [print]   (print: the final shank angle, rate) */
 #include <math.h>
@@ -42,7 +43,7 @@ static const char *xml =
 /* the prescribed accelerations of hip_x, hip_z and the thigh (tests/bench.c, hip_thigh_) */
 static void prescribed_acc(double t, double *a)
 {
-    a[0] = 0.0;
+    a[0] = -0.04 * W * W * sin(2.0 * W * t);
     a[1] = -0.08 * W * W * sin(2.0 * W * t);
     a[2] = -0.4 * W * W * sin(W * t);
 }
@@ -98,7 +99,7 @@ int main(int argc, char **argv)
         d->qpos[1] = 0.9;
         d->qpos[2] = 0.0;
         d->qpos[3] = 0.1;
-        d->qvel[0] = 1.2;
+        d->qvel[0] = 1.2 + 0.02 * W;
         d->qvel[1] = 0.04 * W;
         d->qvel[2] = 0.4 * W;
         d->qvel[3] = -0.4 * W;
