@@ -401,7 +401,7 @@ WM_API wm_status wm_rk4_advance(const wm_rk4 *s, wm_time *t, wm_real duration, w
    Every array is the caller's: the bodies (parents before children), the kinematics record
    (one wm_mb_frame per frame: the base, then each body), M (nq x nq, row-major), h, Q and the
    forward dynamics' workspace. wm_mb_kinematics fills the record in one pass, with one sine
-   and one cosine per body (and one pair for a moving base); every other function reads it.
+   and one cosine per body (and one pair for a base that turns); every other function reads it.
    ------------------------------------------------------------------------------------------- */
 #define WM_MB_MAX_BODIES 16
 #define WM_MB_MAX_DOF (WM_MB_MAX_BODIES + 3)
@@ -1327,7 +1327,13 @@ static inline void wm_mb_kinematics_raw_(const wm_mb_t *m, const wm_mb_base_moti
         kin[0].o = base->p;
         kin[0].v = base->v;
         kin[0].w = base->omega;
-        wm_mb_sincos_(base->theta, &kin[0]);
+        if (wm_exactly_(base->theta, WM_R(0.0))) { /* a base that does not turn (a hip, a pelvis
+                                                       frame): no trigonometry */
+            kin[0].c = WM_R(1.0);
+            kin[0].s = WM_R(0.0);
+        } else {
+            wm_mb_sincos_(base->theta, &kin[0]);
+        }
     } else {
         kin[0].o = kin[0].v = wm_vec2_make(WM_R(0.0), WM_R(0.0));
         kin[0].w = kin[0].s = WM_R(0.0);

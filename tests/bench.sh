@@ -60,62 +60,67 @@ for b in $(./$d/bench_double list); do
 done
 
 # The 2-segment swing leg (thigh prescribed, shank free, one simulated second, dt 5e-4 for the
-# fixed-step schemes) beside its peers, in the same run: microseconds per simulated second
-# (the least of seven runs), instructions per simulated second, and the largest difference of
-# the final state (shank angle in rad, rate in rad/s) from the library's generic multibody.
+# fixed-step schemes) beside its peers, in the same run: microseconds per simulated second,
+# instructions per simulated second, and the largest difference of the final state (shank angle
+# in rad, rate in rad/s) from the library's generic multibody. Times: seven rounds, each timing
+# every compiled contender once in turn (so a neighbour's load falls on all of them alike), and
+# the least of each one's seven (the others carry other tenants' load); the Python peers time
+# themselves the same way. Instructions are repeatable; on a shared machine times are not.
 ref=$(./$d/bench_double swing_leg2_multibody_1s 1 print | head -1)
-us_per_s() { # $1 command, $2 runs per timing: the least of seven, microseconds per simulated
-    # second (the least: on a shared machine the others carry other tenants' load)
-    for r in 1 2 3 4 5 6 7; do
-        s=$(date +%s%N); $1 >/dev/null; e=$(date +%s%N)
-        echo $(( (e - s) / 1000 / $2 ))
-    done | sort -n | sed -n 1p
-}
 maxdiff() { echo "$1" | awk -v ref="$ref" '{ split(ref, r, " "); a = $1 - r[1]; b = $2 - r[2];
     a = a < 0 ? -a : a; b = b < 0 ? -b : b; printf "%.1e", (a > b) ? a : b }'; }
-peer_row() { printf '%-34s %12s %14s %16s\n' "$1" "$2" "$3" "$4"; echo "$1 $2" >>$d/peers.txt; }
-rm -f $d/peers.txt
-printf '%-34s %12s %14s %16s\n' "swing leg, 1 simulated s" "us/sim-s" "instr/sim-s" "max |state diff|"
+peer_row() { printf '%-34s %12s %14s %16s\n' "$1" "$2" "$3" "$4"; echo "$1 $2 $3" >>$d/peers.txt; }
+rm -f $d/peers.txt $d/times.txt
+contenders=""
 for b in swing_leg2_multibody_1s swing_leg2_generic_1s swing_leg2_handwritten_1s swing_leg2_gsl_rk4_1s; do
-    has double $b || continue
-    ins=-
-    [ $have_vg = 1 ] && ins=$(( $(count double $b 4) - $(count double $b 2) )) && ins=$(( ins / 2 ))
-    peer_row "library $b" "$(us_per_s "./$d/bench_double $b 20" 20)" "$ins" \
-        "$(maxdiff "$(./$d/bench_double $b 1 print | head -1)")"
+    has double $b && contenders="$contenders double:$b"
 done
-if [ $have_mj = 1 ]; then
-    ins=-
-    [ $have_vg = 1 ] && ins=$(( ($(count mujoco swing_leg2_mujoco_1s 4) - $(count mujoco swing_leg2_mujoco_1s 2)) / 2 ))
-    peer_row "mujoco_2.2_rk4" "$(us_per_s "./$d/bench_mujoco swing_leg2_mujoco_1s 20" 20)" "$ins" \
-        "$(maxdiff "$(./$d/bench_mujoco swing_leg2_mujoco_1s 1 print)")"
-fi
+[ $have_mj = 1 ] && contenders="$contenders mujoco:swing_leg2_mujoco_1s"
+for r in 1 2 3 4 5 6 7; do
+    for c in $contenders; do
+        s=$(date +%s%N); ./$d/bench_${c%%:*} ${c#*:} 20 >/dev/null; e=$(date +%s%N)
+        echo "${c#*:} $(( (e - s) / 1000 / 20 ))" >>$d/times.txt
+    done
+done
+least() { awk -v b="$1" '$1 == b { if (m == "" || $2 < m) m = $2 } END { print m }' $d/times.txt; }
+instr() { # $1 build, $2 bench: instructions per simulated second
+    if [ $have_vg = 1 ]; then echo $(( ($(count $1 $2 4) - $(count $1 $2 2)) / 2 )); else echo -; fi; }
+printf '%-34s %12s %14s %16s\n' "swing leg, 1 simulated s" "us/sim-s" "instr/sim-s" "max |state diff|"
+for c in $contenders; do
+    v=${c%%:*}; b=${c#*:}
+    name="library $b"; [ $v = mujoco ] && name=mujoco_2.2_rk4
+    out=$(./$d/bench_$v $b 1 print | head -1)
+    peer_row "$name" "$(least $b)" "$(instr $v $b)" "$(maxdiff "$out")"
+done
 for p in numpy scipy; do
     [ $p = numpy ] && [ $have_np = 0 ] && continue
     [ $p = scipy ] && [ $have_sp = 0 ] && continue
-    out=$($py tests/peers/leg2.py $p 5)
+    out=$($py tests/peers/leg2.py $p 7)
     name=numpy_rk4; [ $p = scipy ] && name=scipy_solve_ivp_rk45
     peer_row "$name" "$(echo "$out" | awk '$1 == "us_per_simulated_s" { print $3 }')" - "$(maxdiff "$(echo "$out" | sed -n 2p)")"
 done
+rm -f $d/times.txt
 gsl_evals=$(./$d/bench_double swing_leg2_gsl_rk4_1s 1 print 2>/dev/null | awk '$1 == "gsl_rhs_calls_per_step" { print $3 }')
 cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
-    $1 == "swing_leg2_handwritten_1s" { hw_call = $4 }
+    function ratio(a, b) { return (a > 0 && b > 0) ? sprintf("%.2f", a / b) : "-" }
     $1 == "muscle_derivative" { md = $2 }
     $1 == "walkmech_rk4_step" { ws = $4 }
-    $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3 }
-    $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3 }
-    $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3 }
-    $1 == "library" && $2 == "swing_leg2_gsl_rk4_1s" { gsl = $3 }
-    $1 == "mujoco_2.2_rk4" { mj = $2 }
+    $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3; mbi = $4 }
+    $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3; lgi = $4 }
+    $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3; hwi = $4 }
+    $1 == "library" && $2 == "swing_leg2_gsl_rk4_1s" { gsl = $3; gsli = $4 }
+    $1 == "mujoco_2.2_rk4" { mj = $2; mji = $3 }
     $1 == "numpy_rk4" { np = $2 }
     $1 == "scipy_solve_ivp_rk45" { sp = $2 }
     END {
         printf "leg2_multibody_us_per_simulated_s = %.0f us\n", mb
         printf "leg2_handwritten_us_per_simulated_s = %.0f us\n", hw
-        printf "leg2_generic_vs_handwritten = %.2f (the multibody API; through wm_leg_forward_dynamics: %.2f)\n", mb / hw, lg / hw
-        if (mj) printf "leg2_speedup_vs_mujoco = %.1f\n", mj / mb; else print "leg2_speedup_vs_mujoco = - (libmujoco-dev missing)"
+        printf "leg2_generic_vs_handwritten = %s (instructions; time: %s; through wm_leg_forward_dynamics: %s and %s)\n", ratio(mbi, hwi), ratio(mb, hw), ratio(lgi, hwi), ratio(lg, hw)
+        if (mj) printf "leg2_speedup_vs_mujoco = %s (time; instructions: %s)\n", ratio(mj, mb), ratio(mji, mbi)
+        else print "leg2_speedup_vs_mujoco = - (libmujoco-dev missing)"
         if (np) printf "leg2_speedup_vs_numpy = %.0f\n", np / mb
         if (sp) printf "leg2_speedup_vs_scipy = %.0f\n", sp / mb
-        if (gsl) printf "rk4_speedup_vs_gsl = %.2f (GSL rk4 makes %s evaluations a step by step doubling, the library 4)\n", gsl / hw, ge
+        if (gsl) printf "rk4_speedup_vs_gsl = %s (time; instructions: %s; GSL rk4 makes %s evaluations a step by step doubling, the library 4)\n", ratio(gsl, hw), ratio(gsli, hwi), ge
         else print "rk4_speedup_vs_gsl = - (libgsl-dev missing)"
         printf "muscle_derivative_instructions = %s\n", md
         printf "walkmech_rk4_step_ns = %d ns\n", ws

@@ -296,6 +296,25 @@ static void test_tree_identities(void)
     CHECK_NEAR(wm_mb_energy(&m, kin), wm_mb_energy(&m, kin), 0.0);
     /* five frames (the floating trunk and four bodies): one sine and one cosine each */
     CHECK_EQ_INT(trig_calls_ - before, 10);
+    {
+        /* the same bodies on a prescribed base: none for a base that does not turn, a pair for
+           one that does, and the same kinematics of the bodies either way at angle 0 */
+        wm_mb_t mp = m;
+        wm_mb_base_motion bm;
+        wm_mb_frame kp[WM_MB_FRAMES(4)];
+        memset(&bm, 0, sizeof bm);
+        mp.base = WM_MB_PRESCRIBED;
+        before = trig_calls_;
+        CHECK_EQ_INT(wm_mb_kinematics(&mp, &bm, q + 3, qd + 3, kp), WM_OK);
+        CHECK_EQ_INT(trig_calls_ - before, 8);
+        CHECK_NEAR(kp[0].c, 1.0, 0.0);
+        CHECK_NEAR(kp[0].s, 0.0, 0.0);
+        bm.theta = WM_R(0.3);
+        before = trig_calls_;
+        CHECK_EQ_INT(wm_mb_kinematics(&mp, &bm, q + 3, qd + 3, kp), WM_OK);
+        CHECK_EQ_INT(trig_calls_ - before, 10);
+        CHECK_NEAR(kp[0].c, cos(0.3), TOL(1e-15, 1e-7));
+    }
     for (i = 0; i < 7; ++i) CHECK_NEAR(qdd2[i], qdd[i], TOL(1e-10, 2e-3));
     /* M symmetric */
     for (i = 0; i < 7; ++i)

@@ -10,7 +10,7 @@ a_k = a_hip + thdd perp(d1) - thd^2 d1 + g z, and the shank's angular accelerati
 library's.
 
 usage: python3 leg2.py numpy|scipy RUNS
-prints: us_per_simulated_s, then the final shank angle and rate."""
+prints: us_per_simulated_s (the least of RUNS runs), then the final shank angle and rate."""
 import sys
 import time
 
@@ -71,8 +71,7 @@ def main():
         s = time.perf_counter()
         y = run()
         times.append(time.perf_counter() - s)
-    times.sort()
-    print("us_per_simulated_s = %.0f" % (1e6 * times[len(times) // 2]))
+    print("us_per_simulated_s = %.0f" % (1e6 * min(times)))  # the least: see tests/bench.sh
     print("%.17g %.17g" % (y[0], y[1]))
 
 
