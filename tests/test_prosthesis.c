@@ -5,6 +5,7 @@
 #include "check.h"
 #include "winter_natural.h"
 
+#include <float.h>
 #include <string.h>
 
 /* A three-segment leg of our own numbers (thigh, shank, foot with a forward COM). */
@@ -989,8 +990,31 @@ static void test_walkmech_leg_knee(void)
     CHECK(guards[8](WM_R(0.0), y, &sim) < WM_R(0.0)); /* inside the range */
     y[WM_WL_SHANK] = WM_R(0.3) - WM_R(1.5) * atk.stop.hi;
     CHECK(guards[8](WM_R(0.0), y, &sim) > WM_R(0.0)); /* past the upper stop */
+    sim.knee = &user; /* a knee without stops: never crosses either */
+    CHECK_NEAR(guards[8](WM_R(0.0), y, &sim), 1.0, 0.0);
     sim.knee = NULL;
     CHECK_NEAR(guards[8](WM_R(0.0), y, &sim), 1.0, 0.0); /* no knee: never crosses */
+    /* diagnostics alone, with and without a knee (the knee's torque needs the accelerations) */
+    wl_knee_state_(&m, y);
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, NULL, NULL), WM_OK);
+    sim.knee = &user;
+    tau = WM_R(3.0);
+    o.tau_knee_added = WM_R(0.0);
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, NULL, &o), WM_OK);
+    CHECK_NEAR(o.tau_knee_added, 3.0, 0.0);
+    /* a knee torque that overflows the accelerations: WM_ERANGE, not Inf */
+#ifdef WM_FLOAT
+    tau = FLT_MAX;
+#else
+    tau = DBL_MAX;
+#endif
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.3), y, dy, &o), WM_ERANGE);
+    /* a state the evaluation refuses leaves the knee's mode alone */
+    sim.knee = &atk;
+    sim.knee_state.stiction.mode = WM_STICK;
+    y[WM_WL_W_SHANK] = WM_R(NAN);
+    (void)wm_walkmech_leg_update_mode(&sim, WM_R(0.3), y);
+    CHECK_EQ_INT(sim.knee_state.stiction.mode, WM_STICK);
 }
 
 /* The parameter defaults and presets of prosthesis.h, with their sources' numbers by hand. */
