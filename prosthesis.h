@@ -36,7 +36,8 @@
 
    CONTENTS (declarations, in this order; the implementation follows in the same order)
      1. Planar leg                       wm_leg_*, wm_leg_floating_*, wm_segment_winter,
-                                         wm_two_point_length, wm_axial_torque
+                                         wm_segment_seed004, wm_two_point_length,
+                                         wm_axial_torque
      2. Soft joint limits                wm_limit_*
      3. 3R60                             wm_r3r60_*
      4. All-Terrain knee                 wm_atk_*
@@ -45,7 +46,7 @@
                                          wm_leg_knee_flexion_rate
      7. Motion profiles                  wm_profile_*
      8. Gait metrics                     wm_gait_*
-     9. Pendulum natural frequency       wm_body_check, wm_pendulum_*
+     9. Pendulum natural frequency       wm_body_check, wm_body_of_segment, wm_pendulum_*
     10. Segment distance, rough terrain  wm_segment_distance, wm_rng_*, wm_terrain_*
     11. The WalkMECH leg                 wm_walkmech_leg_*
 
@@ -61,7 +62,7 @@
      wm_walkmech_leg_*  the sagittal WalkMECH leg (seed 000) on the floating-hip chain
 
    EXAMPLE
-     wm_leg_t leg = ...;                       // segments: mass, inertia, COM, distal joint
+     wm_leg_t leg = wm_leg_default();          // seed 004's thigh and shank (or set each segment)
      wm_hip_t hip = {{0, 0.9}, {1.2, 0}, {0, 0}};
      wm_real q[2] = {0.3, 0.1}, qd[2] = {0, 0}, Q[2] = {0, 0}, qdd[2], tau[2] = {0, -2.0};
      wm_leg_add_joint_torques(&leg, tau, Q);   // 2 N m of knee flexion torque on the shank
@@ -379,6 +380,15 @@ WM_API wm_force wm_knee_torque(const wm_knee_t *k, const wm_knee_state *s, wm_re
 /* Advances the discrete state to (kappa, kappa_dot, tau_rest): once per accepted step. */
 WM_API void wm_knee_update(const wm_knee_t *k, wm_knee_state *s, wm_real kappa, wm_real kappa_dot,
                            wm_real tau_rest);
+/* The knee's second joint, where its kind has one: the 3R60's stance flexion sigma (seed 004
+   App. B, resisted by the stance element), a revolute joint in series with the knee between
+   the socket and the knee chassis. It is a degree of freedom of the model that carries it (a
+   body between thigh and shank, whose angle and rate the stepper integrates), not a discrete
+   state of the knee. wm_knee_stance_joints gives how many the kind has (1 for the 3R60, 0
+   otherwise); wm_knee_stance_torque the torque on sigma in the stance-flexion sense with its
+   partials (zero for kinds without one), wm_r3r60_knee's tau_stance. */
+WM_API int wm_knee_stance_joints(const wm_knee_t *k);
+WM_API wm_force wm_knee_stance_torque(const wm_knee_t *k, wm_real sigma, wm_real sigma_dot);
 
 /* =============================================================================================
    The swing leg: a prescribed thigh and a shank on a knee of the interface
@@ -1500,6 +1510,23 @@ WM_API void wm_knee_update(const wm_knee_t *k, wm_knee_state *s, wm_real kappa, 
                                wm_limit_torque(&k->stop, kappa, kappa_dot).f + tau_rest;
         (void)wm_friction_stiction(&k->atk.uniform, &s->stiction, kappa_dot, others);
     }
+}
+
+WM_API int wm_knee_stance_joints(const wm_knee_t *k)
+{
+    return k && k->kind == WM_KNEE_3R60 ? 1 : 0;
+}
+
+WM_API wm_force wm_knee_stance_torque(const wm_knee_t *k, wm_real sigma, wm_real sigma_dot)
+{
+    wm_force t;
+    wm_real l1, l2, l;
+    t.f = t.df_dx = t.df_dv = WM_R(0.0);
+    if (!wm_knee_stance_joints(k)) return t;
+    /* the stance element on sigma (seed 004 eq B-1), as wm_r3r60_knee's tau_stance */
+    l = wm_knee_line_(k->r3r60.stance_top, k->r3r60.stance_bottom, sigma, &l1, &l2);
+    return wm_knee_axial_(wm_r3r60_element_force(&k->r3r60.stance, l, l1 * sigma_dot), l1, l2,
+                          sigma_dot);
 }
 
 /* ---- the swing leg ---- */

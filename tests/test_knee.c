@@ -314,6 +314,39 @@ static void test_winter_segments(void)
     CHECK_NEAR(g.mass, 4.88, TOL(1e-12, 1e-5));
 }
 
+/* The 3R60's second joint through the interface: wm_r3r60_knee's stance torque, its partials by
+   central differences, none for the other kinds. */
+static void test_stance_joint(void)
+{
+    const wm_knee_t k = wm_knee_default(WM_KNEE_3R60), a = wm_knee_default(WM_KNEE_ATK);
+    const wm_real h = (wm_real)TOL(1e-6, 1e-3);
+    const wm_real sig[3] = {WM_R(0.02), WM_R(0.05), WM_R(0.1)}, sd[3] = {WM_R(0.5), -WM_R(0.3), WM_R(0.0)};
+    wm_force t, z;
+    int i;
+    SECTION("knee interface: the 3R60's stance-flexion joint");
+    CHECK_EQ_INT(wm_knee_stance_joints(&k), 1);
+    CHECK_EQ_INT(wm_knee_stance_joints(&a), 0);
+    CHECK_EQ_INT(wm_knee_stance_joints(NULL), 0);
+    for (i = 0; i < 3; ++i) {
+        double fx, fv;
+        t = wm_knee_stance_torque(&k, sig[i], sd[i]);
+        CHECK_NEAR(t.f, wm_r3r60_knee(&k.r3r60, WM_R(0.0), WM_R(0.0), sig[i], sd[i]).tau_stance,
+                   TOL(1e-12, 1e-4) * (1.0 + fabs((double)t.f)));
+        fx = ((double)wm_knee_stance_torque(&k, sig[i] + h, sd[i]).f -
+              (double)wm_knee_stance_torque(&k, sig[i] - h, sd[i]).f) / (2.0 * (double)h);
+        CHECK_NEAR(fx, t.df_dx, TOL(1e-4, 2e-1) * (1.0 + fabs((double)t.df_dx)));
+        if (i < 2) { /* off the sign regularisation's narrow core at sigma_dot = 0 */
+            fv = ((double)wm_knee_stance_torque(&k, sig[i], sd[i] + h).f -
+                  (double)wm_knee_stance_torque(&k, sig[i], sd[i] - h).f) / (2.0 * (double)h);
+            CHECK_NEAR(fv, t.df_dv, TOL(1e-4, 2e-1) * (1.0 + fabs((double)t.df_dv)));
+        }
+    }
+    /* the stance element resists flexion: a flexing linkage meets an extending torque */
+    CHECK(wm_knee_stance_torque(&k, WM_R(0.05), WM_R(0.0)).f < WM_R(0.0));
+    z = wm_knee_stance_torque(&a, WM_R(0.05), WM_R(1.0));
+    CHECK_NEAR(z.f + z.df_dx + z.df_dv, 0.0, 0.0);
+}
+
 int main(void)
 {
     wm_knee_t k;
@@ -459,5 +492,6 @@ int main(void)
     check_partials(&k, &s, WM_R(0.4), WM_R(1.0), WM_R(0.0));
     test_swing_leg();
     test_winter_segments();
+    test_stance_joint();
     return CHECK_DONE();
 }

@@ -120,6 +120,12 @@ static void fuzz_knee_interface(fz_t *f)
         FZ_FINITE_IF_PHYSICAL(f, t.f + t.df_dx + t.df_dv);
         wm_knee_update(&k, &s, kap, kd, rest);
         FZ_MUST(s.stiction.mode == WM_SLIP || s.stiction.mode == WM_STICK);
+        {
+            /* the second joint: a finite law where the kind has one, exactly zero where not */
+            const wm_force u = wm_knee_stance_torque(&k, fz_range(f, -1, 1), kd);
+            if (wm_knee_stance_joints(&k)) FZ_FINITE_IF_PHYSICAL(f, u.f + u.df_dx + u.df_dv);
+            else FZ_MUST(u.f == 0 && u.df_dx == 0 && u.df_dv == 0);
+        }
     }
 }
 
