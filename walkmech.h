@@ -1577,7 +1577,12 @@ WM_API wm_status wm_mb_forward_dynamics(const wm_mb_t *m, const wm_mb_base_motio
             if (prescribed && prescribed[j]) b[i] -= M[fr[i] * nq + j] * qdd[j];
         for (j = 0; j < nf; ++j) L[i * nf + j] = M[fr[i] * nq + fr[j]];
     }
-    if (wm_spd_solve_(L, nf, b) != WM_OK) return WM_ESINGULAR;
+    if (nf == 1) { /* one free coordinate (a swing leg): a division, no factorisation */
+        if (!(L[0] > WM_R(0.0))) return WM_ESINGULAR;
+        b[0] /= L[0];
+    } else if (wm_spd_solve_(L, nf, b) != WM_OK) {
+        return WM_ESINGULAR;
+    }
     for (i = 0; i < nf; ++i) qdd[fr[i]] = b[i];
     if (!wm_all_finite_(qdd, WM_CAST(size_t, nq))) return WM_ERANGE; /* overflow of huge rates */
     if (Q_out) {

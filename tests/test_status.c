@@ -373,6 +373,8 @@ static void test_leg_statuses(void)
     bad.seg[1].mass = bad.seg[1].inertia = WM_R(0.0);
     bad.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     CHECK_EQ_INT(wm_leg_floating_forward_dynamics(&bad, WM_R(0.0), q, qd, Q, qdd), WM_ESINGULAR);
+    /* the same massless shank as the one free coordinate under a prescribed thigh */
+    CHECK_EQ_INT(wm_leg_forward_dynamics(&bad, &hip, q, qd, Q, presc, qdd, NULL), WM_ESINGULAR);
     /* both coordinates prescribed with huge accelerations: no free block, the holding forces
        overflow */
     {
