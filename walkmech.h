@@ -65,6 +65,8 @@
      wm_rk4_locate, wm_rk4_integrate,   integrating an interval with an observer and one or
      wm_rk4_integrate_guards,           several event guards (sampled inside the step when
      wm_rk4_advance                     guard_samples > 1), advancing a wm_time clock
+     wm_ros2_make                       the same functions with the L-stable linearly implicit
+                                        Rosenbrock method ROS2 (stiff models, long steps)
      wm_spring_*                        linear (free length, preload, tension/compression only),
                                         torsional, progressive N-stage (printed and continuous)
      wm_damper_*                        linear, asymmetric, Coulomb + viscous (seed 004 B-1)
@@ -320,16 +322,41 @@ typedef int (*wm_observer_fn)(wm_real t, const wm_real *y, void *ctx);
 /* A last step shorter than this fraction of h is merged into the step before it. */
 #define WM_RK4_MERGE_FRACTION WM_R(1e-3)
 
+/* The Jacobian of the right-hand side at (t, y): J[i n + j] = d f_i / d y_j (row-major, n x n)
+   and dfdt[i] = d f_i / d t (zero for an autonomous system). */
+typedef wm_status (*wm_jac_fn)(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx);
+
+/* The fixed-step methods of the core; the solver record below runs either, and every
+   wm_rk4_* function (step, locate, integrate, guards, advance) takes both. */
+typedef enum wm_step_method {
+    WM_METHOD_RK4 = 0, /* classic explicit RK4 (Kutta 1901): order 4, 4 evaluations a step */
+    WM_METHOD_ROS2 = 1 /* the linearly implicit Rosenbrock method ROS2 (see wm_ros2_make) */
+} wm_step_method;
+
 typedef struct wm_rk4 {
     size_t n;          /* state dimension, > 0 */
     wm_rhs_fn rhs;     /* right-hand side, not NULL */
-    void *ctx;         /* passed to rhs, guard and observer; may be NULL */
-    wm_real *work;     /* WM_RK4_WORK_LEN(n) reals, caller-owned */
+    void *ctx;         /* passed to rhs, jac, guard and observer; may be NULL */
+    wm_real *work;     /* WM_RK4_WORK_LEN(n) (WM_ROS2_WORK_LEN(n) for ROS2) reals, caller-owned */
     int guard_samples; /* guard samples per step, 1 .. WM_RK4_MAX_GUARD_SAMPLES (0 reads as 1) */
+    wm_step_method method; /* WM_METHOD_RK4 from wm_rk4_make, WM_METHOD_ROS2 from wm_ros2_make */
+    wm_jac_fn jac;     /* ROS2: the Jacobian; NULL: forward differences (n + 1 evaluations) */
 } wm_rk4;
 
 /* A solver for dimension n, right-hand side rhs, context ctx, workspace work; guard_samples 1. */
 WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work);
+
+/* ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999, SIAM J. Sci. Comput. 20(4), 1456-1480): a
+   two-stage linearly implicit Rosenbrock method of order 2, L-stable (gamma = 1 + 1/sqrt 2; the
+   stability function R(z) = (1 + (1 - 2 gamma) z) / (1 - gamma z)^2 tends to 0 as z -> -inf),
+   so a stiff component (regularised friction, a hydraulic damper, a contact) decays in one step
+   instead of limiting the step as it does RK4's. Each step evaluates the right-hand side twice,
+   the Jacobian once (jac, or n + 1 forward differences when jac is NULL: steps of
+   sqrt(epsilon) max(|y_j|, 1)), and factorises I - gamma h J by LU with partial pivoting
+   (WM_ESINGULAR when a pivot is zero or the factor is not finite). Non-autonomous systems use
+   the time derivative dfdt, which keeps the order 2. The workspace is caller-owned. */
+#define WM_ROS2_WORK_LEN(n) (9u * WM_CAST(size_t, n) + WM_CAST(size_t, n) * WM_CAST(size_t, n))
+WM_API wm_rk4 wm_ros2_make(size_t n, wm_rhs_fn rhs, wm_jac_fn jac, void *ctx, wm_real *work);
 
 /* One classic RK4 step of size h > 0 from (t, y) into y_out. y_out may be y: the new state is
    formed in the workspace and copied out only when it is finite, so on any error y_out is
@@ -973,7 +1000,8 @@ static inline void wm_copy_(wm_real *dst, const wm_real *src, size_t n)
 
 static inline wm_status wm_rk4_args_(const wm_rk4 *s, const wm_real *y)
 {
-    if (!s || !s->rhs || !s->work || s->n == 0 || !y) return WM_EINVAL;
+    if (!s || !s->rhs || !s->work || s->n == 0 || !y || WM_CAST(unsigned, s->method) > 1u)
+        return WM_EINVAL;
     return WM_OK;
 }
 
@@ -981,6 +1009,9 @@ static inline wm_status wm_rk4_args_(const wm_rk4 *s, const wm_real *y)
    is formed in the stage buffer and copied to y_out only when finite (y_out may be y). The
    stage times come from the compensated clock, so that the end of one step is exactly the
    start of the next, however large t is. */
+static inline wm_status wm_ros2_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
+                                          const wm_real *y, wm_real *y_out, wm_real *work);
+
 static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
                                          const wm_real *y, wm_real *y_out, wm_real *work)
 {
@@ -993,6 +1024,7 @@ static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
     const wm_real t1 = wm_time_value(wm_time_add(t, h));
     wm_status st;
     size_t i;
+    if (s->method == WM_METHOD_ROS2) return wm_ros2_step_raw_(s, t, h, y, y_out, work);
     if ((st = s->rhs(t0, y, k1, s->ctx)) != WM_OK) return st;
     for (i = 0; i < n; ++i) ys[i] = y[i] + half * k1[i];
     if ((st = s->rhs(tm, ys, k2, s->ctx)) != WM_OK) return st;
@@ -1015,7 +1047,136 @@ WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work)
     s.ctx = ctx;
     s.work = work;
     s.guard_samples = 1;
+    s.method = WM_METHOD_RK4;
+    s.jac = NULL;
     return s;
+}
+
+WM_API wm_rk4 wm_ros2_make(size_t n, wm_rhs_fn rhs, wm_jac_fn jac, void *ctx, wm_real *work)
+{
+    wm_rk4 s = wm_rk4_make(n, rhs, ctx, work);
+    s.method = WM_METHOD_ROS2;
+    s.jac = jac;
+    return s;
+}
+
+/* LU with partial pivoting of the n x n row-major A in place (unit lower L below the diagonal,
+   U on and above it; Golub & Van Loan, Matrix Computations, alg. 3.4.1); piv[k] the row swapped
+   with row k, stored as a real (exact for any n here). WM_ESINGULAR on a zero pivot. */
+static inline wm_status wm_lu_factor_(wm_real *A, size_t n, wm_real *piv)
+{
+    size_t i, j, k, p;
+    for (k = 0; k < n; ++k) {
+        wm_real big = wm_fabs(A[k * n + k]);
+        p = k;
+        for (i = k + 1; i < n; ++i)
+            if (wm_fabs(A[i * n + k]) > big) {
+                big = wm_fabs(A[i * n + k]);
+                p = i;
+            }
+        piv[k] = WM_CAST(wm_real, p);
+        if (!(big > WM_R(0.0)) || !wm_isfinite(big)) return WM_ESINGULAR;
+        if (p != k)
+            for (j = 0; j < n; ++j) {
+                const wm_real tmp = A[k * n + j];
+                A[k * n + j] = A[p * n + j];
+                A[p * n + j] = tmp;
+            }
+        for (i = k + 1; i < n; ++i) {
+            const wm_real l = A[i * n + k] / A[k * n + k];
+            A[i * n + k] = l;
+            for (j = k + 1; j < n; ++j) A[i * n + j] -= l * A[k * n + j];
+        }
+    }
+    return WM_OK;
+}
+
+/* Solves A x = b with the factor of wm_lu_factor_ (b becomes x). */
+static inline void wm_lu_solve_(const wm_real *A, size_t n, const wm_real *piv, wm_real *b)
+{
+    size_t i, k;
+    for (k = 0; k < n; ++k) { /* the row swaps, then L y = P b */
+        const size_t p = WM_CAST(size_t, piv[k]);
+        const wm_real tmp = b[k];
+        b[k] = b[p];
+        b[p] = tmp;
+        for (i = k + 1; i < n; ++i) b[i] -= A[i * n + k] * b[k];
+    }
+    for (k = n; k-- > 0;) { /* U x = y */
+        for (i = k + 1; i < n; ++i) b[k] -= A[k * n + i] * b[i];
+        b[k] /= A[k * n + k];
+    }
+}
+
+/* The Jacobian and the time derivative by forward differences: f0 = f(t, y) given; scratch
+   holds 2 n reals. */
+static inline wm_status wm_jac_fd_(const wm_rk4 *s, wm_real t, const wm_real *y, const wm_real *f0,
+                                   wm_real *J, wm_real *dfdt, wm_real *scratch)
+{
+    const size_t n = s->n;
+    wm_real *yp = scratch, *fp = scratch + n;
+#ifdef WM_FLOAT
+    const wm_real root_eps = WM_R(3.4526698e-4); /* sqrt(FLT_EPSILON) */
+#else
+    const wm_real root_eps = WM_R(1.4901161193847656e-8); /* sqrt(DBL_EPSILON) */
+#endif
+    wm_status st;
+    size_t i, j;
+    wm_real dt;
+    wm_copy_(yp, y, n);
+    for (j = 0; j < n; ++j) {
+        /* a step that is exactly representable against y_j (dt = (y + d) - y) */
+        const wm_real d = root_eps * (wm_fabs(y[j]) > WM_R(1.0) ? wm_fabs(y[j]) : WM_R(1.0));
+        yp[j] = y[j] + d;
+        dt = yp[j] - y[j];
+        if ((st = s->rhs(t, yp, fp, s->ctx)) != WM_OK) return st;
+        for (i = 0; i < n; ++i) J[i * n + j] = (fp[i] - f0[i]) / dt;
+        yp[j] = y[j];
+    }
+    dt = root_eps * (wm_fabs(t) > WM_R(1.0) ? wm_fabs(t) : WM_R(1.0));
+    dt = (t + dt) - t;
+    if ((st = s->rhs(t + dt, y, fp, s->ctx)) != WM_OK) return st;
+    for (i = 0; i < n; ++i) dfdt[i] = (fp[i] - f0[i]) / dt;
+    return WM_OK;
+}
+
+/* One ROS2 step in the form of Hairer & Wanner (Solving ODEs II, sec IV.7, eq 7.4), with
+   W = I - gamma h J, b = (1/2, 1/2), alpha21 = 1, gamma21 = -2 gamma:
+     W K1 = h f(t, y) + gamma h^2 f_t
+     W K2 = h f(t + h, y + K1) - 2 gamma h J K1 - gamma h^2 f_t
+     y_new = y + (K1 + K2) / 2
+   (Verwer et al.'s k2 is K2 / h - 2 k1). h J K1 = (K1 - r1) / gamma, from W K1 = r1, so J is
+   not kept once W is formed. work: f0, f_t, K1, K2, stage state (5 n; the RK4 layout's first
+   5 n), then the integrators' 3 n, then W (n^2) and the pivots (n). */
+static inline wm_status wm_ros2_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
+                                          const wm_real *y, wm_real *y_out, wm_real *work)
+{
+    const wm_real gamma = WM_R(1.7071067811865475); /* 1 + 1/sqrt(2) */
+    const size_t n = s->n;
+    wm_real *f0 = work, *ft = work + n, *k1 = work + 2 * n, *k2 = work + 3 * n, *ys = work + 4 * n;
+    wm_real *W = s->work + 8 * n, *piv = W + n * n;
+    const wm_real t0 = wm_time_value(t), t1 = wm_time_value(wm_time_add(t, h));
+    wm_status st;
+    size_t i, j;
+    if ((st = s->rhs(t0, y, f0, s->ctx)) != WM_OK) return st;
+    if (s->jac) st = s->jac(t0, y, W, ft, s->ctx);
+    else st = wm_jac_fd_(s, t0, y, f0, W, ft, k1); /* k1, k2 as scratch */
+    if (st != WM_OK) return st;
+    if (!wm_all_finite_(W, n * n) || !wm_all_finite_(ft, n)) return WM_ENONFINITE;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) W[i * n + j] = (i == j ? WM_R(1.0) : WM_R(0.0)) - gamma * h * W[i * n + j];
+    if ((st = wm_lu_factor_(W, n, piv)) != WM_OK) return st;
+    for (i = 0; i < n; ++i) k1[i] = h * f0[i] + gamma * h * h * ft[i]; /* r1 */
+    wm_copy_(k2, k1, n);                                              /* keep r1 */
+    wm_lu_solve_(W, n, piv, k1);
+    for (i = 0; i < n; ++i) ys[i] = y[i] + k1[i];
+    if ((st = s->rhs(t1, ys, f0, s->ctx)) != WM_OK) return st; /* f0 now holds f(t + h, y + K1) */
+    for (i = 0; i < n; ++i) k2[i] = h * f0[i] - WM_R(2.0) * (k1[i] - k2[i]) - gamma * h * h * ft[i];
+    wm_lu_solve_(W, n, piv, k2);
+    for (i = 0; i < n; ++i) ys[i] = y[i] + WM_R(0.5) * (k1[i] + k2[i]);
+    if (!wm_all_finite_(ys, n)) return WM_ENONFINITE;
+    wm_copy_(y_out, ys, n);
+    return WM_OK;
 }
 
 WM_API wm_status wm_rk4_step(const wm_rk4 *s, wm_real t, wm_real h, const wm_real *y,

@@ -1,0 +1,253 @@
+/* Tests of the linearly implicit stepper ROS2 (walkmech.h, wm_ros2_make): its order by step
+   halving against a closed-form solution, its stability function at a point by hand, L-stability
+   on a very stiff decay, a stiff linear system where RK4 at the same step blows up and ROS2
+   follows the exact solution, the Jacobian by differences against the analytic one, events
+   through the shared guard interface, and its statuses. */
+#include <float.h>
+#include <string.h>
+
+#include "../walkmech.h"
+#include "check.h"
+
+#define GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2), Verwer et al. 1999 */
+
+/* y' = -2 y + sin t, y(0) = 1: y(t) = 1.2 e^(-2t) + (2 sin t - cos t) / 5 */
+static wm_status forced(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    (void)ctx;
+    dy[0] = -WM_R(2.0) * y[0] + wm_sin(t);
+    return WM_OK;
+}
+static wm_status forced_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)y;
+    (void)ctx;
+    J[0] = -WM_R(2.0);
+    dfdt[0] = wm_cos(t);
+    return WM_OK;
+}
+static double forced_exact(double t) { return 1.2 * exp(-2.0 * t) + (2.0 * sin(t) - cos(t)) / 5.0; }
+
+static double forced_error(wm_jac_fn jac, wm_real h)
+{
+    wm_real y[1] = {WM_R(1.0)}, work[WM_ROS2_WORK_LEN(1)], t_end;
+    const wm_rk4 s = wm_ros2_make(1, forced, jac, NULL, work);
+    CHECK_EQ_INT(wm_rk4_integrate(&s, WM_R(0.0), WM_R(1.0), h, y, NULL, NULL, WM_R(0.0), &t_end), WM_OK);
+    return fabs((double)y[0] - forced_exact(1.0));
+}
+
+/* a stiff linear system: eigenvalues -1 and -1e4 on the directions (1, 1) and (1, -1) */
+#define L1 (-1.0)
+#define L2 (-1e4)
+static wm_status stiff(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    const wm_real a = WM_R(0.5 * (L1 + L2)), b = WM_R(0.5 * (L1 - L2));
+    (void)t;
+    (void)ctx;
+    dy[0] = a * y[0] + b * y[1];
+    dy[1] = b * y[0] + a * y[1];
+    return WM_OK;
+}
+static wm_status stiff_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)ctx;
+    J[0] = J[3] = WM_R(0.5 * (L1 + L2));
+    J[1] = J[2] = WM_R(0.5 * (L1 - L2));
+    dfdt[0] = dfdt[1] = WM_R(0.0);
+    return WM_OK;
+}
+
+/* y' = lambda y, lambda in ctx; its Jacobian */
+static wm_status decay(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    (void)t;
+    dy[0] = *(const wm_real *)ctx * y[0];
+    return WM_OK;
+}
+static wm_status decay_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)y;
+    J[0] = *(const wm_real *)ctx;
+    dfdt[0] = WM_R(0.0);
+    return WM_OK;
+}
+static wm_status nan_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)ctx;
+    J[0] = WM_R(NAN);
+    dfdt[0] = WM_R(0.0);
+    return WM_OK;
+}
+static wm_status failing_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)J;
+    (void)dfdt;
+    (void)ctx;
+    return WM_ERANGE;
+}
+
+/* Van der Pol, mu = 1: y0' = y1, y1' = (1 - y0^2) y1 - y0 */
+static wm_status vdp(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    dy[0] = y[1];
+    dy[1] = (WM_R(1.0) - y[0] * y[0]) * y[1] - y[0];
+    return WM_OK;
+}
+static wm_status vdp_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    J[0] = WM_R(0.0);
+    J[1] = WM_R(1.0);
+    J[2] = -WM_R(2.0) * y[0] * y[1] - WM_R(1.0);
+    J[3] = WM_R(1.0) - y[0] * y[0];
+    dfdt[0] = dfdt[1] = WM_R(0.0);
+    return WM_OK;
+}
+
+/* a falling ball: z' = v, v' = -9.81; the guard is z */
+static wm_status ball(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    dy[0] = y[1];
+    dy[1] = -WM_R(9.81);
+    return WM_OK;
+}
+static wm_real ground(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    return y[0];
+}
+
+static void test_order(void)
+{
+    double e[3], f[3];
+    int i;
+    SECTION("ROS2: second order by step halving (analytic and difference Jacobians)");
+    for (i = 0; i < 3; ++i) {
+        /* steps where the error's leading term dominates (ROS2's error constant is large: at
+           h = 0.1 the ratio is still 3.3) */
+        const wm_real h = WM_R(0.02) / (wm_real)(1 << i);
+        e[i] = forced_error(forced_jac, h);
+        f[i] = forced_error(NULL, h);
+    }
+    /* halving the step quarters the error of a second-order method */
+    CHECK(e[0] / e[1] > 3.6 && e[0] / e[1] < 4.4);
+    CHECK(e[1] / e[2] > 3.6 && e[1] / e[2] < 4.4);
+    CHECK(e[2] < 1e-4);
+#ifndef WM_FLOAT /* sqrt(FLT_EPSILON)-sized differences perturb the Jacobian by 1e-4 */
+    CHECK(f[0] / f[1] > 3.6 && f[0] / f[1] < 4.4);
+    CHECK(f[1] / f[2] > 3.6 && f[1] / f[2] < 4.4);
+#endif
+    CHECK_NEAR(f[2], e[2], TOL(1e-7, 1e-3));
+}
+
+static void test_stability(void)
+{
+    wm_real y[2], yr[2], work[WM_ROS2_WORK_LEN(2)], wr[WM_RK4_WORK_LEN(2)], t_end, lam, y1[1];
+    const wm_rk4 ros = wm_ros2_make(2, stiff, stiff_jac, NULL, work), rk = wm_rk4_make(2, stiff, NULL, wr);
+    wm_rk4 one;
+    wm_status st;
+    double z, R;
+    SECTION("ROS2: its stability function by hand, L-stability, a stiff system RK4 cannot step");
+    /* R(z) = (1 + (1 - 2 gamma) z) / (1 - gamma z)^2 at z = h lambda = -2 */
+    lam = -WM_R(2.0);
+    one = wm_ros2_make(1, decay, decay_jac, &lam, work);
+    y1[0] = WM_R(1.0);
+    CHECK_EQ_INT(wm_rk4_step(&one, WM_R(0.0), WM_R(1.0), y1, y1), WM_OK);
+    z = -2.0;
+    R = (1.0 + (1.0 - 2.0 * GAMMA) * z) / ((1.0 - GAMMA * z) * (1.0 - GAMMA * z));
+    CHECK_NEAR(y1[0], R, TOL(1e-15, 1e-6));
+    /* z = -1e8: R -> (1 - 2 gamma) / (gamma^2 z) = 8.2e-9, the decay in one step */
+    lam = -WM_R(1e8);
+    y1[0] = WM_R(1.0);
+    CHECK_EQ_INT(wm_rk4_step(&one, WM_R(0.0), WM_R(1.0), y1, y1), WM_OK);
+    CHECK(fabs((double)y1[0]) < 1e-8);
+    CHECK_NEAR(y1[0], (1.0 - 2.0 * GAMMA) / (GAMMA * GAMMA * -1e8), TOL(1e-12, 1e-7)); /* float: 1 + K ~ 6e-8 */
+    /* the stiff system at h = 0.01 (h lambda2 = -100): RK4's |R| ~ 4e6 per step blows up; ROS2
+       damps the fast mode and follows the slow one, y = e^(-t) (1, 1) / 2 + e^(-1e4 t) (1, -1) / 2 */
+    y[0] = yr[0] = WM_R(1.0);
+    y[1] = yr[1] = WM_R(0.0);
+    CHECK_EQ_INT(wm_rk4_integrate(&ros, WM_R(0.0), WM_R(1.0), WM_R(0.01), y, NULL, NULL, WM_R(0.0), &t_end), WM_OK);
+    CHECK_NEAR(y[0], 0.5 * exp(-1.0), TOL(1e-4, 1e-4));
+    CHECK_NEAR(y[1], 0.5 * exp(-1.0), TOL(1e-4, 1e-4));
+    st = wm_rk4_integrate(&rk, WM_R(0.0), WM_R(1.0), WM_R(0.01), yr, NULL, NULL, WM_R(0.0), &t_end);
+    CHECK(st == WM_ENONFINITE || fabs((double)yr[1]) > 1e10);
+}
+
+static void test_jacobian_and_events(void)
+{
+    wm_real ya[2] = {WM_R(2.0), WM_R(0.0)}, yf[2] = {WM_R(2.0), WM_R(0.0)}, w1[WM_ROS2_WORK_LEN(2)],
+            w2[WM_ROS2_WORK_LEN(2)], t_end, yb[2] = {WM_R(1.0), WM_R(0.0)};
+    const wm_rk4 a = wm_ros2_make(2, vdp, vdp_jac, NULL, w1), f = wm_ros2_make(2, vdp, NULL, NULL, w2);
+    const wm_rk4 b = wm_ros2_make(2, ball, NULL, NULL, w1);
+    int which = -2;
+    SECTION("ROS2: differences against the analytic Jacobian (Van der Pol), an event");
+    CHECK_EQ_INT(wm_rk4_integrate(&a, WM_R(0.0), WM_R(2.0), WM_R(1e-3), ya, NULL, NULL, WM_R(0.0), &t_end), WM_OK);
+    CHECK_EQ_INT(wm_rk4_integrate(&f, WM_R(0.0), WM_R(2.0), WM_R(1e-3), yf, NULL, NULL, WM_R(0.0), &t_end), WM_OK);
+    CHECK_NEAR(yf[0], ya[0], TOL(1e-8, 2e-3));
+    CHECK_NEAR(yf[1], ya[1], TOL(1e-8, 2e-3));
+    /* the ball's path is a parabola, which ROS2 integrates exactly: it lands at sqrt(2 / 9.81) */
+    CHECK_EQ_INT(wm_rk4_integrate_guards(&b, WM_R(0.0), WM_R(2.0), WM_R(0.01), yb, NULL,
+                                         (const wm_guard_fn[]){ground}, 1, TOL(WM_R(1e-10), WM_R(1e-5)),
+                                         &t_end, &which),
+                 WM_EVENT);
+    CHECK_EQ_INT(which, 0);
+    CHECK_NEAR(t_end, sqrt(2.0 / 9.81), TOL(1e-9, 2e-5));
+    CHECK_NEAR(yb[1], -sqrt(2.0 * 9.81), TOL(1e-8, 1e-4));
+}
+
+static void test_statuses(void)
+{
+    wm_real y[1] = {WM_R(1.0)}, work[WM_ROS2_WORK_LEN(1)], lam, c, Jv;
+    wm_rk4 s;
+    int k;
+    SECTION("ROS2: statuses (singular iteration matrix, non-finite Jacobian, a failing callback)");
+#ifndef WM_FLOAT /* in float no J near 1 / (gamma h) makes the product round to exactly 1 */
+    /* W = 1 - gamma h J is exactly zero for J = 1 / (gamma h) (nudged until the product rounds to
+       1 in this precision) */
+    c = WM_R(GAMMA) * WM_R(0.5);
+    Jv = WM_R(1.0) / c;
+    for (k = 0; k < 8 && !wm_exactly_(c * Jv, WM_R(1.0)); ++k)
+        Jv = nextafter(Jv, c * Jv < WM_R(1.0) ? DBL_MAX : WM_R(0.0));
+    CHECK(wm_exactly_(c * Jv, WM_R(1.0)));
+    lam = Jv;
+    s = wm_ros2_make(1, decay, decay_jac, &lam, work);
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_ESINGULAR);
+#else
+    (void)c;
+    (void)Jv;
+    (void)k;
+    s = wm_ros2_make(1, decay, decay_jac, &lam, work);
+#endif
+    /* an overflowing iteration matrix is singular too (not finite) */
+    lam = TOL(DBL_MAX, FLT_MAX); /* gamma h J = 3.4 DBL_MAX at h = 2 */
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(2.0), y, y), WM_ESINGULAR);
+    s.jac = nan_jac;
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_ENONFINITE);
+    s.jac = failing_jac;
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_ERANGE);
+    s.method = WM_CAST(wm_step_method, 7);
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_EINVAL);
+    CHECK_NEAR(y[0], 1.0, 0.0); /* untouched by every failure */
+}
+
+int main(void)
+{
+    test_order();
+    test_stability();
+    test_jacobian_and_events();
+    test_statuses();
+    return CHECK_DONE();
+}
