@@ -1095,13 +1095,14 @@ static inline wm_status wm_lu_factor_(wm_real *A, size_t n, wm_real *piv)
 static inline void wm_lu_solve_(const wm_real *A, size_t n, const wm_real *piv, wm_real *b)
 {
     size_t i, k;
-    for (k = 0; k < n; ++k) { /* the row swaps, then L y = P b */
+    for (k = 0; k < n; ++k) { /* P b: every swap first (whole rows were swapped, L's too) */
         const size_t p = WM_CAST(size_t, piv[k]);
         const wm_real tmp = b[k];
         b[k] = b[p];
         b[p] = tmp;
-        for (i = k + 1; i < n; ++i) b[i] -= A[i * n + k] * b[k];
     }
+    for (k = 0; k < n; ++k) /* L y = P b */
+        for (i = k + 1; i < n; ++i) b[i] -= A[i * n + k] * b[k];
     for (k = n; k-- > 0;) { /* U x = y */
         for (i = k + 1; i < n; ++i) b[k] -= A[k * n + i] * b[i];
         b[k] /= A[k * n + k];

@@ -130,6 +130,66 @@ static wm_real ground(wm_real t, const wm_real *y, void *ctx)
     return y[0];
 }
 
+/* y' = J y with J = (I - M) / gamma for the M below, so that at h = 1 the iteration matrix
+   I - gamma h J is M, whose LU needs a row swap at the first and at the second column */
+static const double M3[9] = {1, 2, 3, 4, 1, 6, 2, 8, 1};
+static wm_status pivoting(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    int i, j;
+    (void)t;
+    (void)ctx;
+    for (i = 0; i < 3; ++i) {
+        dy[i] = WM_R(0.0);
+        for (j = 0; j < 3; ++j) dy[i] += (wm_real)(((i == j) - M3[3 * i + j]) / GAMMA) * y[j];
+    }
+    return WM_OK;
+}
+static wm_status pivoting_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    int i;
+    (void)t;
+    (void)y;
+    (void)ctx;
+    for (i = 0; i < 9; ++i) J[i] = (wm_real)(((i % 4 == 0) - M3[i]) / GAMMA);
+    dfdt[0] = dfdt[1] = dfdt[2] = WM_R(0.0);
+    return WM_OK;
+}
+/* x = M3^-1 b by Cramer's rule (an independent route to the solve) */
+static double det3(const double *a)
+{
+    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
+           a[2] * (a[3] * a[7] - a[4] * a[6]);
+}
+static void cramer3(const double *b, double *x)
+{
+    int c, r;
+    for (c = 0; c < 3; ++c) {
+        double a[9];
+        for (r = 0; r < 9; ++r) a[r] = M3[r];
+        for (r = 0; r < 3; ++r) a[3 * r + c] = b[r];
+        x[c] = det3(a) / det3(M3);
+    }
+}
+
+static void test_pivoting(void)
+{
+    wm_real y[3] = {WM_R(1.0), WM_R(-0.5), WM_R(0.25)}, work[WM_ROS2_WORK_LEN(3)];
+    const wm_rk4 s = wm_ros2_make(3, pivoting, pivoting_jac, NULL, work);
+    double r[3], u[3], v[3], Jy[3];
+    int i, j;
+    SECTION("ROS2: a step through an LU with row swaps, against Cramer's rule");
+    /* one step at h = 1 of a linear system: y1 = M^-1 M^-1 (I + (1 - 2 gamma) J) y0 */
+    for (i = 0; i < 3; ++i) {
+        Jy[i] = 0.0;
+        for (j = 0; j < 3; ++j) Jy[i] += ((i == j) - M3[3 * i + j]) / GAMMA * (double)y[j];
+        r[i] = (double)y[i] + (1.0 - 2.0 * GAMMA) * Jy[i];
+    }
+    cramer3(r, u);
+    cramer3(u, v);
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(1.0), y, y), WM_OK);
+    for (i = 0; i < 3; ++i) CHECK_NEAR(y[i], v[i], TOL(1e-12, 1e-5));
+}
+
 static void test_order(void)
 {
     double e[3], f[3];
@@ -245,6 +305,7 @@ static void test_statuses(void)
 
 int main(void)
 {
+    test_pivoting();
     test_order();
     test_stability();
     test_jacobian_and_events();
