@@ -10,6 +10,11 @@
    latch change, and stop; the model's mode is updated there. A check run with the contact damping set to zero closes the energy books: the work of
    all forces minus the change of mechanical energy.
 
+   The same stride then runs with the core's linearly implicit ROS2 at 1 ms (its Jacobian by
+   differences; 50 times RK4's step) and the `ros2_*` lines compare it with the RK4 run: the
+   hip, knee and ankle angles on the 2 % grid (RMS), the push-off share from storage, the peak
+   stored energy, its own energy books, and its real-time factor (CPU time of that run).
+
    One stride, because the sound leg's force is an open-loop input: over the first stride it
    lifts the body about 6 cm, the second heel strike comes late and the passive knee buckles
    (run(..., 2, ...) shows it). The paper drives its model with its subject's own, consistent
@@ -22,6 +27,7 @@
    Usage: walkmech_stride [out.csv]   (angles, torques, powers against Winter; stored energies)
    Ends with summary lines `name = value unit`. */
 #include <stdio.h>
+#include <time.h>
 
 #include "prosthesis.h"
 #include "winter.h"
@@ -52,17 +58,19 @@ typedef struct run_stats {
     int events, ok, grid_n;
 } run_stats;
 
-/* Runs `strides` strides; writes the last one to csv when given. */
+/* Runs `strides` strides with the core's RK4 (ros2 = 0) or ROS2 at step h; writes the last one
+   to csv when given. */
 static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *csv,
-                     const winter_table *w)
+                     const winter_table *w, int ros2, wm_real h)
 {
     run_stats r;
     wm_walkmech_sim sim;
-    wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)], t = WM_R(0.0), rate;
+    static wm_real work[WM_ROS2_WORK_LEN(WM_WL_N)];
+    wm_real y[WM_WL_N], t = WM_R(0.0), rate;
     wm_time clock = wm_time_make(WM_R(0.0));
     const wm_guard_fn *guards;
     const int n_guards = wm_walkmech_leg_guards(&guards);
-    const wm_real h = WM_R(2e-5), T = (wm_real)in->period, t_stop = T * (wm_real)strides;
+    const wm_real T = (wm_real)in->period, t_stop = T * (wm_real)strides;
     wm_rk4 s;
     wm_walkmech_leg_out o;
     double next_out = (double)(T * (wm_real)(strides - 1)), storage_prev = 0.0;
@@ -93,19 +101,21 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
     {
         wm_walkmech_leg_out o0;
         (void)wm_walkmech_leg_eval(&sim, WM_R(0.0), y, NULL, &o0);
-        y[WM_WL_Z] = o0.ground.heel_d - WM_R(0.001); /* lift the heel to 1 mm above the ground */
+        y[WM_WL_Z] = o0.ground.heel_d - WM_R(0.001); /* the heel 1 mm into the ground: it lands */
     }
     r.released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
     r.e0 = (double)wm_walkmech_leg_energy(&sim, y);
-    s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
+    s = ros2 ? wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, NULL, &sim, work)
+             : wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
     while (t < t_stop) {
         /* one step per call, on a compensated clock: it does not drift however long the run */
         int which;
         wm_status st = wm_rk4_advance(&s, &clock, t_stop - t < h ? t_stop - t : h, h, y, NULL,
                                       guards, n_guards, WM_R(1e-9), &which);
-        double storage, ph;
+        double storage, ph, dt;
         if (st < 0) return r;
-        simulated_s += (double)(wm_time_value(clock) - t);
+        dt = (double)(wm_time_value(clock) - t);
+        simulated_s += dt;
         t = wm_time_value(clock);
         if (st == WM_EVENT) {
             ++r.events;
@@ -131,7 +141,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
             if (ph > 0.4 && ph < 0.7) {
                 if (!in_pushoff) r.stored_at_pushoff_start = storage;
                 in_pushoff = 1;
-                if (p_ankle > 0.0) r.pushoff_work += p_ankle * (double)h;
+                if (p_ankle > 0.0) r.pushoff_work += p_ankle * dt;
                 if (storage < storage_prev) r.pushoff_from_storage += storage_prev - storage;
             }
             if (csv && (double)t >= next_out) {
@@ -162,7 +172,8 @@ int main(int argc, char **argv)
     static inputs in;
     wm_walkmech_leg_t m = wm_walkmech_leg_default(), check;
     wm_real hip[50];
-    run_stats r, rc;
+    run_stats r, rc, q, qc;
+    double ros2_cpu_s;
     FILE *csv;
     int i;
     if (winter_load("data/winter1991_natural_2pct.csv", &w) != 0 || w.rows < 51) return 1;
@@ -187,12 +198,20 @@ int main(int argc, char **argv)
         fprintf(csv, "t_s,pct_stride,thigh_deg,knee_deg,ankle_deg,winter_hip_deg,winter_knee_deg,"
                      "winter_ankle_deg,tau_knee_Nm,tau_ankle_Nm,p_knee_W,p_ankle_W,E_C2_J,E_C3_J,E_CL_J,"
                      "slider_m,heel_N,toe_N\n");
-    r = run(&m, &in, 1, csv, &w);
+    r = run(&m, &in, 1, csv, &w, 0, WM_R(2e-5));
     if (csv) fclose(csv);
     check = m;
     check.dev.ground_hc.lambda = WM_R(0.0); /* the check run: no contact damping */
-    rc = run(&check, &in, 1, NULL, &w);
-    if (!r.ok || !rc.ok) {
+    rc = run(&check, &in, 1, NULL, &w, 0, WM_R(2e-5));
+    /* the same stride with the linearly implicit ROS2 at 1 ms (its Jacobian by differences),
+       against the RK4 run at 20 us as the reference; its check run closes its own books */
+    {
+        const clock_t c0 = clock();
+        q = run(&m, &in, 1, NULL, &w, 1, WM_R(1e-3));
+        ros2_cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
+        qc = run(&check, &in, 1, NULL, &w, 1, WM_R(1e-3));
+    }
+    if (!r.ok || !rc.ok || !q.ok || !qc.ok) {
         printf("the stride simulation failed (fell or diverged)\n");
         return 1;
     }
@@ -232,6 +251,28 @@ int main(int argc, char **argv)
     printf("paper_pushoff_from_storage_pct = 76 %%\n");
     printf("energy_balance_error_J = %.3e J\n", rc.balance_error);
     printf("energy_balance_error_with_damping_J = %.3e J\n", r.balance_error);
+    {
+        /* ROS2 at 1 ms against RK4 at 20 us, on the 2 % grid of the stride */
+        double dh = 0.0, dk = 0.0, da = 0.0;
+        const int n = q.grid_n < r.grid_n ? q.grid_n : r.grid_n;
+        for (i = 0; i < n; ++i) {
+            dh += pow((double)(q.grid_thigh[i] - r.grid_thigh[i]), 2.0);
+            dk += pow((double)(q.grid_knee[i] - r.grid_knee[i]), 2.0);
+            da += pow((double)(q.grid_ankle[i] - r.grid_ankle[i]), 2.0);
+        }
+        printf("ros2_step_s = 0.001 s\n");
+        printf("ros2_events = %d\n", q.events);
+        printf("ros2_realtime_factor = %.0f (one stride, CPU time of this run)\n",
+               ros2_cpu_s > 0.0 ? (double)m.stride_period / ros2_cpu_s : 0.0);
+        printf("ros2_rms_vs_rk4_hip_deg = %.3f deg (goal 0.5)\n", sqrt(dh / n));
+        printf("ros2_rms_vs_rk4_knee_deg = %.3f deg (goal 0.5)\n", sqrt(dk / n));
+        printf("ros2_rms_vs_rk4_ankle_deg = %.3f deg (goal 0.5)\n", sqrt(da / n));
+        printf("ros2_pushoff_from_storage_pct = %.1f %% (RK4 %.1f %%)\n",
+               q.pushoff_work > 0.0 ? 100.0 * q.pushoff_from_storage / q.pushoff_work : 0.0,
+               100.0 * r.pushoff_from_storage / r.pushoff_work);
+        printf("ros2_stored_energy_peak_J = %.3f J (RK4 %.3f J)\n", q.stored_peak, r.stored_peak);
+        printf("ros2_energy_balance_error_J = %.3e J (goal 0.05)\n", qc.balance_error);
+    }
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

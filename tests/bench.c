@@ -341,6 +341,29 @@ static double b_walkmech_step(long n)
     return (double)y[WM_WL_THIGH];
 }
 
+/* one ROS2 step of 1 ms of the same leg, its Jacobian by differences (the stride example's) */
+static double b_walkmech_ros2_step(long n)
+{
+    static wm_walkmech_leg_t m;
+    static wm_real work[WM_ROS2_WORK_LEN(WM_WL_N)];
+    wm_walkmech_sim sim;
+    wm_real y[WM_WL_N];
+    wm_rk4 s;
+    long k;
+    int i;
+    m = wm_walkmech_leg_default();
+    memset(&sim, 0, sizeof sim);
+    sim.model = &m;
+    sim.input = wl_input;
+    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
+    y[WM_WL_Z] = WM_R(0.93);
+    y[WM_WL_SLIDER] = m.dev.slider_back_inner;
+    s = wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, NULL, &sim, work);
+    for (k = 0; k < n; ++k)
+        if (wm_rk4_step(&s, WM_R(1e-3) * (wm_real)k, WM_R(1e-3), y, y) != WM_OK) break;
+    return (double)y[WM_WL_THIGH];
+}
+
 typedef struct {
     const char *name;
     double (*fn)(long);
@@ -354,7 +377,8 @@ static const bench_t benches[] = {
 #ifdef WM_BENCH_GSL
     {"swing_leg2_gsl_rk4_1s", b_swing_gsl},
 #endif
-    {"swing_leg2_handwritten_1s", b_swing_hand}, {"walkmech_rk4_step", b_walkmech_step}};
+    {"swing_leg2_handwritten_1s", b_swing_hand}, {"walkmech_rk4_step", b_walkmech_step},
+    {"walkmech_ros2_step", b_walkmech_ros2_step}};
 
 int main(int argc, char **argv)
 {

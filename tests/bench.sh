@@ -104,7 +104,8 @@ gsl_evals=$(./$d/bench_double swing_leg2_gsl_rk4_1s 1 print 2>/dev/null | awk '$
 cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
     function ratio(a, b) { return (a > 0 && b > 0) ? sprintf("%.2f", a / b) : "-" }
     $1 == "muscle_derivative" { md = $2 }
-    $1 == "walkmech_rk4_step" { ws = $4 }
+    $1 == "walkmech_rk4_step" { ws = $4; wsi = $2 }
+    $1 == "walkmech_ros2_step" { wr = $4; wri = $2 }
     $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3; mbi = $4 }
     $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3; lgi = $4 }
     $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3; hwi = $4 }
@@ -125,6 +126,10 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
         printf "muscle_derivative_instructions = %s\n", md
         printf "walkmech_rk4_step_ns = %d ns\n", ws
         printf "walkmech_rk4_step_realtime_factor = %.1f (RK4 at 20 us, guards and events not counted)\n", 1e9 / (50000 * ws)
+        printf "walkmech_rk4_step_instructions = %s\n", wsi
+        printf "walkmech_ros2_step_ns = %d ns\n", wr
+        printf "walkmech_ros2_step_instructions = %s\n", wri
+        printf "walkmech_ros2_step_realtime_factor = %.1f (ROS2 at 1 ms, Jacobian by differences, guards and events not counted)\n", 1e9 / (1000 * wr)
     }'
 rm -f $d/rows.txt $d/peers.txt
 
