@@ -341,6 +341,10 @@ typedef struct wm_rk4 {
     int guard_samples; /* guard samples per step, 1 .. WM_RK4_MAX_GUARD_SAMPLES (0 reads as 1) */
     wm_step_method method; /* WM_METHOD_RK4 from wm_rk4_make, WM_METHOD_ROS2 from wm_ros2_make */
     wm_jac_fn jac;     /* ROS2: the Jacobian; NULL: forward differences (n + 1 evaluations) */
+    /* internal, set by wm_ros2_make: its step, reached through this pointer so that a program
+       that only uses RK4 does not link it */
+    wm_status (*ros2_step_)(const struct wm_rk4 *s, wm_time t, wm_real h, const wm_real *y,
+                            wm_real *y_out, wm_real *work);
 } wm_rk4;
 
 /* A solver for dimension n, right-hand side rhs, context ctx, workspace work; guard_samples 1. */
@@ -1024,7 +1028,8 @@ static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
     const wm_real t1 = wm_time_value(wm_time_add(t, h));
     wm_status st;
     size_t i;
-    if (s->method == WM_METHOD_ROS2) return wm_ros2_step_raw_(s, t, h, y, y_out, work);
+    if (s->method == WM_METHOD_ROS2) /* wm_ros2_make set the pointer */
+        return s->ros2_step_ ? s->ros2_step_(s, t, h, y, y_out, work) : WM_EINVAL;
     if ((st = s->rhs(t0, y, k1, s->ctx)) != WM_OK) return st;
     for (i = 0; i < n; ++i) ys[i] = y[i] + half * k1[i];
     if ((st = s->rhs(tm, ys, k2, s->ctx)) != WM_OK) return st;
@@ -1049,6 +1054,7 @@ WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work)
     s.guard_samples = 1;
     s.method = WM_METHOD_RK4;
     s.jac = NULL;
+    s.ros2_step_ = NULL;
     return s;
 }
 
@@ -1057,6 +1063,7 @@ WM_API wm_rk4 wm_ros2_make(size_t n, wm_rhs_fn rhs, wm_jac_fn jac, void *ctx, wm
     wm_rk4 s = wm_rk4_make(n, rhs, ctx, work);
     s.method = WM_METHOD_ROS2;
     s.jac = jac;
+    s.ros2_step_ = wm_ros2_step_raw_;
     return s;
 }
 

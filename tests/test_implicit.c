@@ -300,6 +300,9 @@ static void test_statuses(void)
     CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_ERANGE);
     s.method = WM_CAST(wm_step_method, 7);
     CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_EINVAL);
+    s = wm_rk4_make(1, decay, &lam, work); /* ROS2 asked of a record wm_ros2_make did not make */
+    s.method = WM_METHOD_ROS2;
+    CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_EINVAL);
     CHECK_NEAR(y[0], 1.0, 0.0); /* untouched by every failure */
 }
 
