@@ -7,7 +7,8 @@
        down on the thigh connection for 1.5 s; its line passes behind the stance pivot and
        flexes the stance linkage against the stance element (link 5). Followed to 3 s.
    Both use prosthesis.h's wm_r3r60_knee and the core RK4 (1 us and 10 us steps: the
-   regularised Coulomb terms are stiff). The release test runs twice: with the elements as
+   regularised Coulomb terms are stiff); (b) runs again with the core's linearly implicit ROS2
+   at 1 ms, compared with the RK4 run at every millisecond. The release test runs twice: with the elements as
    printed, where the swing element's negative extension damping (b = -8808.5 N s/m) feeds
    energy in once the piston passes a/|b| = 17 mm/s and the motion runs away (DESIGN errata 3:
    the fit covers 5-200 mm/min only), and with the opt-in passivity clamp. An extension stop
@@ -97,11 +98,12 @@ int main(int argc, char **argv)
 {
     FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
     bench b;
-    wm_real y[2], work[WM_RK4_WORK_LEN(2)];
+    static double rk4_ms[3001]; /* the RK4 stance angle at every millisecond, deg */
+    wm_real y[2], work[WM_ROS2_WORK_LEN(2)];
     wm_rk4 s;
     long k;
     release_result printed, clamped;
-    double stance_peak = 0.0, stance_min_len = 1.0, stance_final = 0.0;
+    double stance_peak = 0.0, stance_min_len = 1.0, stance_final = 0.0, ros2_max_diff, ros2_peak;
     b.knee = wm_r3r60_default(0);
     b.stop = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
     b.stop.has_hi = 0;
@@ -134,12 +136,28 @@ int main(int argc, char **argv)
                 fprintf(csv, "stance,%.4f,%.4f,%.4f,%.4f,%.3f\n", (double)(t + h),
                         (double)(y[0] / WM_DEG), 1e3 * (double)o.x_swing, 1e3 * (double)o.x_stance,
                         (double)o.f_stance);
+            rk4_ms[(k + 1) / 100] = (double)(y[0] / WM_DEG);
             if ((double)(y[0] / WM_DEG) > stance_peak) stance_peak = (double)(y[0] / WM_DEG);
             if ((double)o.x_stance < stance_min_len) stance_min_len = (double)o.x_stance;
         }
     }
     stance_final = (double)(y[0] / WM_DEG);
     if (csv) fclose(csv);
+    {
+        /* (b) again with the linearly implicit ROS2 at 1 ms (100 times the RK4 step; Jacobian by
+           differences), against the RK4 run at every millisecond */
+        const wm_rk4 ros = wm_ros2_make(2, bench_rhs, NULL, &b, work);
+        y[0] = y[1] = WM_R(0.0);
+        ros2_max_diff = ros2_peak = 0.0;
+        for (k = 0; k < 3000; ++k) {
+            const wm_real h = WM_R(1e-3), t = h * (wm_real)k;
+            if (wm_rk4_step(&ros, t, h, y, y) != WM_OK) return 1;
+            simulated_s += (double)h;
+            if (fabs((double)(y[0] / WM_DEG) - rk4_ms[k + 1]) > ros2_max_diff)
+                ros2_max_diff = fabs((double)(y[0] / WM_DEG) - rk4_ms[k + 1]);
+            if ((double)(y[0] / WM_DEG) > ros2_peak) ros2_peak = (double)(y[0] / WM_DEG);
+        }
+    }
     printf("release_initial_deg = 60.00 deg\n");
     printf("release_printed_diverged = %d\n", printed.diverged_s >= 0.0);
     printf("release_printed_diverged_at_s = %.4f s\n", printed.diverged_s);
@@ -149,6 +167,9 @@ int main(int argc, char **argv)
     printf("stance_peak_flexion_deg = %.2f deg\n", stance_peak);
     printf("stance_element_min_mm = %.3f mm\n", 1e3 * stance_min_len);
     printf("stance_flexion_at_3s_deg = %.3f deg\n", stance_final);
+    printf("stance_ros2_step_s = 0.001 s\n");
+    printf("stance_ros2_peak_flexion_deg = %.2f deg\n", ros2_peak);
+    printf("stance_ros2_max_diff_vs_rk4_deg = %.4f deg (goal 0.2)\n", ros2_max_diff);
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

@@ -2,11 +2,12 @@
    halving against a closed-form solution, its stability function at a point by hand, L-stability
    on a very stiff decay, a stiff linear system where RK4 at the same step blows up and ROS2
    follows the exact solution, the Jacobian by differences against the analytic one, events
-   through the shared guard interface, and its statuses. */
+   through the shared guard interface, its statuses, and seed 004's stance-flexion test of the
+   3R60 (App. B-2, its stiff hydraulic element) at 1 ms against RK4 at 10 us. */
 #include <float.h>
 #include <string.h>
 
-#include "../walkmech.h"
+#include "../prosthesis.h"
 #include "check.h"
 
 #define GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2), Verwer et al. 1999 */
@@ -306,6 +307,44 @@ static void test_statuses(void)
     CHECK_NEAR(y[0], 1.0, 0.0); /* untouched by every failure */
 }
 
+/* Seed 004 App. B-2 (b), as examples/r3r60_bench.c: the 3R60's upper part (Table B-2 link 2:
+   253.3 g, 25.96e-5 kg m^2 at 88.5 mm) on the stance pivot, F = 700 sin(pi t / 1.5 s) N for
+   1.5 s on a line 10 mm behind the pivot, against the stance element through the knee
+   interface; y = (sigma, sigma') */
+static wm_status stance_flexion(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    const wm_knee_t *k = (const wm_knee_t *)ctx;
+    const wm_real m = WM_R(0.2533), r = WM_R(0.0885), I = WM_R(25.96e-5) + m * r * r;
+    const wm_real load = t < WM_R(1.5) ? WM_R(700.0) * wm_sin(WM_PI * t / WM_R(1.5)) : WM_R(0.0);
+    dy[0] = y[1];
+    dy[1] = (wm_knee_stance_torque(k, y[0], y[1]).f + load * WM_R(0.01) +
+             m * WM_R(9.81) * r * wm_sin(y[0])) / I;
+    return WM_OK;
+}
+
+static void test_3r60_stance(void)
+{
+    const wm_knee_t knee = wm_knee_default(WM_KNEE_3R60);
+    wm_real yr[2] = {WM_R(0.0), WM_R(0.0)}, yi[2] = {WM_R(0.0), WM_R(0.0)}, w1[WM_RK4_WORK_LEN(2)],
+            w2[WM_ROS2_WORK_LEN(2)], t_end, peak = WM_R(0.0);
+    const wm_rk4 rk = wm_rk4_make(2, stance_flexion, (void *)&knee, w1);
+    const wm_rk4 ros = wm_ros2_make(2, stance_flexion, NULL, (void *)&knee, w2);
+    double worst = 0.0;
+    int k;
+    SECTION("ROS2: the 3R60's stance flexion under load at 1 ms, within 0.2 deg of RK4 at 10 us");
+    for (k = 0; k < 1500; ++k) { /* the loaded 1.5 s, compared at every millisecond */
+        const wm_real t0 = WM_R(1e-3) * (wm_real)k, t1 = WM_R(1e-3) * (wm_real)(k + 1);
+        if (wm_rk4_integrate(&rk, t0, t1, WM_R(1e-5), yr, NULL, NULL, WM_R(0.0), &t_end) != WM_OK ||
+            wm_rk4_step(&ros, t0, WM_R(1e-3), yi, yi) != WM_OK)
+            break;
+        if (fabs((double)(yi[0] - yr[0])) > worst) worst = fabs((double)(yi[0] - yr[0]));
+        if (yr[0] > peak) peak = yr[0];
+    }
+    CHECK_EQ_INT(k, 1500);
+    CHECK(worst / 0.017453292519943295 < 0.2);
+    CHECK(peak / WM_DEG > WM_R(10.0)); /* it does flex: 14.4 deg in the example */
+}
+
 int main(void)
 {
     test_pivoting();
@@ -313,5 +352,6 @@ int main(void)
     test_stability();
     test_jacobian_and_events();
     test_statuses();
+    test_3r60_stance();
     return CHECK_DONE();
 }
