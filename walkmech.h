@@ -499,6 +499,22 @@ WM_API void wm_mb_add_joint_torque(const wm_mb_t *m, int body, wm_real tau, wm_r
 WM_API void wm_mb_add_frame_torque(const wm_mb_t *m, int frame, wm_real tau, wm_real *Q);
 WM_API void wm_mb_add_point_force(const wm_mb_t *m, const wm_mb_frame *kin, int frame,
                                   wm_vec2 local, wm_vec2 F, wm_real *Q);
+/* The partial derivatives of those generalised forces, for an implicit stepper's Jacobian,
+   added to K = dQ/dq and C = dQ/dqd (nq x nq, row-major):
+   - a force F(p, v) (world, N) at `local` in frame f, Q = J^T F, from the law's partials with
+     respect to the point's position and velocity (dF_dp, dF_dv: 2 x 2 row-major, world axes;
+     either may be NULL for zero): K += J^T dF_dp J + J^T dF_dv dv/dq + (dJ^T/dq) F (the last,
+     geometric, term needs F itself), C += J^T dF_dv J;
+   - a joint torque tau(phi, phi') at body i's joint, phi = theta_i - theta_parent (the relative
+     angle; the base's for a root body): K += B dtau_dphi B^T and C += B dtau_dphidot B^T with
+     B the joint's +1 / -1 pattern of wm_mb_add_joint_torque. A knee law in the flexion sense,
+     kappa = theta_thigh - theta_shank = -phi, applied as -tau_knee, gives dtau_dphi =
+     d tau_knee / d kappa and dtau_dphidot = d tau_knee / d kappa'. */
+WM_API void wm_mb_point_force_jacobian(const wm_mb_t *m, const wm_mb_frame *kin, int frame,
+                                       wm_vec2 local, wm_vec2 F, const wm_real *dF_dp,
+                                       const wm_real *dF_dv, wm_real *K, wm_real *C);
+WM_API void wm_mb_joint_torque_jacobian(const wm_mb_t *m, int body, wm_real dtau_dphi,
+                                        wm_real dtau_dphidot, wm_real *K, wm_real *C);
 /* Kinetic and gravitational energy (J, potential zero at z = 0). */
 WM_API wm_real wm_mb_energy(const wm_mb_t *m, const wm_mb_frame *kin);
 /* Q = M qdd + h. WM_ERANGE when it overflows. */
@@ -1676,6 +1692,70 @@ WM_API void wm_mb_add_point_force(const wm_mb_t *m, const wm_mb_frame *kin, int 
     wm_vec2 col[WM_MB_MAX_DOF];
     L = wm_mb_path_(m, NULL, kin, frame, wm_mb_point(kin, frame, local, NULL), idx, col, NULL);
     for (k = 0; k < L; ++k) Q[idx[k]] += wm_vec2_dot(col[k], F); /* J^T F */
+}
+
+/* the 2 x 2 row-major A (NULL: zero) times u */
+static inline wm_vec2 wm_mat2_mul_(const wm_real *A, wm_vec2 u)
+{
+    if (!A) return wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    return wm_vec2_make(A[0] * u.x + A[1] * u.z, A[2] * u.x + A[3] * u.z);
+}
+
+WM_API void wm_mb_point_force_jacobian(const wm_mb_t *m, const wm_mb_frame *kin, int frame,
+                                       wm_vec2 local, wm_vec2 F, const wm_real *dF_dp,
+                                       const wm_real *dF_dv, wm_real *K, wm_real *C)
+{
+    int idx[WM_MB_MAX_DOF], turns[WM_MB_MAX_DOF], nq, L, a, b, f, k = 0;
+    wm_vec2 col[WM_MB_MAX_DOF], dv, d;
+    wm_real w[WM_MB_MAX_DOF];
+    if (!m || !kin || !K || !C || frame < 0 || frame > m->n || !wm_mb_n_ok_(m)) return;
+    nq = wm_mb_dof(m);
+    L = wm_mb_path_(m, NULL, kin, frame, wm_mb_point(kin, frame, local, NULL), idx, col, NULL);
+    /* the rate of each path entry's frame: the bodies deepest first, then the floating base's
+       x, z (no turning) and angle */
+    for (f = frame; f > 0; f = m->body[f - 1].parent + 1) {
+        turns[k] = 1;
+        w[k++] = kin[f].w;
+    }
+    for (; k < L; ++k) {
+        turns[k] = idx[k] == 2;
+        w[k] = turns[k] ? kin[0].w : WM_R(0.0);
+    }
+    /* In absolute angles column b is perp(d_b), d_b = -perp(col_b) the segment vector that
+       theta_b turns (to the next joint on the path, or to the point): only it moves, so
+       d col_b / d q_b = -d_b and dv / d q_b = -w_b d_b, and every other column is constant. */
+    for (b = 0; b < L; ++b) {
+        /* the translations' columns do not turn: no d for them */
+        d = turns[b] ? wm_vec2_scale(wm_vec2_perp(col[b]), -WM_R(1.0))
+                     : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        dv = wm_vec2_scale(d, -w[b]);
+        for (a = 0; a < L; ++a) {
+            const wm_vec2 dF = wm_vec2_add(wm_mat2_mul_(dF_dp, col[b]), wm_mat2_mul_(dF_dv, dv));
+            K[idx[a] * nq + idx[b]] += wm_vec2_dot(col[a], dF);
+            C[idx[a] * nq + idx[b]] += wm_vec2_dot(col[a], wm_mat2_mul_(dF_dv, col[b]));
+        }
+        K[idx[b] * nq + idx[b]] -= wm_vec2_dot(d, F); /* the turning of col_b itself */
+    }
+}
+
+WM_API void wm_mb_joint_torque_jacobian(const wm_mb_t *m, int body, wm_real dtau_dphi,
+                                        wm_real dtau_dphidot, wm_real *K, wm_real *C)
+{
+    int rows[2], n = 0, a, b, nq;
+    wm_real sign[2];
+    if (!m || !K || !C || body < 0 || body >= m->n || !wm_mb_n_ok_(m)) return;
+    nq = wm_mb_dof(m);
+    rows[n] = wm_mb_off_(m) + body; /* phi = theta_i - theta_parent: +1 on the body, -1 on the parent */
+    sign[n++] = WM_R(1.0);
+    if (m->body[body].parent >= 0 || m->base == WM_MB_FLOATING) {
+        rows[n] = m->body[body].parent >= 0 ? wm_mb_off_(m) + m->body[body].parent : 2;
+        sign[n++] = -WM_R(1.0);
+    }
+    for (a = 0; a < n; ++a)
+        for (b = 0; b < n; ++b) {
+            K[rows[a] * nq + rows[b]] += sign[a] * sign[b] * dtau_dphi;
+            C[rows[a] * nq + rows[b]] += sign[a] * sign[b] * dtau_dphidot;
+        }
 }
 
 WM_API wm_real wm_mb_energy(const wm_mb_t *m, const wm_mb_frame *kin)

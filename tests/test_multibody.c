@@ -539,6 +539,92 @@ static void test_mb_statuses(void)
     CHECK_NEAR(Q[1], 0.0, TOL(1e-12, 1e-4)); /* free fall needs no force */
 }
 
+/* Generalised forces of a spring-damper force at a foot point, F = Kp (p0 - p) - Cv v, and of a
+   knee-like joint torque tau = -k phi - c phi' (phi = theta_shank - theta_thigh), at (q, qd). */
+static const wm_real KP_[4] = {WM_R(3000.0), WM_R(200.0), WM_R(-100.0), WM_R(5000.0)};
+static const wm_real CV_[4] = {WM_R(50.0), WM_R(5.0), WM_R(-3.0), WM_R(80.0)};
+static void law_forces_(const wm_mb_t *m, const wm_mb_base_motion *bm, const wm_real *q,
+                        const wm_real *qd, wm_vec2 *F_out, wm_real *Q)
+{
+    wm_mb_frame kin[WM_MB_FRAMES(4)];
+    const wm_vec2 local = wm_vec2_make(WM_R(0.05), -WM_R(0.3)), p0 = wm_vec2_make(WM_R(0.1), WM_R(-1.0));
+    const int off = m->base == WM_MB_FLOATING ? 3 : 0;
+    wm_vec2 v, p, d, F;
+    int i;
+    for (i = 0; i < wm_mb_dof(m); ++i) Q[i] = WM_R(0.0);
+    (void)wm_mb_kinematics(m, bm, q, qd, kin);
+    p = wm_mb_point(kin, 4, local, &v);
+    d = wm_vec2_sub(p0, p);
+    F = wm_vec2_make(KP_[0] * d.x + KP_[1] * d.z - CV_[0] * v.x - CV_[1] * v.z,
+                     KP_[2] * d.x + KP_[3] * d.z - CV_[2] * v.x - CV_[3] * v.z);
+    wm_mb_add_point_force(m, kin, 4, local, F, Q);
+    /* body 3 (the second shank) on body 2 (its thigh), and body 0 (a thigh) on the base */
+    wm_mb_add_joint_torque(m, 3, -WM_R(40.0) * (q[off + 3] - q[off + 2]) -
+                                     WM_R(2.0) * (qd[off + 3] - qd[off + 2]), Q);
+    wm_mb_add_joint_torque(m, 0, -WM_R(25.0) * (q[off] - (off ? q[2] : bm->theta)) -
+                                     WM_R(1.5) * (qd[off] - (off ? qd[2] : bm->omega)), Q);
+    if (F_out) *F_out = F;
+}
+
+static void check_law_jacobians_(const wm_mb_t *m, const wm_mb_base_motion *bm, const wm_real *q0,
+                                 const wm_real *qd0)
+{
+    const int nq = wm_mb_dof(m);
+    const wm_real h = (wm_real)TOL(1e-6, 1e-2);
+    wm_mb_frame kin[WM_MB_FRAMES(4)];
+    wm_real K[49] = {0}, C[49] = {0}, q[7], qd[7], Qp[7], Qm[7], mKP[4], mCV[4];
+    wm_vec2 F;
+    int i, j, bad = 0;
+    for (i = 0; i < 4; ++i) {
+        mKP[i] = -KP_[i];
+        mCV[i] = -CV_[i];
+    }
+    law_forces_(m, bm, q0, qd0, &F, Qp);
+    (void)wm_mb_kinematics(m, bm, q0, qd0, kin);
+    wm_mb_point_force_jacobian(m, kin, 4, wm_vec2_make(WM_R(0.05), -WM_R(0.3)), F, mKP, mCV, K, C);
+    wm_mb_joint_torque_jacobian(m, 3, -WM_R(40.0), -WM_R(2.0), K, C);
+    wm_mb_joint_torque_jacobian(m, 0, -WM_R(25.0), -WM_R(1.5), K, C);
+    for (j = 0; j < nq; ++j) {
+        for (i = 0; i < nq; ++i) q[i] = q0[i], qd[i] = qd0[i];
+        q[j] = q0[j] + h;
+        law_forces_(m, bm, q, qd, NULL, Qp);
+        q[j] = q0[j] - h;
+        law_forces_(m, bm, q, qd, NULL, Qm);
+        for (i = 0; i < nq; ++i) {
+            const double fd = ((double)Qp[i] - (double)Qm[i]) / (2.0 * (double)h);
+            bad += fabs(fd - (double)K[i * nq + j]) > TOL(1e-5, 5e-2) * (1.0 + fabs(fd));
+        }
+        q[j] = q0[j];
+        qd[j] = qd0[j] + h;
+        law_forces_(m, bm, q, qd, NULL, Qp);
+        qd[j] = qd0[j] - h;
+        law_forces_(m, bm, q, qd, NULL, Qm);
+        for (i = 0; i < nq; ++i) {
+            const double fd = ((double)Qp[i] - (double)Qm[i]) / (2.0 * (double)h);
+            bad += fabs(fd - (double)C[i * nq + j]) > TOL(1e-5, 5e-2) * (1.0 + fabs(fd));
+        }
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
+static void test_law_jacobians(void)
+{
+    wm_mb_t m = tree_model(), mp;
+    wm_mb_base_motion bm;
+    const wm_real q[7] = {WM_R(0.2), WM_R(1.0), WM_R(0.15), WM_R(0.5), WM_R(0.1), WM_R(-0.4), WM_R(-0.7)};
+    const wm_real qd[7] = {WM_R(1.0), WM_R(-0.3), WM_R(0.4), WM_R(2.0), WM_R(-1.0), WM_R(-1.5), WM_R(0.8)};
+    SECTION("law Jacobians J^T dF/dp J + ..., joint torques: against central differences");
+    memset(&bm, 0, sizeof bm);
+    check_law_jacobians_(&m, NULL, q, qd); /* a floating trunk */
+    mp = m;
+    mp.base = WM_MB_PRESCRIBED; /* a turning prescribed pelvis: its rate moves the point too */
+    bm.p = wm_vec2_make(WM_R(0.3), WM_R(0.9));
+    bm.v = wm_vec2_make(WM_R(1.2), WM_R(0.1));
+    bm.theta = WM_R(0.3);
+    bm.omega = WM_R(1.7);
+    check_law_jacobians_(&mp, &bm, q + 3, qd + 3);
+}
+
 int main(void)
 {
     test_chain_equivalence();
@@ -547,5 +633,6 @@ int main(void)
     test_tree_identities();
     test_angles_and_statuses();
     test_mb_statuses();
+    test_law_jacobians();
     return CHECK_DONE();
 }

@@ -188,6 +188,16 @@ static void fuzz_multibody(fz_t *f)
     st = wm_mb_forward_dynamics(&m, &bm, kin, Q, fz_int(f, 0, 1) ? presc : NULL, qdd, Qo, work);
     if (st == WM_OK)
         for (i = 0; i < nq; ++i) FZ_MUST(fz_finite(qdd[i]) && fz_finite(Qo[i]));
+    {
+        /* the law Jacobians: finite for a finite physical state, any frame and body index */
+        static wm_real K[WM_MB_MAX_DOF * WM_MB_MAX_DOF], C[WM_MB_MAX_DOF * WM_MB_MAX_DOF];
+        const wm_real dF[4] = {fz_real(f), fz_real(f), fz_real(f), fz_real(f)};
+        for (i = 0; i < nq * nq; ++i) K[i] = C[i] = WM_R(0.0);
+        wm_mb_point_force_jacobian(&m, kin, fz_int(f, -1, m.n + 1), wm_vec2_make(fz_real(f), fz_real(f)),
+                                   wm_vec2_make(fz_real(f), fz_real(f)), dF, fz_int(f, 0, 1) ? dF : NULL, K, C);
+        wm_mb_joint_torque_jacobian(&m, fz_int(f, -1, m.n), fz_real(f), fz_real(f), K, C);
+        for (i = 0; i < nq * nq; ++i) FZ_FINITE_IF_PHYSICAL(f, K[i] + C[i]);
+    }
     wm_mb_relative(&m, bm.theta, q, rel);
     wm_mb_absolute(&m, bm.theta, rel, ab);
     for (i = 0; i < m.n; ++i) FZ_FINITE_IF_PHYSICAL(f, ab[i] - q[i]);
