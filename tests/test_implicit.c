@@ -269,6 +269,30 @@ static void test_jacobian_and_events(void)
     CHECK_NEAR(yb[1], -sqrt(2.0 * 9.81), TOL(1e-8, 1e-4));
 }
 
+/* y' = -y that fails (WM_ERANGE) at its fail_at-th call, or returns a NaN rate there */
+typedef struct {
+    int calls, fail_at, how; /* how: 0 an error, 1 a NaN rate */
+} failing_t;
+static wm_status failing_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    failing_t *c = (failing_t *)ctx;
+    (void)t;
+    dy[0] = -y[0];
+    if (++c->calls != c->fail_at) return WM_OK;
+    if (c->how == 0) return WM_ERANGE;
+    dy[0] = WM_R(NAN);
+    return WM_OK;
+}
+static wm_status ft_nan_jac(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt, void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)ctx;
+    J[0] = -WM_R(1.0);
+    dfdt[0] = WM_R(NAN);
+    return WM_OK;
+}
+
 static void test_statuses(void)
 {
     wm_real y[1] = {WM_R(1.0)}, work[WM_ROS2_WORK_LEN(1)], lam, c, Jv;
@@ -305,6 +329,27 @@ static void test_statuses(void)
     s.method = WM_METHOD_ROS2;
     CHECK_EQ_INT(wm_rk4_step(&s, WM_R(0.0), WM_R(0.5), y, y), WM_EINVAL);
     CHECK_NEAR(y[0], 1.0, 0.0); /* untouched by every failure */
+    {
+        /* a right-hand side that fails at each of a step's evaluations in turn: with differences,
+           call 1 is f(t, y), 2 the Jacobian's column, 3 its time derivative, 4 the second stage */
+        failing_t c;
+        wm_rk4 r = wm_ros2_make(1, failing_rhs, NULL, &c, work);
+        for (k = 1; k <= 4; ++k) {
+            c.calls = 0;
+            c.fail_at = k;
+            c.how = 0;
+            CHECK_EQ_INT(wm_rk4_step(&r, WM_R(0.0), WM_R(0.1), y, y), WM_ERANGE);
+        }
+        c.calls = 0; /* a NaN second-stage rate: the new state is not finite */
+        c.fail_at = 4;
+        c.how = 1;
+        CHECK_EQ_INT(wm_rk4_step(&r, WM_R(0.0), WM_R(0.1), y, y), WM_ENONFINITE);
+        r.jac = ft_nan_jac; /* a NaN time derivative */
+        c.calls = 0;
+        c.fail_at = 0;
+        CHECK_EQ_INT(wm_rk4_step(&r, WM_R(0.0), WM_R(0.1), y, y), WM_ENONFINITE);
+        CHECK_NEAR(y[0], 1.0, 0.0);
+    }
 }
 
 /* Seed 004 App. B-2 (b), as examples/r3r60_bench.c: the 3R60's upper part (Table B-2 link 2:

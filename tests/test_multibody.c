@@ -623,6 +623,29 @@ static void test_law_jacobians(void)
     bm.theta = WM_R(0.3);
     bm.omega = WM_R(1.7);
     check_law_jacobians_(&mp, &bm, q + 3, qd + 3);
+    {
+        /* no partials (NULL): only the geometric term of the force remains, -d . F on the
+           diagonal of the turning coordinates; a bad frame or body, or NULLs, add nothing */
+        wm_mb_frame kin[WM_MB_FRAMES(4)];
+        wm_real K[49] = {0}, C[49] = {0}, sum = WM_R(0.0);
+        int i;
+        (void)wm_mb_kinematics(&m, NULL, q, qd, kin);
+        wm_mb_point_force_jacobian(&m, kin, 4, wm_vec2_make(WM_R(0.0), -WM_R(0.3)),
+                                   wm_vec2_make(WM_R(0.0), WM_R(100.0)), NULL, NULL, K, C);
+        /* the shank's own segment vector to the point: R(theta_shank) (0, -0.3); d . F = 100 d.z */
+        CHECK_NEAR(K[6 * 7 + 6], -100.0 * -0.3 * cos(-0.7), TOL(1e-12, 1e-4));
+        for (i = 0; i < 49; ++i) sum += wm_fabs(C[i]);
+        CHECK_NEAR(sum, 0.0, 0.0);
+        for (i = 0; i < 49; ++i) K[i] = WM_R(0.0);
+        wm_mb_point_force_jacobian(&m, kin, 5, wm_vec2_make(WM_R(0.0), WM_R(0.0)),
+                                   wm_vec2_make(WM_R(1.0), WM_R(1.0)), NULL, NULL, K, C);
+        wm_mb_point_force_jacobian(NULL, kin, 1, wm_vec2_make(WM_R(0.0), WM_R(0.0)),
+                                   wm_vec2_make(WM_R(1.0), WM_R(1.0)), NULL, NULL, K, C);
+        wm_mb_joint_torque_jacobian(&m, 4, WM_R(1.0), WM_R(1.0), K, C);
+        wm_mb_joint_torque_jacobian(&m, 0, WM_R(1.0), WM_R(1.0), NULL, C);
+        for (i = 0; i < 49; ++i) sum += wm_fabs(K[i]) + wm_fabs(C[i]);
+        CHECK_NEAR(sum, 0.0, 0.0);
+    }
 }
 
 int main(void)
