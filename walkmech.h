@@ -729,6 +729,14 @@ WM_API wm_force wm_contact_hunt_crossley(const wm_hunt_crossley_t *p, wm_real d,
    force on the body along the ground (opposes the slip velocity v_t). df_dx is with respect
    to f_n, df_dv with respect to v_t. */
 WM_API wm_force wm_contact_friction(wm_real mu, wm_real v_eps, wm_real f_n, wm_real v_t);
+/* A flat-ground contact's force F = (f_t, f_n) on the body and its partials with respect to
+   the contact point's position and velocity (2 x 2 row-major, world x, z; for
+   wm_mb_point_force_jacobian), from the laws' own: `normal` of the penetration d = ground_z -
+   p.z and its rate -v.z (wm_contact_hunt_crossley's output), `friction` of v_t = v.x and f_n
+   (wm_contact_friction's). The chain rule: dF_z/dp_z = -normal.df_dx, dF_z/dv_z =
+   -normal.df_dv, dF_x/dv_x = friction.df_dv, and f_t follows f_n through friction.df_dx. */
+WM_API wm_vec2 wm_contact_force_partials(wm_force normal, wm_force friction, wm_real *dF_dp,
+                                         wm_real *dF_dv);
 
 /* Sagittal circle-on-ground geometry of seed 000 eqs 1-10: a heel or toe profile is a circle
    of radius r whose centre sits r along the local +z axis of an attachment point fixed in a
@@ -2151,6 +2159,25 @@ WM_API wm_force wm_contact_friction(wm_real mu, wm_real v_eps, wm_real f_n, wm_r
 {
     wm_real ds, s = wm_sign_smooth(v_t, v_eps, &ds); /* Coulomb's law, regularised */
     return wm_force_make_(-mu * f_n * s, -mu * s, -mu * f_n * ds);
+}
+
+WM_API wm_vec2 wm_contact_force_partials(wm_force normal, wm_force friction, wm_real *dF_dp,
+                                         wm_real *dF_dv)
+{
+    const wm_real dn_dpz = -normal.df_dx, dn_dvz = -normal.df_dv; /* d = ground - p.z */
+    if (dF_dp) { /* rows: F_x = f_t, F_z = f_n; columns: x, z */
+        dF_dp[0] = WM_R(0.0);
+        dF_dp[1] = friction.df_dx * dn_dpz;
+        dF_dp[2] = WM_R(0.0);
+        dF_dp[3] = dn_dpz;
+    }
+    if (dF_dv) {
+        dF_dv[0] = friction.df_dv;
+        dF_dv[1] = friction.df_dx * dn_dvz;
+        dF_dv[2] = WM_R(0.0);
+        dF_dv[3] = dn_dvz;
+    }
+    return wm_vec2_make(friction.f, normal.f);
 }
 
 WM_API wm_status wm_circle_check(const wm_circle_t *c)

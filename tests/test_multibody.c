@@ -648,6 +648,67 @@ static void test_law_jacobians(void)
     }
 }
 
+/* a foot point on the ground: Hunt-Crossley normal and regularised Coulomb friction */
+static const wm_hunt_crossley_t HC_ = {WM_R(2e6), WM_R(1.5), WM_R(1e6)};
+static wm_real ground_z_; /* set by the test: 4 mm above the point at its reference state */
+static wm_vec2 ground_force_(const wm_mb_frame *kin, wm_real *dF_dp, wm_real *dF_dv)
+{
+    wm_vec2 v;
+    const wm_vec2 p = wm_mb_point(kin, 4, wm_vec2_make(WM_R(0.05), -WM_R(0.3)), &v);
+    const wm_force n = wm_contact_hunt_crossley(&HC_, ground_z_ - p.z, -v.z);
+    const wm_force t = wm_contact_friction(WM_R(0.8), WM_R(0.05), n.f, v.x);
+    return wm_contact_force_partials(n, t, dF_dp, dF_dv);
+}
+
+static void ground_Q_(const wm_mb_t *m, const wm_real *q, const wm_real *qd, wm_real *Q)
+{
+    wm_mb_frame kin[WM_MB_FRAMES(4)];
+    int i;
+    for (i = 0; i < wm_mb_dof(m); ++i) Q[i] = WM_R(0.0);
+    (void)wm_mb_kinematics(m, NULL, q, qd, kin);
+    wm_mb_add_point_force(m, kin, 4, wm_vec2_make(WM_R(0.05), -WM_R(0.3)),
+                          ground_force_(kin, NULL, NULL), Q);
+}
+
+static void test_contact_jacobian(void)
+{
+    const wm_mb_t m = tree_model();
+    const wm_real q0[7] = {WM_R(0.2), WM_R(1.0), WM_R(0.15), WM_R(0.5), WM_R(0.1), WM_R(-0.4), WM_R(-0.7)};
+    const wm_real qd0[7] = {WM_R(0.3), WM_R(-0.1), WM_R(0.4), WM_R(0.2), WM_R(-1.0), WM_R(-0.5), WM_R(0.8)};
+    const wm_real h = (wm_real)TOL(1e-7, 1e-3);
+    wm_mb_frame kin[WM_MB_FRAMES(4)];
+    wm_real K[49] = {0}, C[49] = {0}, dFp[4], dFv[4], q[7], qd[7], Qp[7], Qm[7];
+    wm_vec2 F;
+    int i, j, bad = 0;
+    SECTION("a ground contact's law partials through the multibody, against central differences");
+    (void)wm_mb_kinematics(&m, NULL, q0, qd0, kin);
+    ground_z_ = wm_mb_point(kin, 4, wm_vec2_make(WM_R(0.05), -WM_R(0.3)), NULL).z + WM_R(0.004);
+    F = ground_force_(kin, dFp, dFv);
+    CHECK(F.z > WM_R(0.0));
+    wm_mb_point_force_jacobian(&m, kin, 4, wm_vec2_make(WM_R(0.05), -WM_R(0.3)), F, dFp, dFv, K, C);
+    for (j = 0; j < 7; ++j) {
+        for (i = 0; i < 7; ++i) q[i] = q0[i], qd[i] = qd0[i];
+        q[j] = q0[j] + h;
+        ground_Q_(&m, q, qd, Qp);
+        q[j] = q0[j] - h;
+        ground_Q_(&m, q, qd, Qm);
+        for (i = 0; i < 7; ++i) {
+            const double fd = ((double)Qp[i] - (double)Qm[i]) / (2.0 * (double)h);
+            bad += fabs(fd - (double)K[i * 7 + j]) > TOL(1e-5, 5e-2) * (1.0 + fabs(fd));
+        }
+        q[j] = q0[j];
+        qd[j] = qd0[j] + h;
+        ground_Q_(&m, q, qd, Qp);
+        qd[j] = qd0[j] - h;
+        ground_Q_(&m, q, qd, Qm);
+        for (i = 0; i < 7; ++i) {
+            const double fd = ((double)Qp[i] - (double)Qm[i]) / (2.0 * (double)h);
+            bad += fabs(fd - (double)C[i * 7 + j]) > TOL(1e-5, 5e-2) * (1.0 + fabs(fd));
+        }
+    }
+    CHECK_EQ_INT(bad, 0);
+}
+
 int main(void)
 {
     test_chain_equivalence();
@@ -657,5 +718,6 @@ int main(void)
     test_angles_and_statuses();
     test_mb_statuses();
     test_law_jacobians();
+    test_contact_jacobian();
     return CHECK_DONE();
 }

@@ -196,6 +196,13 @@ static void fuzz_multibody(fz_t *f)
         wm_mb_point_force_jacobian(&m, kin, fz_int(f, -1, m.n + 1), wm_vec2_make(fz_real(f), fz_real(f)),
                                    wm_vec2_make(fz_real(f), fz_real(f)), dF, fz_int(f, 0, 1) ? dF : NULL, K, C);
         wm_mb_joint_torque_jacobian(&m, fz_int(f, -1, m.n), fz_real(f), fz_real(f), K, C);
+        {
+            wm_real dp[4], dv4[4];
+            const wm_vec2 Fc = wm_contact_force_partials(wm_force_make_(fz_real(f), fz_real(f), fz_real(f)),
+                                                         wm_force_make_(fz_real(f), fz_real(f), fz_real(f)),
+                                                         fz_int(f, 0, 1) ? dp : NULL, dv4);
+            FZ_FINITE_IF_PHYSICAL(f, Fc.x + Fc.z + dv4[0] + dv4[3]);
+        }
         for (i = 0; i < nq * nq; ++i) FZ_FINITE_IF_PHYSICAL(f, K[i] + C[i]);
     }
     wm_mb_relative(&m, bm.theta, q, rel);
