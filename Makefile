@@ -24,7 +24,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install clean
+.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -178,9 +178,28 @@ plots: $(addprefix build/examples/,$(PLOTTED))
 	for e in $(PLOTTED); do ./build/examples/$$e build/examples/$$e.csv > /dev/null || exit 1; done; \
 	gnuplot tests/plots/plots.gp && ls build/plots/*.png
 
+# make install / uninstall: the headers in include/walkmech/, a CMake package and walkmech.pc
+# (arch-independent, under share/), LICENSE. The same layout as `cmake --install`.
+VERSION  := $(shell awk '/^project.walkmech VERSION/ { print $$3 }' CMakeLists.txt)
+SHARE    := $(DESTDIR)$(PREFIX)/share
 install:
-	install -d $(DESTDIR)$(PREFIX)/include/walkmech
+	install -d $(DESTDIR)$(PREFIX)/include/walkmech $(SHARE)/walkmech/cmake $(SHARE)/pkgconfig $(SHARE)/doc/walkmech
 	install -m 644 $(HEADERS) $(DESTDIR)$(PREFIX)/include/walkmech/
+	install -m 644 cmake/walkmechConfig-make.cmake $(SHARE)/walkmech/cmake/walkmechConfig.cmake
+	sed 's/@VERSION@/$(VERSION)/' cmake/walkmechConfigVersion-make.cmake > $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake
+	sed 's|@WALKMECH_PC_PREFIX@|$(PREFIX)|; s|@PROJECT_VERSION@|$(VERSION)|' cmake/walkmech.pc.in > $(SHARE)/pkgconfig/walkmech.pc
+	install -m 644 LICENSE $(SHARE)/doc/walkmech/LICENSE
+
+uninstall:
+	rm -f $(addprefix $(DESTDIR)$(PREFIX)/include/walkmech/,$(HEADERS))
+	rm -f $(SHARE)/walkmech/cmake/walkmechConfig.cmake $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake
+	rm -f $(SHARE)/pkgconfig/walkmech.pc $(SHARE)/doc/walkmech/LICENSE
+	-rmdir $(DESTDIR)$(PREFIX)/include/walkmech $(SHARE)/walkmech/cmake $(SHARE)/walkmech $(SHARE)/doc/walkmech 2>/dev/null
+
+# A consumer built four ways and run: find_package after `make install` into a DESTDIR, the
+# same after `cmake --install`, add_subdirectory, FetchContent from a clone, and pkg-config.
+consumer-test:
+	@sh tests/consumer/run.sh
 
 clean:
 	rm -rf build

@@ -1,0 +1,16 @@
+# walkmechConfigVersion.cmake as `make install` writes it: compatible within a minor version,
+# any architecture (the package is headers only). @VERSION@ is filled in from CMakeLists.txt.
+set(PACKAGE_VERSION "@VERSION@")
+if(PACKAGE_FIND_VERSION_MAJOR STREQUAL "" OR PACKAGE_FIND_VERSION VERSION_GREATER PACKAGE_VERSION)
+    set(PACKAGE_VERSION_COMPATIBLE FALSE)
+else()
+    string(REGEX MATCH "^[0-9]+\\.[0-9]+" _walkmech_mm "${PACKAGE_VERSION}")
+    if("${PACKAGE_FIND_VERSION_MAJOR}.${PACKAGE_FIND_VERSION_MINOR}" VERSION_EQUAL _walkmech_mm)
+        set(PACKAGE_VERSION_COMPATIBLE TRUE)
+        if(PACKAGE_FIND_VERSION STREQUAL PACKAGE_VERSION)
+            set(PACKAGE_VERSION_EXACT TRUE)
+        endif()
+    else()
+        set(PACKAGE_VERSION_COMPATIBLE FALSE)
+    endif()
+endif()
