@@ -168,6 +168,21 @@ if want shared; then
     fi
 fi
 
+# A consumer program built against the library as users take it: CMake find_package (after
+# `make install` and after `cmake --install`), add_subdirectory, FetchContent, pkg-config.
+if want consumer; then
+    if ! have cmake; then
+        skip consumer cmake cmake
+    elif ! have pkg-config; then
+        skip consumer pkg-config pkg-config
+    elif ! have git; then
+        skip consumer git git
+    else
+        timeout 600 sh tests/consumer/run.sh >build/consumer.log 2>&1
+        tally consumer build/consumer.log $?
+    fi
+fi
+
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.
 if want examples; then
     ex_pass=0
