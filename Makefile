@@ -24,7 +24,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test clean
+.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -195,6 +195,15 @@ uninstall:
 	rm -f $(SHARE)/walkmech/cmake/walkmechConfig.cmake $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake
 	rm -f $(SHARE)/pkgconfig/walkmech.pc $(SHARE)/doc/walkmech/LICENSE
 	-rmdir $(DESTDIR)$(PREFIX)/include/walkmech $(SHARE)/walkmech/cmake $(SHARE)/walkmech $(SHARE)/doc/walkmech 2>/dev/null
+
+# The MuJoCo route (Debian's libmujoco-dev): walkmech's knees inside MuJoCo 2.2 through
+# mjcb_passive, against the library's own swing leg.
+mujoco-example: build/mujoco_knee
+	./build/mujoco_knee
+
+build/mujoco_knee: examples/mujoco/mujoco_knee.c $(HEADERS)
+	@mkdir -p build
+	$(GCC) $(STD) -O2 $(WARN) $< -o $@ -lmujoco -lm
 
 # A consumer built four ways and run: find_package after `make install` into a DESTDIR, the
 # same after `cmake --install`, add_subdirectory, FetchContent from a clone, and pkg-config.

@@ -183,6 +183,26 @@ if want consumer; then
     fi
 fi
 
+# The MuJoCo route: the knee trajectories of MuJoCo with walkmech's knees in mjcb_passive and of
+# the library's swing leg agree (3R60 within 0.01 deg; the All-Terrain knee within 0.1 deg: its
+# stops are events in the library and kinks inside MuJoCo's steps).
+if want mujoco; then
+    if [ ! -f /usr/include/mujoco/mujoco.h ]; then
+        skip mujoco libmujoco libmujoco-dev
+    elif $MAKE -s build/mujoco_knee >build/mujoco.build.log 2>&1 &&
+        timeout 300 ./build/mujoco_knee >build/mujoco.log 2>&1; then
+        awk '$1 == "3r60_knee_max_diff_mujoco_vs_library_deg" { n++; if ($3 < 0.01) p++; else print }
+             $1 == "atk_knee_max_diff_mujoco_vs_library_deg" { n++; if ($3 < 0.1) p++; else print }
+             END { printf "%d passed, %d failed\n", p, (n < 2 ? 2 : n) - p }' build/mujoco.log >build/mujoco.tally
+        cat build/mujoco.tally >>build/mujoco.log
+        tally mujoco build/mujoco.log 0
+    else
+        echo "mujoco: FAILED"
+        tail -n 20 build/mujoco.log build/mujoco.build.log 2>/dev/null
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.
 if want examples; then
     ex_pass=0
