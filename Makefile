@@ -24,7 +24,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h
 
-.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example clean
+.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example arduino-test clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -204,6 +204,10 @@ mujoco-example: build/mujoco_knee
 build/mujoco_knee: examples/mujoco/mujoco_knee.c $(HEADERS)
 	@mkdir -p build
 	$(GCC) $(STD) -O2 $(WARN) $< -o $@ -lmujoco -lm
+
+# The Arduino / PlatformIO route (library.properties, library.json, examples/KneeTorque).
+arduino-test:
+	@sh tests/arduino/run.sh
 
 # A consumer built four ways and run: find_package after `make install` into a DESTDIR, the
 # same after `cmake --install`, add_subdirectory, FetchContent from a clone, and pkg-config.

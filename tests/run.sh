@@ -183,6 +183,17 @@ if want consumer; then
     fi
 fi
 
+# The Arduino / PlatformIO route: the metadata, and the KneeTorque sketch on the host and on
+# the Cortex-M4F under QEMU.
+if want arduino; then
+    if ! have python3; then
+        skip arduino python3 python3
+    else
+        timeout 300 sh tests/arduino/run.sh >build/arduino.log 2>&1
+        tally arduino build/arduino.log $?
+    fi
+fi
+
 # The MuJoCo route: the knee trajectories of MuJoCo with walkmech's knees in mjcb_passive and of
 # the library's swing leg agree (3R60 within 0.01 deg; the All-Terrain knee within 0.1 deg: its
 # stops are events in the library and kinks inside MuJoCo's steps).
