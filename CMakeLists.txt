@@ -4,7 +4,7 @@
 #   (find_package(walkmech)), walkmech.pc in share/pkgconfig and LICENSE in share/doc/walkmech.
 # Consumers include "walkmech.h", "prosthesis.h", "muscle.h", "cmg.h". The tests are `make test`.
 cmake_minimum_required(VERSION 3.14)
-project(walkmech VERSION 0.3.0 LANGUAGES C)
+project(walkmech VERSION 0.1.0 LANGUAGES C)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

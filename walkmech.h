@@ -72,9 +72,16 @@
      wm_damper_*                        linear, asymmetric, Coulomb + viscous (seed 004 B-1)
      wm_friction_*                      regularised Coulomb, viscous, Stribeck, stick/slip step,
                                         Fourier-series angle profile (seed 003 5.2.2) and wm_fourier_fit
+     wm_mb_*                            planar multibody: a tree of up to 16 bodies on a fixed,
+                                        prescribed or floating base; kinematics once, mass matrix,
+                                        bias, Jacobians, generalised forces and their Jacobians,
+                                        energy, inverse and forward dynamics
      wm_contact_*                       Hunt-Crossley, WalkMECH eq 11-12 law, Coulomb friction,
-                                        circle-on-ground geometry (seed 000 eqs 1-10)
+                                        a ground contact's force partials, circle-on-ground
+                                        geometry (seed 000 eqs 1-10)
      wm_pd_torque                       PD tracking torque (seed 003 eq 4)
+     *_default, *_check                 every parameter struct: a default with its source stated,
+                                        a check that rejects NaN in every field
      wm_walkmech_*                      WalkMECH's C2, C3, CL, slider logic and heel/toe
                                         contact (seed 000 sec III); the leg is in prosthesis.h
 

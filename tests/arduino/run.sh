@@ -21,8 +21,10 @@ j = json.load(open("library.json"))
 need = ["name", "version", "description", "keywords", "frameworks", "platforms", "headers"]
 miss = [k for k in need if k not in j]
 v = open("library.properties").read().split("version=")[1].split()[0]
-sys.exit(1 if miss or j["version"] != v else 0)'
-res "library.json (fields, the same version)" $?
+h = open("walkmech.h").read().split("#define WM_VERSION_STRING \"")[1].split("\"")[0]
+c = open("CMakeLists.txt").read().split("project(walkmech VERSION ")[1].split()[0]
+sys.exit(1 if miss or not (j["version"] == v == h == c) else 0)'
+res "library.json (fields; one version in it, library.properties, CMakeLists.txt, walkmech.h)" $?
 if ${GXX:-g++} -std=c++11 -O2 -Wall -Wextra -Werror -I. tests/arduino/arduino_shim.cpp -o $b/host >$b/host.log 2>&1 &&
     ./$b/host >>$b/host.log 2>&1 && tail -n 1 $b/host.log | grep -q ', 0 failed$'; then res "sketch on the host" 0
 else res "sketch on the host" 1; cat $b/host.log; fi

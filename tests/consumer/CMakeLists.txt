@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.14)
 project(walkmech_consumer LANGUAGES C)
 if(WALKMECH_HOW STREQUAL "find")
-    find_package(walkmech 0.3 REQUIRED)
+    find_package(walkmech 0.1 REQUIRED)
 elseif(WALKMECH_HOW STREQUAL "subdir")
     add_subdirectory(${WALKMECH_SOURCE} walkmech)
 elseif(WALKMECH_HOW STREQUAL "fetch")
