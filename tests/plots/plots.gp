@@ -29,20 +29,25 @@ plot "build/examples/cmg_shank.csv" using 1:3 with lines lw 2 title "gamma (deg)
 set output "build/plots/walkmech_stride.png"
 set title "WalkMECH stride (seed 000 Fig 10): angles against Winter"
 set xlabel "% stride"; set ylabel "deg"
-plot "build/examples/walkmech_stride.csv" using 2:3 with lines lw 2 title "hip", \
-     "" using 2:4 with lines lw 2 title "knee", "" using 2:5 with lines lw 2 title "ankle", \
-     "" using 2:6 with lines dt 2 title "hip (Winter)", "" using 2:7 with lines dt 2 title "knee (Winter)", \
-     "" using 2:8 with lines dt 2 title "ankle (Winter)"
+# the rows of one stride, in order: the last row (the next heel strike, pct_stride wrapped to 0)
+# would draw a line back to the start
+stride = "< awk -F, 'NR == 1 || $2 + 0 >= p { print; p = $2 + 0 }' build/examples/walkmech_stride.csv"
+plot stride using 2:3 with lines lw 2 lc 1 title "hip", \
+     "" using 2:4 with lines lw 2 lc 2 title "knee", "" using 2:5 with lines lw 2 lc 3 title "ankle", \
+     "" using 2:6 with lines dt 2 lc 1 title "hip (Winter 1991)", \
+     "" using 2:7 with lines dt 2 lc 2 title "knee (Winter 1991)", \
+     "" using 2:8 with lines dt 2 lc 3 title "ankle (Winter 1991)"
 
 set output "build/plots/walkmech_energy.png"
 set title "WalkMECH stride: energy stored in C2, C3 and CL; ankle power"
 set xlabel "% stride"; set ylabel "J, W/10"
-plot "build/examples/walkmech_stride.csv" using 2:13 with lines lw 2 title "C2 (J)", \
+plot stride using 2:13 with lines lw 2 title "C2 (J)", \
      "" using 2:14 with lines lw 2 title "C3 (J)", "" using 2:15 with lines lw 2 title "CL (J)", \
      "" using 2:($12/10) with lines lw 2 title "ankle power / 10 (W)"
 
 set output "build/plots/muscle_curves.png"
 set title "Geyer muscle curves (seed 004 Figs C-2..C-4)"
 set xlabel "l_CE/l_opt, strain or v/v_max"; set ylabel "F/F_max"
-plot for [c in "f_l f_pe f_be f_se f_v"] "build/examples/muscle_curves.csv" \
-     using (strcol(1) eq c ? $2 : NaN):3 with lines lw 2 title c
+# the CSV interleaves the series row by row: each is drawn from its own rows
+series(c) = sprintf("< awk -F, '$1 == \"%s\"' build/examples/muscle_curves.csv", c)
+plot for [c in "f_l f_pe f_be f_se f_v"] series(c) using 2:3 with lines lw 2 title c
