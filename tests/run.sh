@@ -194,6 +194,20 @@ if want arduino; then
     fi
 fi
 
+# The figures: `make plots` draws every PNG and each has curves in it (tests/plots/check_png.py).
+if want plots; then
+    if ! have gnuplot; then
+        skip plots gnuplot gnuplot-nox
+    elif $MAKE -s plots >build/plots.build.log 2>&1; then
+        timeout 300 python3 tests/plots/check_png.py build/plots/*.png >build/plots.log 2>&1
+        tally plots build/plots.log $?
+    else
+        echo "plots: FAILED"
+        tail -n 20 build/plots.build.log
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # The MuJoCo route: the knee trajectories of MuJoCo with walkmech's knees in mjcb_passive and of
 # the library's swing leg agree (3R60 within 0.01 deg; the All-Terrain knee within 0.1 deg: its
 # stops are events in the library and kinks inside MuJoCo's steps).

@@ -14,17 +14,26 @@ plot "build/examples/test_platform.csv" using 1:3 with lines lw 2 title "knee (s
 set output "build/plots/atknee_swing.png"
 set title "All-Terrain knee swing (seed 003) against Winter"
 set xlabel "% stride"; set ylabel "knee flexion (deg)"
-plot for [c in "slow natural fast"] "build/examples/atknee_swing.csv" \
-     using (strcol(1) eq c ? $2 : NaN):4 with lines lw 2 title c." (sim)", \
-     for [c in "slow natural fast"] "" using (strcol(1) eq c ? $2 : NaN):5 with points pt 7 ps 0.6 title c." (Winter)"
+set key top right
+cadences = "slow natural fast"
+plot for [i = 1:3] "build/examples/atknee_swing.csv" \
+     using (strcol(1) eq word(cadences, i) ? $2 : NaN):4 with lines lw 2 lc i title word(cadences, i)." (sim)", \
+     for [i = 1:3] "" using (strcol(1) eq word(cadences, i) ? $2 : NaN):5 with points pt 7 ps 0.8 lc i \
+     title word(cadences, i)." (Winter 1991)"
 
+set key top left
 set output "build/plots/cmg_shank.png"
-set title "CMG in the shank (seed 004 Fig 6 quantities): trip at 1.0 s"
-set xlabel "t (s)"; set ylabel ""
-plot "build/examples/cmg_shank.csv" using 1:3 with lines lw 2 title "gamma (deg)", \
-     "" using 1:5 with lines lw 2 title "tau_GM (N m)", \
-     "" using 1:6 with lines lw 2 title "tau_AP (N m)", \
-     "" using 1:($8*10) with lines lw 2 title "|dH| x 10 (N m s)"
+# one quantity per panel, each with its unit
+set multiplot layout 3, 1 title "CMG in the shank (seed 004 Fig 6 quantities): trip at 1.0 s"
+set title ""; set xlabel ""
+set ylabel "gimbal angle (deg)"
+plot "build/examples/cmg_shank.csv" using 1:3 with lines lw 2 lc 1 title "gamma"
+set ylabel "torque (N m)"
+plot "build/examples/cmg_shank.csv" using 1:5 with lines lw 2 lc 2 title "tau_GM (gimbal motor)", \
+     "" using 1:6 with lines lw 2 lc 3 title "tau_AP (on the shank)"
+set xlabel "t (s)"; set ylabel "|dH| (N m s)"
+plot "build/examples/cmg_shank.csv" using 1:8 with lines lw 2 lc 4 title "exchanged angular momentum"
+unset multiplot
 
 set output "build/plots/walkmech_stride.png"
 set title "WalkMECH stride (seed 000 Fig 10): angles against Winter"
