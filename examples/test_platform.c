@@ -20,9 +20,11 @@
    bisection so that the maximum flexion is 46 deg, the paper's value (seed 001 abstract); the
    MAE against Winter's knee is then whatever it comes out as.
 
-   Usage: test_platform [out.csv [data/winter2009_appA_frames.csv]]
+   Usage: test_platform [out.csv [data/winter2009_appA_frames.csv]]   (out.csv: the last stride;
+   beside it out_winter.csv, Winter's thigh and knee on the 2 % grid)
    Ends with summary lines `name = value unit`. */
 #include <stdio.h>
+#include <string.h>
 
 #include "prosthesis.h"
 #include "winter.h"
@@ -217,7 +219,24 @@ int main(int argc, char **argv)
     csv = argc > 1 ? fopen(argv[1], "w") : NULL;
     if (csv) fprintf(csv, "t_s,thigh_deg,knee_flexion_deg,hip_z_m,knee_torque_Nm\n");
     r = simulate(&p, &knee, 3, csv);
-    if (csv) fclose(csv);
+    if (csv) {
+        /* Winter's reference on the 2 % grid beside it, for the plot: <out>_winter.csv */
+        char ref_path[512];
+        const size_t len = strlen(argv[1]);
+        FILE *ref;
+        fclose(csv);
+        if (len > 4 && len < sizeof ref_path - 8 && !strcmp(argv[1] + len - 4, ".csv")) {
+            memcpy(ref_path, argv[1], len - 4);
+            strcpy(ref_path + len - 4, "_winter.csv");
+            if ((ref = fopen(ref_path, "w")) != NULL) {
+                fprintf(ref, "t_s,pct_stride,winter_thigh_deg,winter_knee_deg\n");
+                for (i = 0; i < N_GRID; ++i)
+                    fprintf(ref, "%.5f,%d,%.4f,%.4f\n", (double)period * (double)i / (N_GRID - 1), 2 * i,
+                            ref_thigh[i], ref_knee[i]);
+                fclose(ref);
+            }
+        }
+    }
     if (!r.ok) return 1;
     for (i = 0; i < N_GRID; ++i) {
         sk[i] = (wm_real)r.knee[i];

@@ -6,10 +6,13 @@ set grid
 set key top left
 
 set output "build/plots/test_platform.png"
-set title "Test platform (seed 001): knee flexion over the last stride"
+set title "Test platform (seed 001 Figs 15-24): thigh and knee over the last stride against Winter"
 set xlabel "time in stride (s)"; set ylabel "deg"
-plot "build/examples/test_platform.csv" using 1:3 with lines lw 2 title "knee (simulated)", \
-     "" using 1:2 with lines lw 2 title "thigh (prescribed)"
+plot "build/examples/test_platform.csv" using 1:3 with lines lw 2 lc 1 title "knee (simulated)", \
+     "" using 1:2 with lines lw 2 lc 2 title "thigh (prescribed)", \
+     "build/examples/test_platform_winter.csv" using 1:4 with points pt 7 ps 0.8 lc 1 \
+     title "knee (Winter 2009, App. A)", \
+     "" using 1:3 with points pt 7 ps 0.8 lc 2 title "thigh (Winter 2009, App. A)"
 
 set output "build/plots/atknee_swing.png"
 set title "All-Terrain knee swing (seed 003) against Winter"
