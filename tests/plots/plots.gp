@@ -63,3 +63,18 @@ set xlabel "l_CE/l_opt, strain or v/v_max"; set ylabel "F/F_max"
 # the CSV interleaves the series row by row: each is drawn from its own rows
 series(c) = sprintf("< awk -F, '$1 == \"%s\"' build/examples/muscle_curves.csv", c)
 plot for [c in "f_l f_pe f_be f_se f_v"] series(c) using 2:3 with lines lw 2 title c
+
+set output "build/plots/r3r60_bench.png"
+# seed 004 App. B-2: the release test (Fig B-3) and the stance-flexion test (Fig B-4)
+set multiplot layout 1, 2 title "3R60 reduced knee on the bench (seed 004 App. B-2)"
+set key top right
+set title "release from 60 deg (cf. Fig B-3)"
+set xlabel "t (s)"; set ylabel "knee flexion (deg)"
+rel(c) = sprintf("< awk -F, '$1 == \"%s\"' build/examples/r3r60_bench.csv", c)
+plot rel("release_printed") using 2:3 with lines lw 2 lc 1 title "as printed (diverges)", \
+     rel("release_clamped") using 2:3 with lines lw 2 lc 2 title "passivity clamp"
+set title "stance flexion under 700 N (cf. Fig B-4)"
+set ylabel "stance flexion (deg)"
+plot rel("stance") using 2:3 with lines lw 2 lc 3 title "RK4, 10 us"
+unset multiplot
+set key top left
