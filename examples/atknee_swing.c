@@ -154,6 +154,9 @@ int main(int argc, char **argv)
         printf("rmse_knee_%s_deg = %.3f deg\n", names[i], r[i].rmse);
         printf("peak_flexion_%s_deg = %.2f deg\n", names[i], r[i].peak);
     }
+    printf("paper_rmse_comparable = 0 (seed 003 Table 7-1's knee RMSE of 1.42, 2.85, 8.75 and 37 deg "
+           "at 0.5, 1, 1.5 and 2 m/s come from its whole tracking biped; this is the swing phase alone "
+           "on Winter's thigh at his three cadences)\n");
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

@@ -43,12 +43,21 @@ int main(void)
     printf("I_ss_kgm2 = %.4e kg m^2\n", (double)wm_cmg_inertia_ss(&cmg));
     printf("I_tt_kgm2 = %.4e kg m^2\n", (double)wm_cmg_inertia_tt(&cmg));
     printf("I_C_gamma0_y_kgm2 = %.4e kg m^2\n", (double)I[4]);
-    if (report("H", healthy, 2) < 0.0 || report("P", prosthetic, 2) < 0.0 ||
-        report("C", prosthetic, 3) < 0.0)
-        return 1;
-    printf("omega_H_printed = 5.22 rad/s\n");
-    printf("omega_P_printed = 4.74 rad/s\n");
-    printf("omega_C_printed = 5.27 rad/s\n");
+    {
+        /* seed 004 App. D-2-1's printed frequencies, to their two decimals */
+        static const char *names[3] = {"H", "P", "C"};
+        static const double printed[3] = {5.22, 4.74, 5.27};
+        double w[3];
+        int k;
+        if ((w[0] = report("H", healthy, 2)) < 0.0 || (w[1] = report("P", prosthetic, 2)) < 0.0 ||
+            (w[2] = report("C", prosthetic, 3)) < 0.0)
+            return 1;
+        for (k = 0; k < 3; ++k) {
+            printf("omega_%s_printed = %.2f rad/s\n", names[k], printed[k]);
+            printf("omega_%s_reproduced = %d (%.4f against %.2f rad/s)\n", names[k],
+                   fabs(w[k] - printed[k]) <= 0.005, w[k], printed[k]);
+        }
+    }
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

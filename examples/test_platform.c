@@ -261,6 +261,13 @@ int main(int argc, char **argv)
     printf("knee_error_min_deg = %.2f deg\n", (double)ek_stats.min);
     printf("paper_mae_thigh_deg = 2.727 deg\n");
     printf("paper_mae_knee_deg = 8.338 deg\n");
+    /* what is reproduced, what is chosen */
+    printf("paper_mae_thigh_comparable = 0 (the thigh is prescribed here: %.3f deg is the Fourier "
+           "fit's error; the paper's 2.727 deg is its motor's tracking error)\n", (double)et_stats.mae);
+    printf("paper_mae_knee_reproduced = %d (%.3f against 8.338 deg: %+.3f deg)\n",
+           fabs((double)ek_stats.mae - 8.338) < 0.5, (double)ek_stats.mae, (double)ek_stats.mae - 8.338);
+    printf("knee_max_flexion_chosen = 1 (the spring is set by bisection so that it is the paper's "
+           "46 deg: an input here, not a prediction)\n");
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

@@ -249,6 +249,11 @@ int main(int argc, char **argv)
     printf("pushoff_from_storage_pct = %.1f %%\n",
            r.pushoff_work > 0.0 ? 100.0 * r.pushoff_from_storage / r.pushoff_work : 0.0);
     printf("paper_pushoff_from_storage_pct = 76 %%\n");
+    printf("paper_pushoff_from_storage_reproduced = %d (%.1f against 76 %%: %+.1f points; the "
+           "element constants and geometry are our assumptions, the paper prints none)\n",
+           fabs(100.0 * r.pushoff_from_storage / r.pushoff_work - 76.0) < 2.0,
+           100.0 * r.pushoff_from_storage / r.pushoff_work,
+           100.0 * r.pushoff_from_storage / r.pushoff_work - 76.0);
     printf("energy_balance_error_J = %.3e J\n", rc.balance_error);
     printf("energy_balance_error_with_damping_J = %.3e J\n", r.balance_error);
     {
