@@ -1047,8 +1047,8 @@ static inline wm_status wm_rk4_args_(const wm_rk4 *s, const wm_real *y)
 static inline wm_status wm_ros2_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
                                           const wm_real *y, wm_real *y_out, wm_real *work);
 
-static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
-                                         const wm_real *y, wm_real *y_out, wm_real *work)
+static inline wm_status wm_rk4_classic_raw_(const wm_rk4 *s, wm_time t, wm_real h,
+                                            const wm_real *y, wm_real *y_out, wm_real *work)
 {
     /* Classic RK4 (Kutta 1901): y + h/6 (k1 + 2 k2 + 2 k3 + k4). */
     const size_t n = s->n;
@@ -1059,8 +1059,6 @@ static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
     const wm_real t1 = wm_time_value(wm_time_add(t, h));
     wm_status st;
     size_t i;
-    if (s->method == WM_METHOD_ROS2) /* wm_ros2_make set the pointer */
-        return s->ros2_step_ ? s->ros2_step_(s, t, h, y, y_out, work) : WM_EINVAL;
     if ((st = s->rhs(t0, y, k1, s->ctx)) != WM_OK) return st;
     for (i = 0; i < n; ++i) ys[i] = y[i] + half * k1[i];
     if ((st = s->rhs(tm, ys, k2, s->ctx)) != WM_OK) return st;
@@ -1073,6 +1071,15 @@ static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
     if (!wm_all_finite_(ys, n)) return WM_ENONFINITE;
     wm_copy_(y_out, ys, n);
     return WM_OK;
+}
+
+/* The step of the solver's method: ROS2 through the pointer wm_ros2_make set, else RK4. */
+static inline wm_status wm_rk4_step_raw_(const wm_rk4 *s, wm_time t, wm_real h,
+                                         const wm_real *y, wm_real *y_out, wm_real *work)
+{
+    if (s->method == WM_METHOD_ROS2)
+        return s->ros2_step_ ? s->ros2_step_(s, t, h, y, y_out, work) : WM_EINVAL;
+    return wm_rk4_classic_raw_(s, t, h, y, y_out, work);
 }
 
 WM_API wm_rk4 wm_rk4_make(size_t n, wm_rhs_fn rhs, void *ctx, wm_real *work)

@@ -320,32 +320,12 @@ static void wl_input(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, wm_vec
     *f = wm_vec2_make(WM_R(0.0), WM_R(600.0));
 }
 
-static double b_walkmech_step(long n)
+/* n steps of h of the WalkMECH leg from a standing start, with RK4 (ros2 = 0) or ROS2 (its
+   Jacobian by differences, as the stride example's) */
+static double walkmech_steps_(long n, int ros2, wm_real h)
 {
     static wm_walkmech_leg_t m;
-    wm_walkmech_sim sim;
-    wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)];
-    wm_rk4 s;
-    long k;
-    int i;
-    m = wm_walkmech_leg_default();
-    memset(&sim, 0, sizeof sim);
-    sim.model = &m;
-    sim.input = wl_input;
-    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
-    y[WM_WL_Z] = WM_R(0.93);
-    y[WM_WL_SLIDER] = m.dev.slider_back_inner;
-    s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
-    for (k = 0; k < n; ++k)
-        if (wm_rk4_step(&s, WM_R(2e-5) * (wm_real)k, WM_R(2e-5), y, y) != WM_OK) break;
-    return (double)y[WM_WL_THIGH];
-}
-
-/* one ROS2 step of 1 ms of the same leg, its Jacobian by differences (the stride example's) */
-static double b_walkmech_ros2_step(long n)
-{
-    static wm_walkmech_leg_t m;
-    static wm_real work[WM_ROS2_WORK_LEN(WM_WL_N)];
+    static wm_real work[WM_ROS2_WORK_LEN(WM_WL_N)]; /* fits either method */
     wm_walkmech_sim sim;
     wm_real y[WM_WL_N];
     wm_rk4 s;
@@ -358,11 +338,14 @@ static double b_walkmech_ros2_step(long n)
     for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
     y[WM_WL_Z] = WM_R(0.93);
     y[WM_WL_SLIDER] = m.dev.slider_back_inner;
-    s = wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, NULL, &sim, work);
+    s = ros2 ? wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, NULL, &sim, work)
+             : wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
     for (k = 0; k < n; ++k)
-        if (wm_rk4_step(&s, WM_R(1e-3) * (wm_real)k, WM_R(1e-3), y, y) != WM_OK) break;
+        if (wm_rk4_step(&s, h * (wm_real)k, h, y, y) != WM_OK) break;
     return (double)y[WM_WL_THIGH];
 }
+static double b_walkmech_step(long n) { return walkmech_steps_(n, 0, WM_R(2e-5)); }
+static double b_walkmech_ros2_step(long n) { return walkmech_steps_(n, 1, WM_R(1e-3)); }
 
 typedef struct {
     const char *name;
