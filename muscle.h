@@ -261,7 +261,7 @@ WM_API wm_metabolic wm_muscle_metabolic_total(const wm_metabolic *rates, size_t 
            + kd theta')]+, E = clip01((S0_BAL + P+) load), F = clip01((S0_BAL + P-) load)
      HAM = S0 + E;  GLU = S0 + K_GLU E - dS DS;  HFL = F + dS DS
    (DS: this leg is the trailing one of a double support: both feet down, the other touched
-   down last); swing:
+   down while this one stood; feet that land at the same sample leave neither trailing); swing:
      HFL = S0 + G_HFL [l_HFL - loff_HFL]+ - G_HAMHFL [l_HAM - loff_HAM]+ + k_lean (theta - theta_ref)
      HAM = S0 + G_HAM F_HAM;  GLU = S0 + G_GLU F_GLU;  TA = S0 + G_TA [l_TA - loff_TA]+;
      SOL = GAS = VAS = S0
@@ -315,7 +315,7 @@ typedef struct wm_reflex_in {
 typedef struct wm_reflex_state {
     wm_delay_t f_sol, f_gas, f_vas, f_ham, f_glu, l_ta, l_hfl, l_ham;
     wm_delay_t knee, knee_rate, trunk, trunk_rate, load;
-    int contra_was_down, trailing;
+    int was_down, contra_was_down, trailing;
 } wm_reflex_state;
 
 /* Geyer's published parameter files for Geyer & Herr 2010 (nms_model_ControlInit.m): S0 0.01,
@@ -893,6 +893,7 @@ WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_refle
         (st = wm_delay_init(&s->trunk_rate, r->delay_short, dt, in->trunk_rate)) != WM_OK ||
         (st = wm_delay_init(&s->load, r->delay_short, dt, in->load)) != WM_OK)
         return st;
+    s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
     s->trailing = 0;
     return WM_OK;
@@ -929,7 +930,8 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
     /* double support: both down; this leg trails when the other touched down last */
     ds = in->contact && in->contact_contra;
     if (!ds) s->trailing = 0;
-    else if (!s->contra_was_down) s->trailing = 1;
+    else if (!s->contra_was_down && s->was_down) s->trailing = 1; /* feet landing together: neither */
+    s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
     stim[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta); /* both phases */
     if (in->contact) { /* stance (Geyer & Herr 2010) */

@@ -134,6 +134,18 @@ static void test_double_support_and_swing(void)
         (void)wm_reflex_step(&r, &lead, &other, stim);
         CHECK_NEAR(stim[WM_REFLEX_HFL], 0.05, TOL(1e-12, 1e-6));
     }
+    /* both feet landing at the same sample (a stand): neither trails, HFL stays 0.05 */
+    {
+        static wm_reflex_state both;
+        wm_reflex_in air = in;
+        air.contact = air.contact_contra = 0;
+        CHECK_EQ_INT(wm_reflex_init(&r, WM_R(0.001), &air, &both), WM_OK);
+        (void)wm_reflex_step(&r, &both, &air, stim);
+        air.contact = air.contact_contra = 1;
+        for (k = 0; k < 10; ++k) (void)wm_reflex_step(&r, &both, &air, stim);
+        CHECK_NEAR(stim[WM_REFLEX_HFL], 0.05, TOL(1e-12, 1e-6));
+        CHECK_NEAR(stim[WM_REFLEX_GLU], 0.01 + 0.05, TOL(1e-12, 1e-6));
+    }
     /* swing: the hip's length laws and lean, the force feedback of HAM and GLU */
     in.contact = 0;
     in.length[WM_REFLEX_HFL] = WM_R(0.75);

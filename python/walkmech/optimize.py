@@ -36,7 +36,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import walkmech  # noqa: E402
 
 __all__ = ["minimize", "SerialEvaluator", "PoolEvaluator", "MPIEvaluator", "BipedTrackingCost",
-           "write_parameters", "read_parameters"]
+           "ProgramCost", "write_parameters", "read_parameters"]
 
 
 class Result(object):
@@ -236,6 +236,40 @@ class BipedTrackingCost(object):
         if c < 0:
             raise ValueError("wm_biped_problem_cost refused the problem (status -1)")
         return c
+
+
+class ProgramCost(object):
+    """The cost computed by a program that serves costs: each parameter vector goes to its
+    standard input as one line of numbers, and its answer line's first number is the cost
+    (e.g. `reflex_walker --cost 20`). Picklable (only the command line travels); every process
+    starts its own server on first use and keeps it."""
+
+    def __init__(self, argv):
+        self.argv = list(argv)
+        self._proc = None
+
+    def __getstate__(self):
+        return {"argv": self.argv}
+
+    def __setstate__(self, state):
+        self.argv, self._proc = state["argv"], None
+
+    def answer(self, x):
+        """The server's whole answer line for x, as floats."""
+        import subprocess
+        if self._proc is None or self._proc.poll() is not None:
+            self._proc = subprocess.Popen(self.argv, stdin=subprocess.PIPE,
+                                          stdout=subprocess.PIPE, universal_newlines=True,
+                                          bufsize=1)
+        self._proc.stdin.write(" ".join("%.17g" % float(v) for v in x) + "\n")
+        self._proc.stdin.flush()
+        line = self._proc.stdout.readline()
+        if not line:
+            raise RuntimeError("%s stopped answering" % " ".join(self.argv))
+        return [float(v) for v in line.split()]
+
+    def __call__(self, x):
+        return self.answer(x)[0]
 
 
 def write_parameters(path, names, values, comment=None):

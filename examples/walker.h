@@ -1,0 +1,594 @@
+/* walker.h - the muscle-reflex walker of Geyer & Herr 2010 on walkmech's seven-segment biped,
+   assembled from the library's parts: an example-level header (functions static, double or
+   float as the library), included by examples/reflex_walker.c and tests/test_walker.c.
+
+   THE MODEL (Geyer & Herr 2010, IEEE TNSRE 18(3); their published files, docs/readings.md
+   "The reflex walker"):
+     body      wm_biped_t with Geyer's segments (80 kg: HAT 53.5, thighs 8.5, shanks 3.5,
+               feet 1.25 kg; 0.5 m thigh and shank, the ankle on the heel-ball line 0.16 m
+               behind the ball) and his two contact points a foot, heel and ball;
+     ground    his normal law F = k d (1 + d'/0.03 m/s), k = BW / 1 cm, which is the library's
+               Hunt-Crossley law with n = 1 and lambda = k / (0.03 m/s); sliding friction 0.8;
+               the biped's anchored stick (our stiffer stand-in for his two-state law);
+     muscles   seven a leg (SOL, TA, GAS, VAS, HAM, GLU, HFL; wm_reflex_muscle order) with
+               Geyer's F_max, v_max, l_opt, l_slack and attachments, the library's Hill model
+               (muscle.h), torque r(phi) F as Geyer applies it (geyer_torque = 1) or the
+               energy-consistent rho r F (0);
+     limits    soft stops at Geyer's limits (knee 5 deg of flexion, ankle -40..20 deg of
+               dorsiflexion, hip 50 deg of extension), stiffness and damping our choice;
+     control   wm_reflex_step for each leg at control_dt (1 kHz), the stimulations held over
+               the control period, stance = the foot in contact, leg load = the foot's vertical
+               ground force over the HAT's weight (Geyer's "pressure sheet" relative to it).
+   y = (biped q, qd: 18; l_CE[leg][muscle]: 14; a[leg][muscle]: 14), leg 0 right, 1 left.
+
+   API
+     walker_default, walker_check         the model and its published parameters
+     walker_params_count/_get/_set/_name  the optimised parameters as a flat vector
+     walker_init                          the initial state from the initial pose
+     walker_run                           a run: RK4, the controller, gait events and metrics
+     walker_cost                          Timmers eq 3 from a run's result
+*/
+#ifndef WALKER_H
+#define WALKER_H
+
+#include "../prosthesis.h"
+#include "../muscle.h"
+
+#define WALKER_MUSCLES WM_REFLEX_MUSCLES
+#define WALKER_LCE WM_BIPED_STATES                        /* first l_CE in y */
+#define WALKER_ACT (WM_BIPED_STATES + 2 * WALKER_MUSCLES) /* first activation in y */
+#define WALKER_STATES (WM_BIPED_STATES + 4 * WALKER_MUSCLES)
+#define WALKER_MAX_EVENTS 128 /* touchdowns (and lift-offs) a leg recorded */
+#define WALKER_DEBOUNCE 10    /* control samples a contact change must last to be a gait event */
+
+/* The initial pose (Geyer's nms_model_MechInit: the left leg in stance). */
+typedef struct walker_pose_t {
+    wm_real speed;                 /* the hips' forward speed, m/s (1.3) */
+    wm_real stance[3], swing[3];   /* hip flexion, knee flexion, ankle dorsiflexion, rad */
+    wm_real trunk;                 /* the HAT's forward lean, rad */
+} walker_pose_t;
+
+typedef struct walker_t {
+    wm_biped_t body;
+    wm_muscle_t muscle[WALKER_MUSCLES];
+    wm_muscle_geometry_t geometry[WALKER_MUSCLES];
+    wm_muscle_shape_t shape;
+    wm_metabolic_t metabolic;
+    wm_reflex_t reflex;            /* both legs */
+    walker_pose_t pose;
+    wm_real stop_lo[3], stop_hi[3]; /* joint stops: hip flexion, knee flexion, ankle
+                                      dorsiflexion, rad (the generators' senses) */
+    wm_real stop_k, stop_lambda;   /* the stops' law: N m/rad, N m s/rad^2 */
+    int geyer_torque;              /* 1: r F (Geyer's models); 0: rho r F (energy-consistent) */
+    wm_real control_dt;            /* s (1 ms) */
+    wm_real h;                     /* RK4 step, s */
+    wm_real fall_height;           /* the run ends when the hips drop below this, m */
+    wm_real v_ref;                 /* target speed of the cost, m/s */
+} walker_t;
+
+/* What a run reports. */
+typedef struct walker_result {
+    wm_status status;              /* WM_OK, or the status that stopped the run */
+    int fell;                      /* the hips fell below fall_height (or the trunk tipped) */
+    wm_real t_end;                 /* s simulated */
+    wm_real distance;              /* the hips' forward travel, m */
+    wm_real speed;                 /* distance / t_end, m/s */
+    wm_real metabolic;             /* J (Umberger, all 14 muscles) */
+    wm_real stop_torque;           /* integral of |limit torques|, N m s */
+    wm_real peak_force_bw;         /* the largest vertical ground force of one foot, in BW */
+    int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
+    wm_real td[2][WALKER_MAX_EVENTS], lo[2][WALKER_MAX_EVENTS]; /* their times, s */
+    wm_real td_heel[2][WALKER_MAX_EVENTS];       /* the heel's x at touchdown, m */
+    wm_real td_other_heel[2][WALKER_MAX_EVENTS]; /* and the other foot's heel then, m */
+    wm_real pa_max[2][WALKER_MAX_EVENTS];  /* peak ankle power of each stance, W/kg */
+    wm_real px_b[2][WALKER_MAX_EVENTS], px_p[2][WALKER_MAX_EVENTS], pz[2][WALKER_MAX_EVENTS];
+                                   /* each stance's braking, propelling and vertical impulses,
+                                      N s/kg (Timmers Table III) */
+    wm_real y[WALKER_STATES];      /* the final state */
+} walker_result;
+
+/* Called once per control period with the time, the state, the biped's outputs and the
+   stimulations (2 x 7); may be NULL. */
+typedef void (*walker_observer)(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
+                                const wm_real stim[2][WALKER_MUSCLES]);
+
+/* Scratch of one run (about 6 KB in double: keep it off a small stack). */
+typedef struct walker_work {
+    wm_biped_work eval;
+    wm_biped_sim sim;
+    wm_reflex_state reflex[2];
+    wm_real tau[WM_BIPED_GENERATORS];  /* muscles and stops, the generators' senses */
+    wm_real stop[WM_BIPED_GENERATORS]; /* the stops' share */
+    wm_real stim[2][WALKER_MUSCLES];
+    wm_real rk[WM_RK4_WORK_LEN(WALKER_STATES)];
+    const walker_t *model;
+} walker_work;
+
+static inline const char *walker_muscle_name(int i)
+{
+    static const char *const names[WALKER_MUSCLES] = {"SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL"};
+    return i >= 0 && i < WALKER_MUSCLES ? names[i] : "?";
+}
+
+/* ---- the published model ---- */
+static inline walker_t walker_default(void)
+{
+    /* Geyer's nms_model_MechInit (docs/readings.md): F_max N, v_max l_opt/s, l_opt m, l_slack m;
+       the fast-twitch share for Umberger's model from Timmers Table C-3 (the same muscles). */
+    static const wm_real mtu[WALKER_MUSCLES][5] = {
+        {WM_R(4000.0), WM_R(6.0), WM_R(0.04), WM_R(0.26), WM_R(11.0)},    /* SOL */
+        {WM_R(800.0), WM_R(12.0), WM_R(0.06), WM_R(0.24), WM_R(26.6)},  /* TA */
+        {WM_R(1500.0), WM_R(12.0), WM_R(0.05), WM_R(0.40), WM_R(49.0)},   /* GAS */
+        {WM_R(6000.0), WM_R(12.0), WM_R(0.08), WM_R(0.23), WM_R(56.3)}, /* VAS */
+        {WM_R(3000.0), WM_R(12.0), WM_R(0.10), WM_R(0.31), WM_R(65.6)}, /* HAM */
+        {WM_R(1500.0), WM_R(12.0), WM_R(0.11), WM_R(0.13), WM_R(47.6)}, /* GLU */
+        {WM_R(2000.0), WM_R(12.0), WM_R(0.11), WM_R(0.10), WM_R(50.8)}  /* HFL */
+    };
+    walker_t w;
+    wm_real bw;
+    int i, leg;
+    w.body = wm_biped_default();
+    /* Geyer's segments (nms_model_MechInit), inertias about the centre of mass */
+    w.body.hat.mass = WM_R(53.5);
+    w.body.hat.inertia = WM_R(3.0);
+    w.body.hat.com = wm_vec2_make(WM_R(0.0), WM_R(0.35));
+    w.body.hat.distal = wm_vec2_make(WM_R(0.0), WM_R(0.8));
+    for (leg = 0; leg < 2; ++leg) {
+        w.body.thigh[leg].mass = WM_R(8.5);
+        w.body.thigh[leg].inertia = WM_R(0.15);
+        w.body.thigh[leg].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+        w.body.thigh[leg].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.5));
+        w.body.shank[leg].mass = WM_R(3.5);
+        w.body.shank[leg].inertia = WM_R(0.05);
+        w.body.shank[leg].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+        w.body.shank[leg].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.5));
+        w.body.foot[leg].mass = WM_R(1.25);
+        w.body.foot[leg].inertia = WM_R(0.005);
+        w.body.foot[leg].com = wm_vec2_make(WM_R(0.02), WM_R(0.0)); /* 0.14 m from the ball */
+        w.body.foot[leg].distal = wm_vec2_make(WM_R(0.16), WM_R(0.0));
+    }
+    w.body.n_contacts = 2;
+    w.body.contact[0] = wm_vec2_make(WM_R(-0.04), WM_R(0.0)); /* heel */
+    w.body.contact[1] = wm_vec2_make(WM_R(0.16), WM_R(0.0));  /* ball */
+    bw = WM_R(80.0) * w.body.gravity;
+    w.body.ground.k = bw / WM_R(0.01);                /* Geyer: BW per cm */
+    w.body.ground.n = WM_R(1.0);
+    w.body.ground.lambda = w.body.ground.k / WM_R(0.03); /* Geyer: (1 + d'/0.03 m/s) */
+    w.body.mu = WM_R(0.8);
+    /* Geyer's soft stops (his "overextension joint limit": tau = c dphi (1 + dphi'/w_max),
+       c = 0.3 N m/deg, w_max = 1 deg/s) at his limits: knee 5 deg of flexion, ankle -40 .. 20
+       deg of dorsiflexion (70 .. 130 deg), hip 50 deg of extension (230 deg). The law is
+       Hunt-Crossley's with n = 1 on the penetration: walker_stop_torque_. The biped's own
+       limits stay off. */
+    w.stop_k = WM_R(0.3) / WM_DEG;
+    w.stop_lambda = w.stop_k / WM_DEG; /* c / w_max */
+    w.stop_lo[0] = WM_R(-50.0) * WM_DEG;
+    w.stop_hi[0] = WM_R(1e3);
+    w.stop_lo[1] = WM_R(5.0) * WM_DEG;
+    w.stop_hi[1] = WM_R(1e3);
+    w.stop_lo[2] = WM_R(-40.0) * WM_DEG;
+    w.stop_hi[2] = WM_R(20.0) * WM_DEG;
+    for (i = 0; i < WALKER_MUSCLES; ++i) {
+        w.muscle[i].f_max = mtu[i][0];
+        w.muscle[i].v_max = mtu[i][1];
+        w.muscle[i].l_opt = mtu[i][2];
+        w.muscle[i].l_slack = mtu[i][3];
+        w.muscle[i].ft_pct = mtu[i][4];
+        w.geometry[i].joint[WM_JOINT_HIP].kind = WM_ARM_NONE;
+        w.geometry[i].joint[WM_JOINT_KNEE].kind = WM_ARM_NONE;
+        w.geometry[i].joint[WM_JOINT_ANKLE].kind = WM_ARM_NONE;
+    }
+    {
+        /* Geyer's attachments in the library's angles (hip extension, knee flexion, ankle
+           plantarflexion; docs/readings.md converts them): r(phi) = r0 cos(phi - phi_max) is
+           the library's variable arm with s = 1 (phi_min = phi_max + 1 rad, r_min = r0 cos 1) */
+        struct { int m, j, variable; wm_real r0, max_deg, ref_deg, rho; int d; } a[] = {
+            {WM_REFLEX_SOL, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(20.0), WM_R(-10.0), WM_R(0.5), -1},
+            {WM_REFLEX_TA, WM_JOINT_ANKLE, 1, WM_R(0.04), WM_R(-10.0), WM_R(20.0), WM_R(0.7), +1},
+            {WM_REFLEX_GAS, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(20.0), WM_R(-10.0), WM_R(0.7), -1},
+            {WM_REFLEX_GAS, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(40.0), WM_R(15.0), WM_R(0.7), -1},
+            {WM_REFLEX_VAS, WM_JOINT_KNEE, 1, WM_R(0.06), WM_R(15.0), WM_R(55.0), WM_R(0.7), +1},
+            {WM_REFLEX_HAM, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(0.0), WM_R(0.0), WM_R(0.7), -1},
+            {WM_REFLEX_HAM, WM_JOINT_HIP, 0, WM_R(0.08), WM_R(0.0), WM_R(-25.0), WM_R(0.7), -1},
+            {WM_REFLEX_GLU, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(-30.0), WM_R(0.5), -1},
+            {WM_REFLEX_HFL, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(0.0), WM_R(0.5), +1}};
+        for (i = 0; i < WM_CAST(int, sizeof a / sizeof a[0]); ++i) {
+            wm_muscle_arm_t *j = &w.geometry[a[i].m].joint[a[i].j];
+            j->kind = a[i].variable ? WM_ARM_VARIABLE : WM_ARM_CONSTANT;
+            j->r0 = a[i].r0;
+            j->r_max = a[i].r0;
+            j->r_min = a[i].r0 * wm_cos(WM_R(1.0));
+            j->phi_max = a[i].max_deg * WM_DEG;
+            j->phi_min = j->phi_max + WM_R(1.0);
+            j->phi_ref = a[i].ref_deg * WM_DEG;
+            j->rho = a[i].rho;
+            j->d = a[i].d;
+        }
+    }
+    w.shape = wm_muscle_shape_default();
+    w.metabolic = wm_metabolic_default();
+    w.reflex = wm_reflex_default();
+    /* nms_model_MechInit: 1.3 m/s; stance leg hip 175, knee 175, ankle 85 deg (5 deg of hip
+       flexion, 5 of knee flexion, 5 of dorsiflexion); swing leg 140, 175, 90 deg */
+    w.pose.speed = WM_R(1.3);
+    w.pose.stance[0] = WM_R(5.0) * WM_DEG;
+    w.pose.stance[1] = WM_R(5.0) * WM_DEG;
+    w.pose.stance[2] = WM_R(5.0) * WM_DEG;
+    w.pose.swing[0] = WM_R(40.0) * WM_DEG;
+    w.pose.swing[1] = WM_R(5.0) * WM_DEG;
+    w.pose.swing[2] = WM_R(0.0);
+    w.pose.trunk = WM_R(0.0);
+    w.geyer_torque = 1;
+    w.control_dt = WM_R(0.001);
+    w.h = WM_R(1e-4);
+    w.fall_height = WM_R(0.6);
+    w.v_ref = WM_R(1.2);
+    return w;
+}
+
+static inline wm_status walker_check(const walker_t *w)
+{
+    wm_status st;
+    int i;
+    if (!w) return WM_EINVAL;
+    if ((st = wm_biped_check(&w->body)) != WM_OK) return st;
+    if ((st = wm_muscle_shape_check(&w->shape)) != WM_OK) return st;
+    if ((st = wm_metabolic_check(&w->metabolic)) != WM_OK) return st;
+    if ((st = wm_reflex_check(&w->reflex)) != WM_OK) return st;
+    for (i = 0; i < WALKER_MUSCLES; ++i) {
+        if ((st = wm_muscle_check(&w->muscle[i])) != WM_OK) return st;
+        if ((st = wm_muscle_geometry_check(&w->geometry[i])) != WM_OK) return st;
+    }
+    if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
+        !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->v_ref))
+        return WM_ENONFINITE;
+    for (i = 0; i < 3; ++i)
+        if (!wm_isfinite(w->pose.stance[i]) || !wm_isfinite(w->pose.swing[i])) return WM_ENONFINITE;
+    if (!(w->h > WM_R(0.0)) || !(w->control_dt >= w->h) || w->control_dt > WM_R(0.002))
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+/* ---- the optimised parameters as a flat vector: the reflex gains and offsets (not the
+   delays), then the initial pose ---- */
+#define WALKER_PARAMS 31
+static inline wm_real *walker_param_(walker_t *w, int i)
+{
+    wm_reflex_t *r = &w->reflex;
+    wm_real *p[WALKER_PARAMS];
+    p[0] = &r->s0; p[1] = &r->g_sol; p[2] = &r->g_solta; p[3] = &r->g_ta; p[4] = &r->loff_ta;
+    p[5] = &r->g_gas; p[6] = &r->g_vas; p[7] = &r->s0_vas; p[8] = &r->k_phi; p[9] = &r->phi_off;
+    p[10] = &r->kp; p[11] = &r->kd; p[12] = &r->s0_bal; p[13] = &r->theta_ref; p[14] = &r->k_glu;
+    p[15] = &r->delta_s; p[16] = &r->g_hfl; p[17] = &r->loff_hfl; p[18] = &r->g_hamhfl;
+    p[19] = &r->loff_ham; p[20] = &r->k_lean; p[21] = &r->g_ham; p[22] = &r->g_glu;
+    p[23] = &w->pose.speed; p[24] = &w->pose.stance[0]; p[25] = &w->pose.stance[1];
+    p[26] = &w->pose.stance[2]; p[27] = &w->pose.swing[0]; p[28] = &w->pose.swing[1];
+    p[29] = &w->pose.swing[2]; p[30] = &w->pose.trunk;
+    return i >= 0 && i < WALKER_PARAMS ? p[i] : NULL;
+}
+
+static inline const char *walker_param_name(int i)
+{
+    static const char *const names[WALKER_PARAMS] = {
+        "s0", "g_sol", "g_solta", "g_ta", "loff_ta", "g_gas", "g_vas", "s0_vas", "k_phi",
+        "phi_off", "kp", "kd", "s0_bal", "theta_ref", "k_glu", "delta_s", "g_hfl", "loff_hfl",
+        "g_hamhfl", "loff_ham", "k_lean", "g_ham", "g_glu", "speed", "stance_hip", "stance_knee",
+        "stance_ankle", "swing_hip", "swing_knee", "swing_ankle", "trunk"};
+    return i >= 0 && i < WALKER_PARAMS ? names[i] : "?";
+}
+
+static inline void walker_params_get(const walker_t *w, wm_real *p)
+{
+    walker_t c = *w;
+    int i;
+    for (i = 0; i < WALKER_PARAMS; ++i) p[i] = *walker_param_(&c, i);
+}
+
+static inline void walker_params_set(walker_t *w, const wm_real *p)
+{
+    int i;
+    for (i = 0; i < WALKER_PARAMS; ++i) *walker_param_(w, i) = p[i];
+}
+
+/* Sets one parameter by name; 0 if the name is unknown. */
+static inline int walker_param_set_named(walker_t *w, const char *name, wm_real v)
+{
+    int i, k;
+    for (i = 0; i < WALKER_PARAMS; ++i) {
+        const char *a = walker_param_name(i);
+        for (k = 0; a[k] && a[k] == name[k]; ++k) {}
+        if (!a[k] && !name[k]) {
+            *walker_param_(w, i) = v;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static inline wm_real wm_fmax_(wm_real a, wm_real b) { return a > b ? a : b; }
+
+/* ---- the dynamics ---- */
+/* The leg's joint angles in muscle.h's sense (hip extension, knee flexion, ankle
+   plantarflexion) and their rates, from the biped's generator coordinates. */
+static inline void walker_angles_(const wm_real *y, int leg, wm_real phi[3], wm_real rate[3])
+{
+    const wm_real *q = y, *qd = y + WM_BIPED_DOF;
+    const int th = 3 + 3 * leg;
+    phi[WM_JOINT_HIP] = -(q[th] - q[2]);
+    phi[WM_JOINT_KNEE] = q[th] - q[th + 1];
+    phi[WM_JOINT_ANKLE] = -(q[th + 2] - q[th + 1]);
+    rate[WM_JOINT_HIP] = -(qd[th] - qd[2]);
+    rate[WM_JOINT_KNEE] = qd[th] - qd[th + 1];
+    rate[WM_JOINT_ANKLE] = -(qd[th + 2] - qd[th + 1]);
+}
+
+/* Muscle i of a leg at angles phi: its rate and its torques on the three joints (muscle.h's
+   senses). */
+static inline wm_status walker_muscle_(const walker_t *w, int i, const wm_real phi[3], wm_real l_ce,
+                                wm_real a, wm_muscle_rate *r, wm_real tau[3])
+{
+    wm_real arm[3];
+    const wm_real l_mtu = wm_muscle_mtu_length(&w->muscle[i], &w->geometry[i], phi, arm);
+    wm_status st = wm_muscle_derivative(&w->muscle[i], &w->shape, l_mtu, l_ce, a, r);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        const wm_muscle_arm_t *g = &w->geometry[i].joint[j];
+        /* Geyer applies r(phi) F: the library's arm carries the length factor rho */
+        const wm_real arm_j = (w->geyer_torque && g->kind != WM_ARM_NONE) ? arm[j] / g->rho : arm[j];
+        tau[j] = arm_j * r->f_mtu;
+    }
+    return st;
+}
+
+/* The stop torque on a generator coordinate q (rate qd) past [lo, hi]: Geyer's law. */
+static inline wm_real walker_stop_torque_(const walker_t *w, int j, wm_real q, wm_real qd)
+{
+    wm_hunt_crossley_t law;
+    law.k = w->stop_k;
+    law.n = WM_R(1.0);
+    law.lambda = w->stop_lambda;
+    if (q < w->stop_lo[j]) return wm_contact_hunt_crossley(&law, w->stop_lo[j] - q, -qd).f;
+    if (q > w->stop_hi[j]) return -wm_contact_hunt_crossley(&law, q - w->stop_hi[j], qd).f;
+    return WM_R(0.0);
+}
+
+/* The right-hand side: the muscles' torques on the biped, the biped, the muscles' states. */
+static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    walker_work *k = WM_CAST(walker_work *, ctx);
+    const walker_t *w = k->model;
+    int leg, i, j;
+    for (j = 0; j < WM_BIPED_GENERATORS; ++j) k->tau[j] = WM_R(0.0);
+    for (leg = 0; leg < 2; ++leg) {
+        wm_real phi[3], rate[3], tj[3] = {WM_R(0.0), WM_R(0.0), WM_R(0.0)};
+        walker_angles_(y, leg, phi, rate);
+        for (i = 0; i < WALKER_MUSCLES; ++i) {
+            wm_muscle_rate r;
+            wm_real tm[3];
+            const int s = leg * WALKER_MUSCLES + i;
+            wm_status st = walker_muscle_(w, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
+            if (st != WM_OK) return st;
+            for (j = 0; j < 3; ++j) tj[j] += tm[j];
+            dy[WALKER_LCE + s] = r.l_ce_dot;
+            dy[WALKER_ACT + s] = wm_muscle_activation_rate(&w->shape, y[WALKER_ACT + s],
+                                                           k->stim[leg][i]);
+        }
+        /* to the generators' senses: hip flexion, knee flexion, ankle dorsiflexion */
+        k->tau[3 * leg + 0] = -tj[WM_JOINT_HIP];
+        k->tau[3 * leg + 1] = tj[WM_JOINT_KNEE];
+        k->tau[3 * leg + 2] = -tj[WM_JOINT_ANKLE];
+        k->stop[3 * leg + 0] = walker_stop_torque_(w, 0, -phi[WM_JOINT_HIP], -rate[WM_JOINT_HIP]);
+        k->stop[3 * leg + 1] = walker_stop_torque_(w, 1, phi[WM_JOINT_KNEE], rate[WM_JOINT_KNEE]);
+        k->stop[3 * leg + 2] = walker_stop_torque_(w, 2, -phi[WM_JOINT_ANKLE], -rate[WM_JOINT_ANKLE]);
+        for (j = 0; j < 3; ++j) k->tau[3 * leg + j] += k->stop[3 * leg + j];
+    }
+    return wm_biped_eval(&k->sim, t, y, dy, NULL);
+}
+
+/* The sensors of leg `leg` for the reflex controller, and the muscles' metabolic rate (W). */
+static inline wm_real walker_sensors_(const walker_t *w, const wm_real *y, const wm_biped_out *o,
+                               const wm_real stim[WALKER_MUSCLES], int leg, wm_reflex_in *in)
+{
+    wm_real phi[3], rate[3], e = WM_R(0.0);
+    int i;
+    walker_angles_(y, leg, phi, rate);
+    for (i = 0; i < WALKER_MUSCLES; ++i) {
+        wm_muscle_rate r;
+        wm_real tm[3];
+        const int s = leg * WALKER_MUSCLES + i;
+        (void)walker_muscle_(w, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
+        in->force[i] = r.f_mtu / w->muscle[i].f_max;
+        in->length[i] = y[WALKER_LCE + s] / w->muscle[i].l_opt;
+        e += wm_muscle_metabolic_rate_with(&w->metabolic, &w->muscle[i], stim[i],
+                                           y[WALKER_ACT + s], &r).total;
+    }
+    in->knee = phi[WM_JOINT_KNEE];
+    in->knee_rate = rate[WM_JOINT_KNEE];
+    in->trunk = -y[2]; /* forward lean: the HAT turned clockwise */
+    in->trunk_rate = -y[WM_BIPED_DOF + 2];
+    in->load = o->grf[leg].z / (w->body.hat.mass * w->body.gravity);
+    in->contact = o->contacts[leg] > 0;
+    in->contact_contra = o->contacts[1 - leg] > 0;
+    return e;
+}
+
+/* The initial state: the pose (left leg in stance, its ankle still), each CE at the length
+   its tendon is slack (Geyer's l_CE(0) = l_MTU(0) - l_slack), activations 0.01. */
+static inline wm_status walker_init(const walker_t *w, wm_real *y)
+{
+    wm_real coord[WM_BIPED_GENERATORS], rate[WM_BIPED_GENERATORS];
+    const wm_real leg_length = -(w->body.thigh[1].distal.z + w->body.shank[1].distal.z);
+    wm_status st;
+    int leg, i;
+    if (!w || !y) return WM_EINVAL;
+    if ((st = walker_check(w)) != WM_OK) return st;
+    for (i = 0; i < 3; ++i) {
+        coord[i] = w->pose.swing[i];     /* right */
+        coord[3 + i] = w->pose.stance[i]; /* left */
+        rate[i] = rate[3 + i] = WM_R(0.0);
+    }
+    coord[WM_BIPED_HAT] = -w->pose.trunk;
+    rate[WM_BIPED_HAT] = WM_R(0.0);
+    /* the stance leg turns about its still ankle at the speed's rate, its foot flat */
+    rate[3] = -w->pose.speed / leg_length;
+    rate[5] = w->pose.speed / leg_length;
+    if ((st = wm_biped_pose(&w->body, coord, rate, 1, WM_R(0.0), WM_R(0.0), y)) != WM_OK) return st;
+    for (leg = 0; leg < 2; ++leg) {
+        wm_real phi[3], r[3];
+        walker_angles_(y, leg, phi, r);
+        for (i = 0; i < WALKER_MUSCLES; ++i) {
+            const wm_real l_mtu = wm_muscle_mtu_length(&w->muscle[i], &w->geometry[i], phi, NULL);
+            const wm_real l_ce = l_mtu - w->muscle[i].l_slack;
+            y[WALKER_LCE + leg * WALKER_MUSCLES + i] =
+                l_ce > WM_R(0.2) * w->muscle[i].l_opt ? l_ce : WM_R(0.2) * w->muscle[i].l_opt;
+            y[WALKER_ACT + leg * WALKER_MUSCLES + i] = w->shape.a_min;
+        }
+    }
+    return WM_OK;
+}
+
+/* One run of `duration` s from the model's initial state (y0 NULL) or y0: RK4 at h, the
+   contact and knee states updated every step, the controller every control_dt. Records the
+   gait events and the metrics of each stance. */
+static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real duration,
+                            walker_work *k, walker_result *res, walker_observer obs, void *obs_ctx)
+{
+    wm_real y[WALKER_STATES], t = WM_R(0.0), x0;
+    wm_biped_out o;
+    wm_reflex_in in[2];
+    wm_rk4 rk;
+    wm_status st;
+    int leg, i, down[2], run[2], steps_per_control, n_steps, step;
+    wm_real pa_max[2] = {WM_R(0.0), WM_R(0.0)}, imp[2][3];
+    const wm_real mass = w->body.hat.mass +
+                         WM_R(2.0) * (w->body.thigh[0].mass + w->body.shank[0].mass + w->body.foot[0].mass);
+    if (!w || !k || !res) return WM_EINVAL;
+    for (i = 0; i < WM_CAST(int, sizeof *res); ++i) WM_CAST(unsigned char *, res)[i] = 0;
+    if ((st = walker_check(w)) != WM_OK) return res->status = st;
+    if (!wm_isfinite(duration) || duration < WM_R(0.0)) return res->status = WM_EDOMAIN;
+    if (y0) {
+        for (i = 0; i < WALKER_STATES; ++i) y[i] = y0[i];
+    } else if ((st = walker_init(w, y)) != WM_OK) {
+        return res->status = st;
+    }
+    k->model = w;
+    k->sim.model = &w->body;
+    k->sim.tracking = NULL;
+    k->sim.tau = k->tau;
+    k->sim.knee = NULL;
+    k->sim.contact = wm_biped_contact_init();
+    k->sim.work = &k->eval;
+    for (i = 0; i < WM_BIPED_GENERATORS; ++i) k->tau[i] = WM_R(0.0);
+    rk = wm_rk4_make(WALKER_STATES, walker_rhs_, k, k->rk);
+    steps_per_control = WM_CAST(int, w->control_dt / w->h + WM_R(0.5));
+    if (steps_per_control < 1) steps_per_control = 1;
+    n_steps = WM_CAST(int, duration / (w->h * WM_CAST(wm_real, steps_per_control)) + WM_R(0.5));
+    x0 = y[0];
+    /* the controller's first sample: the delays seeded with the initial sensors */
+    if ((st = walker_rhs_(t, y, k->rk, k)) != WM_OK) return res->status = st; /* the torques */
+    if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) return res->status = st;
+    for (leg = 0; leg < 2; ++leg) {
+        for (i = 0; i < WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex.s0;
+        (void)walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
+        if ((st = wm_reflex_init(&w->reflex, w->control_dt, &in[leg], &k->reflex[leg])) != WM_OK)
+            return res->status = st;
+        down[leg] = in[leg].contact;
+        run[leg] = 0;
+        imp[leg][0] = imp[leg][1] = imp[leg][2] = WM_R(0.0);
+    }
+    for (step = 0; step < n_steps; ++step) {
+        const wm_real dtc = w->h * WM_CAST(wm_real, steps_per_control);
+        wm_real p_met = WM_R(0.0);
+        /* the controller: sensors at t, stimulations held until the next sample */
+        if ((st = walker_rhs_(t, y, k->rk, k)) != WM_OK) break; /* the muscles' torques at t */
+        if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) break;
+        for (leg = 0; leg < 2; ++leg) {
+            p_met += walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
+            if ((st = wm_reflex_step(&w->reflex, &k->reflex[leg], &in[leg], k->stim[leg])) != WM_OK)
+                break;
+        }
+        if (st != WM_OK) break;
+        if (obs) obs(obs_ctx, t, y, &o, WM_CAST(const wm_real(*)[WALKER_MUSCLES], k->stim));
+        /* the books of this sample: metabolic energy, stops, gait events, stance metrics */
+        res->metabolic += p_met * dtc;
+        for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) res->stop_torque += wm_fabs(k->stop[i]) * dtc;
+        for (leg = 0; leg < 2; ++leg) {
+            const int raw = in[leg].contact;
+            const wm_real pa = k->tau[3 * leg + 2] * o.joint_rate[3 * leg + 2] / mass;
+            if (o.grf[leg].z / (mass * w->body.gravity) > res->peak_force_bw)
+                res->peak_force_bw = o.grf[leg].z / (mass * w->body.gravity);
+            /* gait events: a contact change that lasts WALKER_DEBOUNCE samples (a foot that
+               bounces off the ground for a few ms neither ends nor starts a stance) */
+            run[leg] = raw != down[leg] ? run[leg] + 1 : 0;
+            if (run[leg] >= WALKER_DEBOUNCE) {
+                const wm_real t_event = t - WM_CAST(wm_real, run[leg] - 1) * dtc;
+                down[leg] = raw;
+                run[leg] = 0;
+                if (down[leg] && res->n_td[leg] < WALKER_MAX_EVENTS) {
+                    const int n = res->n_td[leg]++;
+                    res->td[leg][n] = t_event;
+                    res->td_heel[leg][n] =
+                        wm_mb_point(k->eval.kin, 3 * leg + 3, w->body.contact[0], NULL).x;
+                    res->td_other_heel[leg][n] =
+                        wm_mb_point(k->eval.kin, 3 * (1 - leg) + 3, w->body.contact[0], NULL).x;
+                    pa_max[leg] = WM_R(0.0);
+                    imp[leg][0] = imp[leg][1] = imp[leg][2] = WM_R(0.0);
+                } else if (!down[leg] && res->n_lo[leg] < WALKER_MAX_EVENTS) {
+                    const int n = res->n_td[leg] - 1; /* the stance that ends */
+                    res->lo[leg][res->n_lo[leg]++] = t_event;
+                    if (n >= 0) {
+                        res->pa_max[leg][n] = pa_max[leg];
+                        res->px_b[leg][n] = imp[leg][0];
+                        res->px_p[leg][n] = imp[leg][1];
+                        res->pz[leg][n] = imp[leg][2];
+                    }
+                }
+            }
+            if (raw) {
+                if (pa > pa_max[leg]) pa_max[leg] = pa;
+                if (o.grf[leg].x < WM_R(0.0)) imp[leg][0] += o.grf[leg].x / mass * dtc;
+                else imp[leg][1] += o.grf[leg].x / mass * dtc;
+                imp[leg][2] += o.grf[leg].z / mass * dtc;
+            }
+        }
+        /* RK4 over the control period */
+        for (i = 0; i < steps_per_control && st == WM_OK; ++i) {
+            st = wm_rk4_step(&rk, t, w->h, y, y);
+            t += w->h;
+            if (st == WM_OK) wm_biped_update(&k->sim, t, y);
+        }
+        if (st != WM_OK) break;
+        if (y[1] < w->fall_height || wm_fabs(y[2]) > WM_R(1.0)) {
+            res->fell = 1;
+            break;
+        }
+    }
+    res->status = st;
+    res->t_end = t;
+    res->distance = y[0] - x0;
+    res->speed = t > WM_R(0.0) ? res->distance / t : WM_R(0.0);
+    for (i = 0; i < WALKER_STATES; ++i) res->y[i] = y[i];
+    return st;
+}
+
+/* Timmers eq 3 with Table I's factors (alpha 1, beta 100, gamma 0.01, delta 1e5; the CMG term
+   off): cost of transport, the speed's distance from v_ref, the stop torques, and the share
+   of the run not walked, delta (duration / t_end - 1). by_distance != 0 measures that share by
+   distance instead, delta (v_ref duration / distance - 1) (our variant for a search: a walker
+   that stands still for the whole run then costs as much as one that falls at once). */
+static inline wm_real walker_cost(const walker_t *w, const walker_result *r, wm_real duration,
+                                  int by_distance)
+{
+    const wm_real mass = w->body.hat.mass +
+                         WM_R(2.0) * (w->body.thigh[0].mass + w->body.shank[0].mass + w->body.foot[0].mass);
+    const wm_real d = r->distance > WM_R(0.01) ? r->distance : WM_R(0.01);
+    const wm_real t_end = r->t_end > w->control_dt ? r->t_end : w->control_dt;
+    const wm_real short_of = by_distance ? wm_fmax_(w->v_ref * duration / d - WM_R(1.0), WM_R(0.0))
+                                         : duration / t_end - WM_R(1.0);
+    wm_real j = r->metabolic / (mass * d) + WM_R(100.0) * wm_fabs(r->speed - w->v_ref) +
+                WM_R(0.01) * r->stop_torque + WM_R(1e5) * short_of;
+    if (r->status != WM_OK || !wm_isfinite(j)) j = WM_R(1e5) * duration / t_end + WM_R(1e6);
+    return j;
+}
+
+#endif /* WALKER_H */
