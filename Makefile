@@ -22,7 +22,7 @@ WARN     := -Wall -Wextra -Wpedantic -Werror
 FLOATW   := -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion -Wconversion
 M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
-DEPS     := $(HEADERS) tests/check.h
+DEPS     := $(HEADERS) tests/check.h examples/walker.h
 
 .PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example arduino-test python-test clean
 .SUFFIXES:
@@ -77,7 +77,7 @@ headers-check: build/walkmech_so.c
 	 echo "stack: every function within 1024 bytes at -O0, double and float: ok"
 
 # ---- examples ----
-build/examples/%: examples/%.c $(HEADERS)
+build/examples/%: examples/%.c $(HEADERS) examples/walker.h examples/winter.h
 	@mkdir -p $(@D)
 	$(GCC) $(STD) -O2 $(WARN) -I. $< -o $@ -lm
 
@@ -183,7 +183,7 @@ coverage:
 	@HEADERS="$(HEADERS)" GCC=$(GCC) sh tests/coverage.sh
 
 # PNG figures of the examples' CSV output (gnuplot, Debian's gnuplot-nox) into build/plots.
-PLOTTED := test_platform atknee_swing cmg_shank walkmech_stride muscle_curves r3r60_bench biped_swing
+PLOTTED := test_platform atknee_swing cmg_shank walkmech_stride muscle_curves r3r60_bench biped_swing reflex_walker
 plots: $(addprefix build/examples/,$(PLOTTED))
 	@command -v gnuplot >/dev/null 2>&1 || { echo "SKIP plots: gnuplot not found (apt-get install gnuplot-nox)"; exit 0; }; \
 	mkdir -p build/plots; \

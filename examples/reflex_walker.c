@@ -8,9 +8,11 @@
    Prints a line per simulated second, then the gait beside Timmers's healthy model M_H at
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
-   Usage: reflex_walker [out.csv] [--params FILE | --published] [--duration S]
+   Usage: reflex_walker [out.csv] [--amputee] [--params FILE | --published] [--duration S]
+                        [--terrain K]   (K: 0 flat, 1-3 Timmers's rough terrains)
           reflex_walker --list [--published]          the parameters, "name value" a line
-          reflex_walker --cost S [--by-distance] [--params FILE]   the optimiser's server:
+          reflex_walker --cost S [--amputee] [--by-distance] [--terrains N] [--params FILE]
+                        the optimiser's server:
                         reads parameter vectors (WALKER_PARAMS numbers a line, on stdin),
                         answers each with the cost of an S-second run (Timmers eq 3, or its
                         variant by distance), the walked time and the distance
@@ -18,9 +20,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include <time.h>
 
 #include "walker.h"
+#include "winter.h"
 
 static walker_work work;
 static walker_result result;
@@ -41,29 +45,56 @@ static int read_params(const char *path, walker_t *w)
     return found;
 }
 
-/* The --cost server: one line of parameters in, "cost walked_s" out. */
-static int serve_costs(const walker_t *base, double duration, int by_distance)
+/* Terrain k of Timmers's four (sec II-F): 0 flat, 1-3 rough (wm_terrain_rough, seed k: 1 cm,
+   a height a metre after the first 10 m flat), on the walker's body. */
+#define TERRAIN_TILES 64
+static wm_real terrain[4][TERRAIN_TILES];
+static void set_terrain(walker_t *w, int k)
+{
+    if (k <= 0) {
+        w->body.terrain = NULL;
+        return;
+    }
+    (void)wm_terrain_rough((unsigned long)k, TERRAIN_TILES, WM_R(0.01), terrain[k]);
+    w->body.terrain = terrain[k];
+    w->body.terrain_n = TERRAIN_TILES;
+    w->body.terrain_flat = WM_R(10.0);
+    w->body.terrain_tile = WM_R(1.0);
+}
+
+/* The --cost server: one line of parameters in, "cost walked_s distance_m" out; with
+   n_terrains > 1 the cost is the mean over Timmers's terrains 0 .. n_terrains - 1 and the walked
+   time and distance the least. */
+static int serve_costs(const walker_t *base, double duration, int by_distance, int n_terrains)
 {
     char line[4096];
     while (fgets(line, sizeof line, stdin)) {
         walker_t w = *base;
-        wm_real p[WALKER_PARAMS];
+        wm_real p[WALKER_PARAMS_MAX];
+        const int n = walker_params_count(base);
         char *s = line, *end;
         int i;
-        for (i = 0; i < WALKER_PARAMS; ++i, s = end) {
+        for (i = 0; i < n; ++i, s = end) {
             p[i] = (wm_real)strtod(s, &end);
             if (end == s) break;
         }
-        if (i < WALKER_PARAMS) {
+        if (i < n) {
             printf("nan 0\n");
         } else {
             walker_params_set(&w, p);
             if (walker_check(&w) != WM_OK) {
-                printf("%.17g 0\n", 1e7);
+                printf("%.17g 0 0\n", 1e7);
             } else {
-                (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, NULL, NULL);
-                printf("%.17g %.6f %.6f\n", (double)walker_cost(&w, &result, (wm_real)duration, by_distance),
-                       (double)result.t_end, (double)result.distance);
+                double cost = 0.0, walked = 1e300, dist = 1e300;
+                int k;
+                for (k = 0; k < n_terrains; ++k) {
+                    set_terrain(&w, k);
+                    (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, NULL, NULL);
+                    cost += (double)walker_cost(&w, &result, (wm_real)duration, by_distance) / n_terrains;
+                    if ((double)result.t_end < walked) walked = (double)result.t_end;
+                    if ((double)result.distance < dist) dist = (double)result.distance;
+                }
+                printf("%.17g %.6f %.6f\n", cost, walked, dist);
             }
         }
         fflush(stdout);
@@ -76,6 +107,13 @@ typedef struct log_ctx {
     int n;
 } log_ctx;
 
+/* Every control sample of the right leg, for the stride averages: t, hip, knee, ankle (deg),
+   the ground force (N/kg, forward and vertical), the seven stimulations. */
+#define LOG_MAX 60000
+#define LOG_COLS (6 + WALKER_MUSCLES)
+static double log_t[LOG_MAX], log_x[LOG_COLS][LOG_MAX];
+static int log_n;
+
 static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
                     const wm_real stim[2][WALKER_MUSCLES])
 {
@@ -84,7 +122,18 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
     if (c->n % 1000 == 0 && c->n > 0)
         printf("t %5.1f s  hips x %6.2f m  z %.3f m  trunk %5.1f deg\n", (double)t, (double)y[0],
                (double)y[1], (double)(-y[2] / WM_DEG));
+    if (log_n < LOG_MAX) {
+        log_t[log_n] = (double)t;
+        for (i = 0; i < 3; ++i) log_x[i][log_n] = (double)(o->joint[i] / WM_DEG);
+        log_x[3][log_n] = (double)(o->grf[0].x / o->mass);
+        log_x[4][log_n] = (double)(o->grf[0].z / o->mass);
+        log_x[5][log_n] = (double)(o->joint_rate[2]);
+        for (i = 0; i < WALKER_MUSCLES; ++i) log_x[6 + i][log_n] = (double)stim[0][i];
+        ++log_n;
+    }
     if (c->csv && c->n % 5 == 0) {
+        /* the HAT's top, the hips, and each leg's knee, ankle, heel and ball, for a stick figure */
+        const wm_vec2 top = wm_mb_point(work.eval.kin, 0, wm_vec2_make(0, 0.8), NULL);
         fprintf(c->csv, "%.4f,%.5f,%.5f,%.3f", (double)t, (double)y[0], (double)y[1],
                 (double)(-y[2] / WM_DEG));
         for (i = 0; i < 6; ++i) fprintf(c->csv, ",%.3f", (double)(o->joint[i] / WM_DEG));
@@ -92,48 +141,168 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
             fprintf(c->csv, ",%.2f,%.2f", (double)o->grf[i].x, (double)o->grf[i].z);
         for (i = 0; i < 2 * WALKER_MUSCLES; ++i)
             fprintf(c->csv, ",%.4f", (double)stim[i / WALKER_MUSCLES][i % WALKER_MUSCLES]);
-        for (i = 0; i < 6; ++i) {
-            const wm_vec2 p = wm_mb_point(work.eval.kin, i + 1, wm_vec2_make(0, 0), NULL);
-            fprintf(c->csv, ",%.4f,%.4f", (double)p.x, (double)p.z);
+        fprintf(c->csv, ",%.4f,%.4f", (double)top.x, (double)top.z);
+        for (i = 0; i < 2; ++i) {
+            const wm_vec2 knee = wm_mb_point(work.eval.kin, 3 * i + 2, wm_vec2_make(0, 0), NULL);
+            const wm_vec2 ankle = wm_mb_point(work.eval.kin, 3 * i + 3, wm_vec2_make(0, 0), NULL);
+            const wm_vec2 heel = wm_mb_point(work.eval.kin, 3 * i + 3, work.model->body.contact[0], NULL);
+            const wm_vec2 ball = wm_mb_point(work.eval.kin, 3 * i + 3, work.model->body.contact[1], NULL);
+            fprintf(c->csv, ",%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", (double)knee.x,
+                    (double)knee.z, (double)ankle.x, (double)ankle.z, (double)heel.x,
+                    (double)heel.z, (double)ball.x, (double)ball.z);
         }
         fprintf(c->csv, "\n");
     }
     ++c->n;
 }
 
-/* Means over the stances from the fifth step on (Timmers sec II-G leaves out the first four). */
-static void gait_summary(const walker_result *r, double out[9])
+/* The right leg's strides from its third touchdown on, each resampled onto 0..100 % in 2 %
+   steps (wm_gait_resample) and averaged: "<out>_stride.csv". Returns the strides averaged. */
+static int stride_average(const walker_result *r, const char *out)
+{
+    static wm_real t[LOG_MAX], x[LOG_MAX];
+    wm_real one[51];
+    double mean[LOG_COLS][51] = {{0}};
+    int s, c, k, n = 0, i0, i1;
+    FILE *f;
+    for (s = 2; s + 1 < r->n_td[0]; ++s) {
+        const double t0 = (double)r->td[0][s], t1 = (double)r->td[0][s + 1];
+        for (i0 = 0; i0 < log_n && log_t[i0] < t0 - 0.01; ++i0) {}
+        for (i1 = i0; i1 < log_n && log_t[i1] <= t1 + 0.01; ++i1) {}
+        if (i1 - i0 < 8 || i1 >= log_n) break;
+        for (c = 0; c < LOG_COLS; ++c) {
+            for (k = i0; k < i1; ++k) t[k - i0] = (wm_real)log_t[k], x[k - i0] = (wm_real)log_x[c][k];
+            if (wm_gait_resample(t, x, i1 - i0, (wm_real)t0, (wm_real)t1, one, 51) != WM_OK) return n;
+            for (k = 0; k < 51; ++k) mean[c][k] += (double)one[k];
+        }
+        ++n;
+    }
+    if (!n || !(f = sibling_csv(out, "_stride"))) return n;
+    fprintf(f, "# the right leg's strides from its third touchdown, averaged (%d strides)\n", n);
+    fprintf(f, "pct,hip_deg,knee_deg,ankle_deg,grf_forward_N_per_kg,grf_vertical_N_per_kg,ankle_rate");
+    for (c = 0; c < WALKER_MUSCLES; ++c) fprintf(f, ",stim_%s", walker_muscle_name(c));
+    fprintf(f, "\n");
+    for (k = 0; k < 51; ++k) {
+        fprintf(f, "%d", 2 * k);
+        for (c = 0; c < LOG_COLS; ++c) fprintf(f, ",%.5f", mean[c][k] / n);
+        fprintf(f, "\n");
+    }
+    fclose(f);
+    return n;
+}
+
+/* Each leg's means over its stances from the fifth step on (Timmers sec II-G leaves out the
+   first four): stance, swing, double stance (from this leg's touchdown), step time, step
+   length, peak ankle power, braking, propelling and vertical impulses. NAN where too few. */
+#define GAIT_N 9
+static void gait_summary(const walker_result *r, double out[2][GAIT_N])
 {
     const int skip = 2; /* strides a leg: four steps */
-    double sum[9] = {0};
-    int n[9] = {0}, leg, i, k;
+    int leg, i, k;
     for (leg = 0; leg < 2; ++leg) {
         wm_gait_timing g;
+        double sum[GAIT_N] = {0};
+        int n = 0;
         const int o = 1 - leg;
+        for (k = 0; k < GAIT_N; ++k) out[leg][k] = NAN;
         if (r->n_td[leg] > skip + 1 &&
             wm_gait_timing_compute(r->td[leg] + skip, r->n_td[leg] - skip, r->lo[leg],
                                    r->n_lo[leg], r->td[o], r->n_td[o], r->lo[o], r->n_lo[o],
                                    &g) == WM_OK && g.strides > 0) {
-            sum[0] += g.stance, ++n[0];
-            sum[1] += g.swing, ++n[1];
-            sum[2] += g.double_stance, ++n[2];
-            sum[3] += g.step, ++n[3];
+            out[leg][0] = (double)g.stance;
+            out[leg][1] = (double)g.swing;
+            out[leg][2] = (double)g.double_stance;
+            out[leg][3] = (double)g.step;
         }
-        for (i = skip; i < r->n_td[leg] - 1 && i < r->n_lo[leg]; ++i) {
-            const double v[5] = {wm_gait_step_length(r->td_heel[leg][i], r->td_other_heel[leg][i]),
-                                 r->pa_max[leg][i], r->px_b[leg][i], r->px_p[leg][i], r->pz[leg][i]};
-            for (k = 0; k < 5; ++k) sum[4 + k] += v[k], ++n[4 + k];
+        for (i = skip; i < r->n_td[leg] - 1 && i < r->n_lo[leg]; ++i, ++n) {
+            const double v[5] = {(double)wm_gait_step_length(r->td_heel[leg][i], r->td_other_heel[leg][i]),
+                                 (double)r->pa_max[leg][i], (double)r->px_b[leg][i],
+                                 (double)r->px_p[leg][i], (double)r->pz[leg][i]};
+            for (k = 0; k < 5; ++k) sum[4 + k] += v[k];
         }
+        for (k = 4; k < GAIT_N && n > 0; ++k) out[leg][k] = sum[k] / n;
     }
-    for (k = 0; k < 9; ++k) out[k] = n[k] ? sum[k] / n[k] : NAN;
+}
+
+static const char *const gait_name[GAIT_N] = {
+    "stance_s", "swing_s", "double_stance_s", "step_time_s", "step_length_m", "peak_ankle_power",
+    "braking_impulse", "propelling_impulse", "vertical_impulse"};
+static const char *const gait_unit[GAIT_N] = {"s", "s", "s", "s", "m", "W/kg", "N s/kg",
+                                              "N s/kg", "N s/kg"};
+/* Timmers Tables II-III at 1.2 m/s: the healthy model M_H (both sides averaged), and the
+   amputee's intact (I) and prosthetic (P) sides (the double stance: IP, PI); NAN: not printed */
+static const double timmers_h[GAIT_N] = {0.65, 0.47, 0.09, 0.56, 0.68, 1.06, -0.27, 0.28, 5.50};
+static const double timmers_i[GAIT_N] = {0.69, 0.38, 0.08, 0.46, 0.59, 2.91, -0.47, 0.45, 6.23};
+static const double timmers_p[GAIT_N] = {0.52, 0.55, 0.06, 0.61, 0.72, NAN, -0.15, 0.21, 4.27};
+static const double timmers_asi[GAIT_N] = {28.86, -37.81, 27.16, -28.97, -20.92, NAN, 101.92,
+                                           73.17, 37.42};
+
+static void cell(double v, int width)
+{
+    if (isfinite(v)) printf(" %*.3f", width, v);
+    else printf(" %*s", width, "-");
+}
+
+static void summary(const char *name, double v, const char *unit)
+{
+    if (isfinite(v)) printf("%s = %.4f %s\n", name, v, unit);
+}
+
+/* ASI (Timmers eq 4) of the left (intact) and right (prosthetic) values, %; NAN without both */
+static double asi(double left, double right)
+{
+    wm_real a;
+    if (!isfinite(left) || !isfinite(right)) return NAN;
+    return wm_gait_asi((wm_real)left, (wm_real)right, &a) == WM_OK ? (double)a : NAN;
+}
+
+static void print_gait(const walker_t *w, double g[2][GAIT_N])
+{
+    int k;
+    if (!w->amputee) {
+        printf("\n%-20s %10s %12s\n", "gait (1.2 m/s)", "ours", "Timmers M_H");
+        for (k = 0; k < GAIT_N; ++k) {
+            const double both = isfinite(g[0][k]) && isfinite(g[1][k]) ? 0.5 * (g[0][k] + g[1][k]) : NAN;
+            printf("%-20s", gait_name[k]);
+            cell(both, 10);
+            cell(timmers_h[k], 12);
+            printf("\n");
+        }
+        for (k = 0; k < GAIT_N; ++k)
+            summary(gait_name[k], isfinite(g[0][k]) && isfinite(g[1][k]) ? 0.5 * (g[0][k] + g[1][k]) : NAN,
+                    gait_unit[k]);
+        return;
+    }
+    printf("\n%-20s %9s %9s %9s %9s %9s %9s\n", "gait (1.2 m/s)", "intact", "prosth.", "ASI %",
+           "Timmers I", "P", "ASI %");
+    for (k = 0; k < GAIT_N; ++k) {
+        printf("%-20s", gait_name[k]);
+        cell(g[1][k], 9);
+        cell(g[0][k], 9);
+        cell(asi(g[1][k], g[0][k]), 9);
+        cell(timmers_i[k], 9);
+        cell(timmers_p[k], 9);
+        cell(timmers_asi[k], 9);
+        printf("\n");
+    }
+    for (k = 0; k < GAIT_N; ++k) {
+        char name[64];
+        sprintf(name, "intact_%s", gait_name[k]);
+        summary(name, g[1][k], gait_unit[k]);
+        sprintf(name, "prosthetic_%s", gait_name[k]);
+        summary(name, g[0][k], gait_unit[k]);
+        sprintf(name, "asi_%s", gait_name[k]);
+        summary(name, asi(g[1][k], g[0][k]), "%");
+    }
 }
 
 int main(int argc, char **argv)
 {
+    static wm_knee_t knee;
     walker_t w = walker_default();
-    const char *csv_path = NULL, *params = "data/walker_params.txt";
-    double duration = 20.0, cost_duration = 0.0, gait[9], wall, mass;
-    int i, published = 0, list = 0, by_distance = 0;
+    const char *csv_path = NULL, *params = NULL;
+    double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
+    int i, published = 0, list = 0, by_distance = 0, amputee = 0, strides, n_terrains = 1, terrain_k = 0;
     log_ctx lc = {NULL, 0};
     clock_t c0;
     for (i = 1; i < argc; ++i) {
@@ -141,26 +310,34 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--published")) published = 1;
         else if (!strcmp(argv[i], "--list")) list = 1;
         else if (!strcmp(argv[i], "--by-distance")) by_distance = 1;
+        else if (!strcmp(argv[i], "--amputee")) amputee = 1;
+        else if (!strcmp(argv[i], "--terrains") && i + 1 < argc) n_terrains = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--terrain") && i + 1 < argc) terrain_k = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
         else if (!strcmp(argv[i], "--cost") && i + 1 < argc) cost_duration = atof(argv[++i]);
         else csv_path = argv[i];
     }
+    if (amputee) {
+        knee = wm_knee_default(WM_KNEE_3R60);
+        walker_amputee(&w, &knee);
+    }
+    if (!params) params = amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
     if (!published) {
         const int n = read_params(params, &w);
-        if (n < 0 && cost_duration <= 0.0) {
+        if (n < 0 && cost_duration <= 0.0 && !list) {
             fprintf(stderr, "cannot open %s (run from the repository's top folder, or pass "
                             "--published)\n", params);
             return 1;
         }
-        if (cost_duration <= 0.0 && !list) printf("parameters: %s (%d of %d set)\n", params, n, WALKER_PARAMS);
+        if (cost_duration <= 0.0 && !list) printf("parameters: %s (%d of %d set)\n", params, n, walker_params_count(&w));
     } else if (!list && cost_duration <= 0.0) {
         printf("parameters: Geyer's published set (wm_reflex_default, nms_model_MechInit)\n");
     }
-    if (cost_duration > 0.0) return serve_costs(&w, cost_duration, by_distance);
+    if (cost_duration > 0.0) return serve_costs(&w, cost_duration, by_distance, n_terrains);
     if (list) {
-        wm_real p[WALKER_PARAMS];
+        wm_real p[WALKER_PARAMS_MAX];
         walker_params_get(&w, p);
-        for (i = 0; i < WALKER_PARAMS; ++i) printf("%s %.17g\n", walker_param_name(i), (double)p[i]);
+        for (i = 0; i < walker_params_count(&w); ++i) printf("%s %.17g\n", walker_param_name(i), (double)p[i]);
         return 0;
     }
     if (csv_path) {
@@ -171,48 +348,39 @@ int main(int argc, char **argv)
             for (i = 0; i < 2 * WALKER_MUSCLES; ++i)
                 fprintf(lc.csv, ",stim_%s_%s", i < WALKER_MUSCLES ? "R" : "L",
                         walker_muscle_name(i % WALKER_MUSCLES));
-            fprintf(lc.csv, ",thigh_R_x,thigh_R_z,shank_R_x,shank_R_z,foot_R_x,foot_R_z,"
-                            "thigh_L_x,thigh_L_z,shank_L_x,shank_L_z,foot_L_x,foot_L_z\n");
+            fprintf(lc.csv, ",top_x,top_z,knee_R_x,knee_R_z,ankle_R_x,ankle_R_z,heel_R_x,heel_R_z,"
+                            "ball_R_x,ball_R_z,knee_L_x,knee_L_z,ankle_L_x,ankle_L_z,heel_L_x,"
+                            "heel_L_z,ball_L_x,ball_L_z\n");
         }
     }
+    if (terrain_k < 0 || terrain_k > 3 || n_terrains < 1 || n_terrains > 4) {
+        fprintf(stderr, "--terrain takes 0..3, --terrains 1..4\n");
+        return 1;
+    }
+    set_terrain(&w, terrain_k);
+    if (terrain_k) printf("terrain: rough %d (1 cm, flat for 10 m)\n", terrain_k);
     c0 = clock();
     (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, observe, &lc);
     wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
     if (lc.csv) fclose(lc.csv);
     gait_summary(&result, gait);
-    mass = (double)(w.body.hat.mass + 2 * (w.body.thigh[0].mass + w.body.shank[0].mass +
-                                           w.body.foot[0].mass));
+    strides = csv_path ? stride_average(&result, csv_path) : 0;
+    mass = (double)walker_mass(&w);
     printf("\n%s after %.2f s (%d and %d steps), status %d\n",
            result.fell ? "fell" : "walking", (double)result.t_end, result.n_td[0], result.n_td[1],
            (int)result.status);
-    printf("\n%-22s %10s %14s\n", "gait (1.2 m/s)", "ours", "Timmers M_H");
-    printf("%-22s %10.3f %14s\n", "speed m/s", (double)result.speed, "1.2 (target)");
-    printf("%-22s %10.3f %14.2f\n", "stance s", gait[0], 0.65);
-    printf("%-22s %10.3f %14.2f\n", "swing s", gait[1], 0.47);
-    printf("%-22s %10.3f %14.2f\n", "double stance s", gait[2], 0.09);
-    printf("%-22s %10.3f %14.2f\n", "step time s", gait[3], 0.56);
-    printf("%-22s %10.3f %14.2f\n", "step length m", gait[4], 0.68);
-    printf("%-22s %10.3f %14.2f\n", "peak ankle power W/kg", gait[5], 1.06);
-    printf("%-22s %10.3f %14.2f\n", "braking N s/kg", gait[6], -0.27);
-    printf("%-22s %10.3f %14.2f\n", "propelling N s/kg", gait[7], 0.28);
-    printf("%-22s %10.3f %14.2f\n", "vertical N s/kg", gait[8], 5.50);
-    printf("\nwalked_s = %.3f s\n", (double)result.t_end);
+    printf("walked_s = %.3f s\n", (double)result.t_end);
+    printf("simulated_s = %.3f s\n", (double)result.t_end);
     printf("fell = %d\n", result.fell);
     printf("distance_m = %.3f m\n", (double)result.distance);
     printf("speed = %.4f m/s\n", (double)result.speed);
     printf("steps = %d\n", result.n_td[0] + result.n_td[1]);
-    printf("stance_s = %.4f s\n", gait[0]);
-    printf("swing_s = %.4f s\n", gait[1]);
-    printf("double_stance_s = %.4f s\n", gait[2]);
-    printf("step_time_s = %.4f s\n", gait[3]);
-    printf("step_length_m = %.4f m\n", gait[4]);
-    printf("peak_ankle_power = %.4f W/kg\n", gait[5]);
-    printf("braking_impulse = %.4f N s/kg\n", gait[6]);
-    printf("propelling_impulse = %.4f N s/kg\n", gait[7]);
-    printf("vertical_impulse = %.4f N s/kg\n", gait[8]);
+    if (csv_path) printf("strides_averaged = %d\n", strides);
+    print_gait(&w, gait);
     printf("metabolic_J = %.1f J\n", (double)result.metabolic);
-    printf("cost_of_transport = %.4f J/(kg m)\n",
-           result.distance > 0 ? (double)result.metabolic / (mass * (double)result.distance) : NAN);
+    if (result.distance > 0)
+        printf("cost_of_transport = %.4f J/(kg m)\n",
+               (double)result.metabolic / (mass * (double)result.distance));
     printf("cost_eq3 = %.6g\n", (double)walker_cost(&w, &result, (wm_real)duration, 0));
     printf("peak_grf_bw = %.3f BW\n", (double)result.peak_force_bw);
     printf("realtime_factor = %.1f\n", wall > 0 ? (double)result.t_end / wall : 0.0);

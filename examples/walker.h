@@ -34,6 +34,8 @@
 #include "../prosthesis.h"
 #include "../muscle.h"
 
+#include <string.h>
+
 #define WALKER_MUSCLES WM_REFLEX_MUSCLES
 #define WALKER_LCE WM_BIPED_STATES                        /* first l_CE in y */
 #define WALKER_ACT (WM_BIPED_STATES + 2 * WALKER_MUSCLES) /* first activation in y */
@@ -50,11 +52,16 @@ typedef struct walker_pose_t {
 
 typedef struct walker_t {
     wm_biped_t body;
-    wm_muscle_t muscle[WALKER_MUSCLES];
-    wm_muscle_geometry_t geometry[WALKER_MUSCLES];
+    wm_muscle_t muscle[2][WALKER_MUSCLES];          /* [leg][wm_reflex_muscle] */
+    wm_muscle_geometry_t geometry[2][WALKER_MUSCLES];
+    int present[2][WALKER_MUSCLES];                 /* 0: no such muscle (an amputated leg) */
     wm_muscle_shape_t shape;
     wm_metabolic_t metabolic;
-    wm_reflex_t reflex;            /* both legs */
+    wm_reflex_t reflex[2];         /* each leg's (the same for an able-bodied walker) */
+    const wm_knee_t *knee;         /* NULL, or a prosthetic knee on the right knee */
+    wm_real ankle_k[2], ankle_c[2]; /* a passive ankle-foot's spring (N m/rad) and damper
+                                      (N m s/rad) about dorsiflexion 0 (0: none) */
+    int amputee;                   /* 1: the right leg is prosthetic (walker_amputee) */
     walker_pose_t pose;
     wm_real stop_lo[3], stop_hi[3]; /* joint stops: hip flexion, knee flexion, ankle
                                       dorsiflexion, rad (the generators' senses) */
@@ -169,14 +176,15 @@ static inline walker_t walker_default(void)
     w.stop_lo[2] = WM_R(-40.0) * WM_DEG;
     w.stop_hi[2] = WM_R(20.0) * WM_DEG;
     for (i = 0; i < WALKER_MUSCLES; ++i) {
-        w.muscle[i].f_max = mtu[i][0];
-        w.muscle[i].v_max = mtu[i][1];
-        w.muscle[i].l_opt = mtu[i][2];
-        w.muscle[i].l_slack = mtu[i][3];
-        w.muscle[i].ft_pct = mtu[i][4];
-        w.geometry[i].joint[WM_JOINT_HIP].kind = WM_ARM_NONE;
-        w.geometry[i].joint[WM_JOINT_KNEE].kind = WM_ARM_NONE;
-        w.geometry[i].joint[WM_JOINT_ANKLE].kind = WM_ARM_NONE;
+        w.muscle[0][i].f_max = mtu[i][0];
+        w.muscle[0][i].v_max = mtu[i][1];
+        w.muscle[0][i].l_opt = mtu[i][2];
+        w.muscle[0][i].l_slack = mtu[i][3];
+        w.muscle[0][i].ft_pct = mtu[i][4];
+        w.geometry[0][i].joint[WM_JOINT_HIP].kind = WM_ARM_NONE;
+        w.geometry[0][i].joint[WM_JOINT_KNEE].kind = WM_ARM_NONE;
+        w.geometry[0][i].joint[WM_JOINT_ANKLE].kind = WM_ARM_NONE;
+        w.present[0][i] = w.present[1][i] = 1;
     }
     {
         /* Geyer's attachments in the library's angles (hip extension, knee flexion, ankle
@@ -193,7 +201,7 @@ static inline walker_t walker_default(void)
             {WM_REFLEX_GLU, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(-30.0), WM_R(0.5), -1},
             {WM_REFLEX_HFL, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(0.0), WM_R(0.5), +1}};
         for (i = 0; i < WM_CAST(int, sizeof a / sizeof a[0]); ++i) {
-            wm_muscle_arm_t *j = &w.geometry[a[i].m].joint[a[i].j];
+            wm_muscle_arm_t *j = &w.geometry[0][a[i].m].joint[a[i].j];
             j->kind = a[i].variable ? WM_ARM_VARIABLE : WM_ARM_CONSTANT;
             j->r0 = a[i].r0;
             j->r_max = a[i].r0;
@@ -207,7 +215,14 @@ static inline walker_t walker_default(void)
     }
     w.shape = wm_muscle_shape_default();
     w.metabolic = wm_metabolic_default();
-    w.reflex = wm_reflex_default();
+    for (i = 0; i < WALKER_MUSCLES; ++i) { /* the left leg as the right */
+        w.muscle[1][i] = w.muscle[0][i];
+        w.geometry[1][i] = w.geometry[0][i];
+    }
+    w.reflex[0] = w.reflex[1] = wm_reflex_default();
+    w.knee = NULL;
+    w.ankle_k[0] = w.ankle_k[1] = w.ankle_c[0] = w.ankle_c[1] = WM_R(0.0);
+    w.amputee = 0;
     /* nms_model_MechInit: 1.3 m/s; stance leg hip 175, knee 175, ankle 85 deg (5 deg of hip
        flexion, 5 of knee flexion, 5 of dorsiflexion); swing leg 140, 175, 90 deg */
     w.pose.speed = WM_R(1.3);
@@ -226,6 +241,41 @@ static inline walker_t walker_default(void)
     return w;
 }
 
+/* The transfemoral amputee of Timmers's model on this body: the right leg prosthetic, its
+   thigh the residual limb with the socket (Timmers Table A-1: 7.5 kg, 0.15 kg m^2; the knee
+   axis kept 0.5 m below the hip, our assumption), the shank a pylon (0.2 kg, 0.002 kg m^2)
+   carrying `knee` (the 3R60, the caller's, alive as long as the walker), a prosthetic foot
+   (0.55 kg) on a passive ankle of 400 N m/rad and 2 N m s/rad (our assumption: a stiff
+   SACH-like foot); the residual hip keeps Timmers Table C-3's amputated-side HFL, GLU and HAM
+   (mono-articular) with their Table C-2 attachments (his HAB and HAD act out of the plane,
+   his mono-articular RF is left out with the vasti it replaces), the other four muscles
+   gone. Its hip laws have their own gains (the p_* parameters), starting from the intact
+   leg's. */
+static inline void walker_amputee(walker_t *w, const wm_knee_t *knee)
+{
+    static const wm_muscle_id amp[3] = {WM_MUSCLE_AMP_HAM, WM_MUSCLE_AMP_GLU, WM_MUSCLE_AMP_HFL};
+    static const int slot[3] = {WM_REFLEX_HAM, WM_REFLEX_GLU, WM_REFLEX_HFL};
+    int i;
+    w->body.thigh[0].mass = WM_R(7.5);
+    w->body.thigh[0].inertia = WM_R(0.15);
+    w->body.thigh[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    w->body.shank[0].mass = WM_R(0.2);
+    w->body.shank[0].inertia = WM_R(0.002);
+    w->body.shank[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.25));
+    w->body.foot[0].mass = WM_R(0.55);
+    w->body.foot[0].inertia = WM_R(0.0016667);
+    for (i = 0; i < WALKER_MUSCLES; ++i) w->present[0][i] = 0;
+    for (i = 0; i < 3; ++i) {
+        w->muscle[0][slot[i]] = *wm_muscle_params(amp[i]);
+        w->geometry[0][slot[i]] = *wm_muscle_geometry(amp[i]);
+        w->present[0][slot[i]] = 1;
+    }
+    w->knee = knee;
+    w->ankle_k[0] = WM_R(400.0);
+    w->ankle_c[0] = WM_R(2.0);
+    w->amputee = 1;
+}
+
 static inline wm_status walker_check(const walker_t *w)
 {
     wm_status st;
@@ -234,11 +284,18 @@ static inline wm_status walker_check(const walker_t *w)
     if ((st = wm_biped_check(&w->body)) != WM_OK) return st;
     if ((st = wm_muscle_shape_check(&w->shape)) != WM_OK) return st;
     if ((st = wm_metabolic_check(&w->metabolic)) != WM_OK) return st;
-    if ((st = wm_reflex_check(&w->reflex)) != WM_OK) return st;
-    for (i = 0; i < WALKER_MUSCLES; ++i) {
-        if ((st = wm_muscle_check(&w->muscle[i])) != WM_OK) return st;
-        if ((st = wm_muscle_geometry_check(&w->geometry[i])) != WM_OK) return st;
+    for (i = 0; i < 2 * WALKER_MUSCLES; ++i) {
+        const int leg = i / WALKER_MUSCLES, m = i % WALKER_MUSCLES;
+        if (!w->present[leg][m]) continue;
+        if ((st = wm_muscle_check(&w->muscle[leg][m])) != WM_OK) return st;
+        if ((st = wm_muscle_geometry_check(&w->geometry[leg][m])) != WM_OK) return st;
     }
+    for (i = 0; i < 2; ++i) {
+        if ((st = wm_reflex_check(&w->reflex[i])) != WM_OK) return st;
+        if (!wm_isfinite(w->ankle_k[i]) || !wm_isfinite(w->ankle_c[i])) return WM_ENONFINITE;
+        if (w->ankle_k[i] < WM_R(0.0) || w->ankle_c[i] < WM_R(0.0)) return WM_EDOMAIN;
+    }
+    if (w->knee && (st = wm_knee_check(w->knee)) != WM_OK) return st;
     if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
         !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->v_ref))
         return WM_ENONFINITE;
@@ -250,55 +307,92 @@ static inline wm_status walker_check(const walker_t *w)
 }
 
 /* ---- the optimised parameters as a flat vector: the reflex gains and offsets (not the
-   delays), then the initial pose ---- */
-#define WALKER_PARAMS 31
+   delays; the left leg's, which an able-bodied walker's right leg shares), the initial pose,
+   and for an amputee the prosthetic leg's own hip-law gains ---- */
+#define WALKER_GAINS 23     /* a leg's reflex gains and offsets */
+#define WALKER_PARAMS 31    /* an able-bodied walker's parameters: the gains and the pose */
+#define WALKER_HIP_GAINS 13 /* the prosthetic leg's hip laws (trunk balance, swing hip) */
+#define WALKER_PARAMS_MAX (WALKER_PARAMS + WALKER_HIP_GAINS)
+
+static inline int walker_params_count(const walker_t *w)
+{
+    return w->amputee ? WALKER_PARAMS_MAX : WALKER_PARAMS;
+}
+
 static inline wm_real *walker_param_(walker_t *w, int i)
 {
-    wm_reflex_t *r = &w->reflex;
-    wm_real *p[WALKER_PARAMS];
-    p[0] = &r->s0; p[1] = &r->g_sol; p[2] = &r->g_solta; p[3] = &r->g_ta; p[4] = &r->loff_ta;
-    p[5] = &r->g_gas; p[6] = &r->g_vas; p[7] = &r->s0_vas; p[8] = &r->k_phi; p[9] = &r->phi_off;
-    p[10] = &r->kp; p[11] = &r->kd; p[12] = &r->s0_bal; p[13] = &r->theta_ref; p[14] = &r->k_glu;
-    p[15] = &r->delta_s; p[16] = &r->g_hfl; p[17] = &r->loff_hfl; p[18] = &r->g_hamhfl;
-    p[19] = &r->loff_ham; p[20] = &r->k_lean; p[21] = &r->g_ham; p[22] = &r->g_glu;
-    p[23] = &w->pose.speed; p[24] = &w->pose.stance[0]; p[25] = &w->pose.stance[1];
-    p[26] = &w->pose.stance[2]; p[27] = &w->pose.swing[0]; p[28] = &w->pose.swing[1];
-    p[29] = &w->pose.swing[2]; p[30] = &w->pose.trunk;
-    return i >= 0 && i < WALKER_PARAMS ? p[i] : NULL;
+    wm_reflex_t *r = &w->reflex[1], *p = &w->reflex[0];
+    wm_real *a[WALKER_PARAMS_MAX];
+    a[0] = &r->s0; a[1] = &r->g_sol; a[2] = &r->g_solta; a[3] = &r->g_ta; a[4] = &r->loff_ta;
+    a[5] = &r->g_gas; a[6] = &r->g_vas; a[7] = &r->s0_vas; a[8] = &r->k_phi; a[9] = &r->phi_off;
+    a[10] = &r->kp; a[11] = &r->kd; a[12] = &r->s0_bal; a[13] = &r->theta_ref; a[14] = &r->k_glu;
+    a[15] = &r->delta_s; a[16] = &r->g_hfl; a[17] = &r->loff_hfl; a[18] = &r->g_hamhfl;
+    a[19] = &r->loff_ham; a[20] = &r->k_lean; a[21] = &r->g_ham; a[22] = &r->g_glu;
+    a[23] = &w->pose.speed; a[24] = &w->pose.stance[0]; a[25] = &w->pose.stance[1];
+    a[26] = &w->pose.stance[2]; a[27] = &w->pose.swing[0]; a[28] = &w->pose.swing[1];
+    a[29] = &w->pose.swing[2]; a[30] = &w->pose.trunk;
+    a[31] = &p->kp; a[32] = &p->kd; a[33] = &p->s0_bal; a[34] = &p->theta_ref; a[35] = &p->k_glu;
+    a[36] = &p->delta_s; a[37] = &p->g_hfl; a[38] = &p->loff_hfl; a[39] = &p->g_hamhfl;
+    a[40] = &p->loff_ham; a[41] = &p->k_lean; a[42] = &p->g_ham; a[43] = &p->g_glu;
+    return i >= 0 && i < walker_params_count(w) ? a[i] : NULL;
 }
 
 static inline const char *walker_param_name(int i)
 {
-    static const char *const names[WALKER_PARAMS] = {
+    static const char *const names[WALKER_PARAMS_MAX] = {
         "s0", "g_sol", "g_solta", "g_ta", "loff_ta", "g_gas", "g_vas", "s0_vas", "k_phi",
         "phi_off", "kp", "kd", "s0_bal", "theta_ref", "k_glu", "delta_s", "g_hfl", "loff_hfl",
         "g_hamhfl", "loff_ham", "k_lean", "g_ham", "g_glu", "speed", "stance_hip", "stance_knee",
-        "stance_ankle", "swing_hip", "swing_knee", "swing_ankle", "trunk"};
-    return i >= 0 && i < WALKER_PARAMS ? names[i] : "?";
+        "stance_ankle", "swing_hip", "swing_knee", "swing_ankle", "trunk",
+        "p_kp", "p_kd", "p_s0_bal", "p_theta_ref", "p_k_glu", "p_delta_s", "p_g_hfl",
+        "p_loff_hfl", "p_g_hamhfl", "p_loff_ham", "p_k_lean", "p_g_ham", "p_g_glu"};
+    return i >= 0 && i < WALKER_PARAMS_MAX ? names[i] : "?";
 }
 
+/* p[0 .. walker_params_count(w) - 1] */
 static inline void walker_params_get(const walker_t *w, wm_real *p)
 {
     walker_t c = *w;
     int i;
-    for (i = 0; i < WALKER_PARAMS; ++i) p[i] = *walker_param_(&c, i);
+    for (i = 0; i < walker_params_count(w); ++i) p[i] = *walker_param_(&c, i);
 }
 
 static inline void walker_params_set(walker_t *w, const wm_real *p)
 {
     int i;
-    for (i = 0; i < WALKER_PARAMS; ++i) *walker_param_(w, i) = p[i];
+    wm_reflex_t prosthetic;
+    for (i = 0; i < walker_params_count(w); ++i) *walker_param_(w, i) = p[i];
+    prosthetic = w->reflex[0];
+    w->reflex[0] = w->reflex[1]; /* the left leg's gains, and for an amputee its own hip laws */
+    if (w->amputee) {
+        w->reflex[0].kp = prosthetic.kp;
+        w->reflex[0].kd = prosthetic.kd;
+        w->reflex[0].s0_bal = prosthetic.s0_bal;
+        w->reflex[0].theta_ref = prosthetic.theta_ref;
+        w->reflex[0].k_glu = prosthetic.k_glu;
+        w->reflex[0].delta_s = prosthetic.delta_s;
+        w->reflex[0].g_hfl = prosthetic.g_hfl;
+        w->reflex[0].loff_hfl = prosthetic.loff_hfl;
+        w->reflex[0].g_hamhfl = prosthetic.g_hamhfl;
+        w->reflex[0].loff_ham = prosthetic.loff_ham;
+        w->reflex[0].k_lean = prosthetic.k_lean;
+        w->reflex[0].g_ham = prosthetic.g_ham;
+        w->reflex[0].g_glu = prosthetic.g_glu;
+    }
 }
 
-/* Sets one parameter by name; 0 if the name is unknown. */
+/* Sets one parameter by name; 0 if the name is unknown (or not one of this walker's). */
 static inline int walker_param_set_named(walker_t *w, const char *name, wm_real v)
 {
+    wm_real p[WALKER_PARAMS_MAX];
     int i, k;
-    for (i = 0; i < WALKER_PARAMS; ++i) {
+    for (i = 0; i < walker_params_count(w); ++i) {
         const char *a = walker_param_name(i);
         for (k = 0; a[k] && a[k] == name[k]; ++k) {}
         if (!a[k] && !name[k]) {
-            *walker_param_(w, i) = v;
+            walker_params_get(w, p);
+            p[i] = v;
+            walker_params_set(w, p);
             return 1;
         }
     }
@@ -306,6 +400,14 @@ static inline int walker_param_set_named(walker_t *w, const char *name, wm_real 
 }
 
 static inline wm_real wm_fmax_(wm_real a, wm_real b) { return a > b ? a : b; }
+
+/* The body's mass, kg. */
+static inline wm_real walker_mass(const walker_t *w)
+{
+    const wm_biped_t *b = &w->body;
+    return b->hat.mass + b->thigh[0].mass + b->shank[0].mass + b->foot[0].mass + b->thigh[1].mass +
+           b->shank[1].mass + b->foot[1].mass;
+}
 
 /* ---- the dynamics ---- */
 /* The leg's joint angles in muscle.h's sense (hip extension, knee flexion, ankle
@@ -324,15 +426,24 @@ static inline void walker_angles_(const wm_real *y, int leg, wm_real phi[3], wm_
 
 /* Muscle i of a leg at angles phi: its rate and its torques on the three joints (muscle.h's
    senses). */
-static inline wm_status walker_muscle_(const walker_t *w, int i, const wm_real phi[3], wm_real l_ce,
-                                wm_real a, wm_muscle_rate *r, wm_real tau[3])
+static inline wm_status walker_muscle_(const walker_t *w, int leg, int i, const wm_real phi[3],
+                                       wm_real l_ce, wm_real a, wm_muscle_rate *r, wm_real tau[3])
 {
     wm_real arm[3];
-    const wm_real l_mtu = wm_muscle_mtu_length(&w->muscle[i], &w->geometry[i], phi, arm);
-    wm_status st = wm_muscle_derivative(&w->muscle[i], &w->shape, l_mtu, l_ce, a, r);
+    const wm_muscle_t *m = &w->muscle[leg][i];
+    const wm_muscle_geometry_t *geo = &w->geometry[leg][i];
+    wm_real l_mtu;
+    wm_status st;
     int j;
+    if (!w->present[leg][i]) { /* an amputated muscle: no force, a still state */
+        memset(r, 0, sizeof *r);
+        tau[0] = tau[1] = tau[2] = WM_R(0.0);
+        return WM_OK;
+    }
+    l_mtu = wm_muscle_mtu_length(m, geo, phi, arm);
+    st = wm_muscle_derivative(m, &w->shape, l_mtu, l_ce, a, r);
     for (j = 0; j < 3; ++j) {
-        const wm_muscle_arm_t *g = &w->geometry[i].joint[j];
+        const wm_muscle_arm_t *g = &geo->joint[j];
         /* Geyer applies r(phi) F: the library's arm carries the length factor rho */
         const wm_real arm_j = (w->geyer_torque && g->kind != WM_ARM_NONE) ? arm[j] / g->rho : arm[j];
         tau[j] = arm_j * r->f_mtu;
@@ -366,21 +477,26 @@ static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, vo
             wm_muscle_rate r;
             wm_real tm[3];
             const int s = leg * WALKER_MUSCLES + i;
-            wm_status st = walker_muscle_(w, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
+            wm_status st = walker_muscle_(w, leg, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
             if (st != WM_OK) return st;
             for (j = 0; j < 3; ++j) tj[j] += tm[j];
             dy[WALKER_LCE + s] = r.l_ce_dot;
-            dy[WALKER_ACT + s] = wm_muscle_activation_rate(&w->shape, y[WALKER_ACT + s],
-                                                           k->stim[leg][i]);
+            dy[WALKER_ACT + s] = w->present[leg][i] ? wm_muscle_activation_rate(&w->shape, y[WALKER_ACT + s],
+                                                                                k->stim[leg][i])
+                                                    : WM_R(0.0);
         }
         /* to the generators' senses: hip flexion, knee flexion, ankle dorsiflexion */
         k->tau[3 * leg + 0] = -tj[WM_JOINT_HIP];
         k->tau[3 * leg + 1] = tj[WM_JOINT_KNEE];
         k->tau[3 * leg + 2] = -tj[WM_JOINT_ANKLE];
         k->stop[3 * leg + 0] = walker_stop_torque_(w, 0, -phi[WM_JOINT_HIP], -rate[WM_JOINT_HIP]);
-        k->stop[3 * leg + 1] = walker_stop_torque_(w, 1, phi[WM_JOINT_KNEE], rate[WM_JOINT_KNEE]);
+        k->stop[3 * leg + 1] = (leg == 0 && w->knee) ? WM_R(0.0) /* the prosthetic knee's own stops */
+                                                       : walker_stop_torque_(w, 1, phi[WM_JOINT_KNEE],
+                                                                             rate[WM_JOINT_KNEE]);
         k->stop[3 * leg + 2] = walker_stop_torque_(w, 2, -phi[WM_JOINT_ANKLE], -rate[WM_JOINT_ANKLE]);
         for (j = 0; j < 3; ++j) k->tau[3 * leg + j] += k->stop[3 * leg + j];
+        /* a passive ankle-foot: spring and damper about dorsiflexion 0 */
+        k->tau[3 * leg + 2] += w->ankle_k[leg] * phi[WM_JOINT_ANKLE] + w->ankle_c[leg] * rate[WM_JOINT_ANKLE];
     }
     return wm_biped_eval(&k->sim, t, y, dy, NULL);
 }
@@ -396,10 +512,15 @@ static inline wm_real walker_sensors_(const walker_t *w, const wm_real *y, const
         wm_muscle_rate r;
         wm_real tm[3];
         const int s = leg * WALKER_MUSCLES + i;
-        (void)walker_muscle_(w, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
-        in->force[i] = r.f_mtu / w->muscle[i].f_max;
-        in->length[i] = y[WALKER_LCE + s] / w->muscle[i].l_opt;
-        e += wm_muscle_metabolic_rate_with(&w->metabolic, &w->muscle[i], stim[i],
+        if (!w->present[leg][i]) {
+            in->force[i] = WM_R(0.0);
+            in->length[i] = WM_R(1.0);
+            continue;
+        }
+        (void)walker_muscle_(w, leg, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
+        in->force[i] = r.f_mtu / w->muscle[leg][i].f_max;
+        in->length[i] = y[WALKER_LCE + s] / w->muscle[leg][i].l_opt;
+        e += wm_muscle_metabolic_rate_with(&w->metabolic, &w->muscle[leg][i], stim[i],
                                            y[WALKER_ACT + s], &r).total;
     }
     in->knee = phi[WM_JOINT_KNEE];
@@ -437,10 +558,13 @@ static inline wm_status walker_init(const walker_t *w, wm_real *y)
         wm_real phi[3], r[3];
         walker_angles_(y, leg, phi, r);
         for (i = 0; i < WALKER_MUSCLES; ++i) {
-            const wm_real l_mtu = wm_muscle_mtu_length(&w->muscle[i], &w->geometry[i], phi, NULL);
-            const wm_real l_ce = l_mtu - w->muscle[i].l_slack;
+            const wm_muscle_t *m = &w->muscle[leg][i];
+            const wm_real l_mtu = w->present[leg][i]
+                                      ? wm_muscle_mtu_length(m, &w->geometry[leg][i], phi, NULL)
+                                      : m->l_opt + m->l_slack;
+            const wm_real l_ce = l_mtu - m->l_slack;
             y[WALKER_LCE + leg * WALKER_MUSCLES + i] =
-                l_ce > WM_R(0.2) * w->muscle[i].l_opt ? l_ce : WM_R(0.2) * w->muscle[i].l_opt;
+                l_ce > WM_R(0.2) * m->l_opt ? l_ce : WM_R(0.2) * m->l_opt;
             y[WALKER_ACT + leg * WALKER_MUSCLES + i] = w->shape.a_min;
         }
     }
@@ -460,8 +584,7 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
     wm_status st;
     int leg, i, down[2], run[2], steps_per_control, n_steps, step;
     wm_real pa_max[2] = {WM_R(0.0), WM_R(0.0)}, imp[2][3];
-    const wm_real mass = w->body.hat.mass +
-                         WM_R(2.0) * (w->body.thigh[0].mass + w->body.shank[0].mass + w->body.foot[0].mass);
+    const wm_real mass = walker_mass(w);
     if (!w || !k || !res) return WM_EINVAL;
     for (i = 0; i < WM_CAST(int, sizeof *res); ++i) WM_CAST(unsigned char *, res)[i] = 0;
     if ((st = walker_check(w)) != WM_OK) return res->status = st;
@@ -475,7 +598,8 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
     k->sim.model = &w->body;
     k->sim.tracking = NULL;
     k->sim.tau = k->tau;
-    k->sim.knee = NULL;
+    k->sim.knee = w->knee;
+    k->sim.knee_state = wm_knee_state_init();
     k->sim.contact = wm_biped_contact_init();
     k->sim.work = &k->eval;
     for (i = 0; i < WM_BIPED_GENERATORS; ++i) k->tau[i] = WM_R(0.0);
@@ -488,9 +612,9 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
     if ((st = walker_rhs_(t, y, k->rk, k)) != WM_OK) return res->status = st; /* the torques */
     if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) return res->status = st;
     for (leg = 0; leg < 2; ++leg) {
-        for (i = 0; i < WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex.s0;
+        for (i = 0; i < WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex[leg].s0;
         (void)walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
-        if ((st = wm_reflex_init(&w->reflex, w->control_dt, &in[leg], &k->reflex[leg])) != WM_OK)
+        if ((st = wm_reflex_init(&w->reflex[leg], w->control_dt, &in[leg], &k->reflex[leg])) != WM_OK)
             return res->status = st;
         down[leg] = in[leg].contact;
         run[leg] = 0;
@@ -504,7 +628,7 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
         if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) break;
         for (leg = 0; leg < 2; ++leg) {
             p_met += walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
-            if ((st = wm_reflex_step(&w->reflex, &k->reflex[leg], &in[leg], k->stim[leg])) != WM_OK)
+            if ((st = wm_reflex_step(&w->reflex[leg], &k->reflex[leg], &in[leg], k->stim[leg])) != WM_OK)
                 break;
         }
         if (st != WM_OK) break;
@@ -579,8 +703,7 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
 static inline wm_real walker_cost(const walker_t *w, const walker_result *r, wm_real duration,
                                   int by_distance)
 {
-    const wm_real mass = w->body.hat.mass +
-                         WM_R(2.0) * (w->body.thigh[0].mass + w->body.shank[0].mass + w->body.foot[0].mass);
+    const wm_real mass = walker_mass(w);
     const wm_real d = r->distance > WM_R(0.01) ? r->distance : WM_R(0.01);
     const wm_real t_end = r->t_end > w->control_dt ? r->t_end : w->control_dt;
     const wm_real short_of = by_distance ? wm_fmax_(w->v_ref * duration / d - WM_R(1.0), WM_R(0.0))

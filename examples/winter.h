@@ -31,7 +31,7 @@ static inline FILE *sibling_csv(const char *out, const char *suffix)
 }
 
 /* Reads a CSV with '#' comment lines and one header line. Returns 0 on success. */
-static int winter_load(const char *path, winter_table *t)
+static inline int winter_load(const char *path, winter_table *t)
 {
     char line[1024];
     int header_seen = 0;

@@ -15,6 +15,7 @@
 #include "../cmg.h"
 #include "../muscle.h"
 #include "../prosthesis.h"
+#include "../examples/walker.h"
 
 static volatile double sink;
 static double final_state[2]; /* the swing leg's last state: `bench NAME COUNT print` shows it */
@@ -430,6 +431,18 @@ static double b_reflex_step(long n)
     return (double)sum;
 }
 
+/* n RK4 steps of 0.1 ms of the reflex walker (examples/walker.h: the biped, 14 muscles, Geyer's
+   contact and stops) from Geyer's initial pose, its reflex controller every 10 steps (1 kHz):
+   walker_run for n / 10 control periods */
+static double b_walker_step(long n)
+{
+    static walker_work w;
+    static walker_result r;
+    const walker_t m = walker_default();
+    (void)walker_run(&m, NULL, WM_R(1e-4) * (wm_real)n, &w, &r, NULL, NULL);
+    return (double)r.y[0];
+}
+
 typedef struct {
     const char *name;
     double (*fn)(long);
@@ -445,7 +458,8 @@ static const bench_t benches[] = {
 #endif
     {"swing_leg2_handwritten_1s", b_swing_hand}, {"walkmech_rk4_step", b_walkmech_step},
     {"walkmech_ros2_step", b_walkmech_ros2_step}, {"biped_rk4_step", b_biped_step},
-    {"platform_rk4_step", b_platform_step}, {"reflex_step", b_reflex_step}};
+    {"platform_rk4_step", b_platform_step}, {"reflex_step", b_reflex_step},
+    {"walker_rk4_step", b_walker_step}};
 
 int main(int argc, char **argv)
 {

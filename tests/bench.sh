@@ -42,7 +42,7 @@ printf '%-28s %14s %14s %12s %12s\n' bench "instr/call dbl" "instr/call flt" "ns
 for b in $(./$d/bench_double list); do
     case $b in
         swing_*) n1=2; n2=4; nt=200 ;;
-        walkmech_*|biped_*|platform_*) n1=1000; n2=3000; nt=50000 ;;
+        walkmech_*|biped_*|platform_*|walker_*) n1=1000; n2=3000; nt=50000 ;;
         *) n1=1000; n2=3000; nt=2000000 ;;
     esac
     row="$b"
@@ -109,6 +109,7 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
     $1 == "biped_rk4_step" { bs = $4; bsi = $2 }
     $1 == "platform_rk4_step" { ps = $4; psi = $2 }
     $1 == "reflex_step" { rs = $4; rsi = $2; rsf = $3 }
+    $1 == "walker_rk4_step" { ks = $4; ksi = $2 }
     $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3; mbi = $4 }
     $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3; lgi = $4 }
     $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3; hwi = $4 }
@@ -138,6 +139,8 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
         printf "platform_rk4_step_instructions = %s\n", psi
         printf "platform_realtime_factor = %.1f (RK4 at 50 us, FORCE: servos, motors, transmissions)\n", 1e9 / (20000 * ps)
         printf "reflex_step_instructions = %s (double; float %s): one leg'"'"'s Geyer-Herr controller at 1 kHz, %d ns a sample here\n", rsi, rsf, rs
+        printf "walker_rk4_step_instructions = %s (the reflex walker: biped, 14 muscles, both legs'"'"' reflexes every 10 steps)\n", ksi
+        printf "walker_realtime_factor = %.1f (RK4 at 0.1 ms; goal 300; Hyfydy publishes about 150 for its reflex gait models)\n", 1e9 / (10000 * ks)
     }'
 rm -f $d/rows.txt $d/peers.txt
 

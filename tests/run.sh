@@ -225,6 +225,20 @@ if want mujoco; then
     fi
 fi
 
+# The reflex walker's gait is bitwise the same at -O0 and -O2 and on a rerun (issue 15 item 5).
+if want reproducible; then
+    if ${GCC:-gcc} -std=c99 -O0 -Wall -Wextra -Werror tests/walker_digest.c -o build/walker_digest_O0 -lm &&
+        ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror tests/walker_digest.c -o build/walker_digest_O2 -lm &&
+        a=$(./build/walker_digest_O0 3) && b=$(./build/walker_digest_O2 3) && c=$(./build/walker_digest_O2 3) &&
+        [ "$a" = "$b" ] && [ "$b" = "$c" ]; then
+        echo "reproducible: 1 passed, 0 failed ($b)"
+        total_pass=$((total_pass + 1))
+    else
+        echo "reproducible: FAILED (-O0: ${a:-?}; -O2: ${b:-?}; rerun: ${c:-?})"
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.
 if want examples; then
     ex_pass=0

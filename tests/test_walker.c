@@ -18,30 +18,30 @@ static void test_geometry(void)
     CHECK_EQ_INT(walker_check(&w), WM_OK);
     /* SOL at Geyer's phi_ref (80 deg: 10 deg of dorsiflexion) has l_MTU = l_opt + l_slack */
     phi[WM_JOINT_ANKLE] = WM_R(-10.0) * WM_DEG;
-    l0 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_SOL], &w.geometry[WM_REFLEX_SOL], phi, arm);
+    l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_SOL], &w.geometry[0][WM_REFLEX_SOL], phi, arm);
     CHECK_NEAR(l0, 0.04 + 0.26, TOL(1e-12, 1e-6));
     /* at phi_max (110 deg: 20 deg of plantarflexion) the arm is r0 rho = 0.05 * 0.5, and the
        length is l_opt + l_slack - rho r0 (sin 0 - sin(-30 deg)) = 0.3 - 0.0125 */
     phi[WM_JOINT_ANKLE] = WM_R(20.0) * WM_DEG;
-    l1 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_SOL], &w.geometry[WM_REFLEX_SOL], phi, arm);
+    l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_SOL], &w.geometry[0][WM_REFLEX_SOL], phi, arm);
     CHECK_NEAR(arm[WM_JOINT_ANKLE], 0.025, TOL(1e-12, 1e-6));
     CHECK_NEAR(l1, 0.3 - 0.5 * 0.05 * 0.5, TOL(1e-12, 1e-6));
     /* Geyer's pitfall check: SOL lengthens in dorsiflexion, VAS in flexion */
     CHECK(l1 < l0);
     phi[WM_JOINT_ANKLE] = WM_R(0.0);
     phi[WM_JOINT_KNEE] = WM_R(55.0) * WM_DEG; /* VAS's phi_ref (125 deg) */
-    l0 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_VAS], &w.geometry[WM_REFLEX_VAS], phi, arm);
+    l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_VAS], &w.geometry[0][WM_REFLEX_VAS], phi, arm);
     CHECK_NEAR(l0, 0.08 + 0.23, TOL(1e-12, 1e-6));
     phi[WM_JOINT_KNEE] = WM_R(65.0) * WM_DEG;
-    l1 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_VAS], &w.geometry[WM_REFLEX_VAS], phi, arm);
+    l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_VAS], &w.geometry[0][WM_REFLEX_VAS], phi, arm);
     /* rho r0 (sin(65 - 15 deg) - sin(55 - 15 deg)) = 0.7 * 0.06 * (0.766044 - 0.642788) */
     CHECK_NEAR(l1 - l0, 0.7 * 0.06 * (0.76604444311897801 - 0.64278760968653925), TOL(1e-12, 1e-6));
     /* the hip: GLU shortens by rho r0 per rad of extension (0.5 * 0.1) */
     phi[WM_JOINT_KNEE] = WM_R(0.0);
     phi[WM_JOINT_HIP] = WM_R(-30.0) * WM_DEG;
-    l0 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_GLU], &w.geometry[WM_REFLEX_GLU], phi, arm);
+    l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_GLU], &w.geometry[0][WM_REFLEX_GLU], phi, arm);
     phi[WM_JOINT_HIP] = WM_R(-20.0) * WM_DEG;
-    l1 = wm_muscle_mtu_length(&w.muscle[WM_REFLEX_GLU], &w.geometry[WM_REFLEX_GLU], phi, arm);
+    l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_GLU], &w.geometry[0][WM_REFLEX_GLU], phi, arm);
     CHECK_NEAR(l0, 0.11 + 0.13, TOL(1e-12, 1e-6));
     CHECK_NEAR(l1 - l0, -0.05 * 10.0 * 0.017453292519943295, TOL(1e-12, 1e-6));
 }
@@ -54,11 +54,11 @@ static void test_torque_and_stops(void)
     SECTION("walker torque r F and Geyer's stops");
     /* GLU with its CE 1 cm short of l_MTU - l_slack: the tendon 1 cm over its slack length,
        F = F_max (0.01 / 0.13 / 0.04)^2; Geyer's hip torque is r0 F = 0.1 F (extension) */
-    CHECK_EQ_INT(walker_muscle_(&w, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
+    CHECK_EQ_INT(walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
     CHECK_NEAR(r.f_mtu, 1500.0 * (0.01 / 0.13 / 0.04) * (0.01 / 0.13 / 0.04), TOL(1e-9, 0.5));
     CHECK_NEAR(tau[WM_JOINT_HIP], 0.1 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 0; /* energy-consistent: rho r0 F */
-    CHECK_EQ_INT(walker_muscle_(&w, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
+    CHECK_EQ_INT(walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
     CHECK_NEAR(tau[WM_JOINT_HIP], 0.05 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 1;
     /* the knee 2 deg past its 5 deg stop, closing at 3 deg/s: 0.3 N m/deg * 2 deg * (1 + 3) */
@@ -100,7 +100,8 @@ static void test_cost_and_params(void)
     for (i = 0; i < WALKER_PARAMS; ++i) same = same && !memcmp(&p[i], &q[i], sizeof p[i]);
     CHECK(same);
     CHECK_EQ_INT(walker_param_set_named(&v, "k_lean", WM_R(2.5)), 1);
-    CHECK_NEAR(v.reflex.k_lean, 2.5, 0.0);
+    CHECK_NEAR(v.reflex[1].k_lean, 2.5, 0.0);
+    CHECK_NEAR(v.reflex[0].k_lean, 2.5, 0.0); /* able-bodied: both legs */
     CHECK_EQ_INT(walker_param_set_named(&v, "k_lea", WM_R(2.5)), 0);
     CHECK_EQ_INT(walker_param_set_named(&v, "k_leann", WM_R(2.5)), 0);
     /* checks: NaN in the pose, a step longer than the control period */
@@ -111,7 +112,7 @@ static void test_cost_and_params(void)
     v.h = WM_R(0.002);
     CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
     v = w;
-    v.reflex.kp = WM_R(NAN);
+    v.reflex[0].kp = WM_R(NAN);
     CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
     CHECK_EQ_INT(walker_run(&v, NULL, WM_R(1.0), &work_a, &res_a, NULL, NULL), WM_ENONFINITE);
     CHECK_EQ_INT(walker_run(&w, NULL, WM_R(-1.0), &work_a, &res_a, NULL, NULL), WM_EDOMAIN);
@@ -134,11 +135,49 @@ static void test_rerun(void)
     CHECK(res_a.metabolic > WM_R(0.0));
 }
 
+static void test_amputee(void)
+{
+    static wm_knee_t knee;
+    walker_t w = walker_default(), v;
+    wm_real p[WALKER_PARAMS_MAX];
+    int i, n = 0;
+    SECTION("walker amputee");
+    knee = wm_knee_default(WM_KNEE_3R60);
+    walker_amputee(&w, &knee);
+    CHECK_EQ_INT(walker_check(&w), WM_OK);
+    CHECK_EQ_INT(walker_params_count(&w), 44);
+    for (i = 0; i < WALKER_MUSCLES; ++i) n += w.present[0][i];
+    CHECK_EQ_INT(n, 3); /* HAM, GLU, HFL on the residual hip */
+    CHECK(w.present[0][WM_REFLEX_HFL] && !w.present[0][WM_REFLEX_VAS]);
+    CHECK_NEAR(w.muscle[0][WM_REFLEX_GLU].f_max, 900.0, 0.0); /* Timmers Table C-3 */
+    /* the prosthetic hip's own gains: p_kp moves the right leg's, not the left's */
+    CHECK_EQ_INT(walker_param_set_named(&w, "p_kp", WM_R(3.0)), 1);
+    CHECK_NEAR(w.reflex[0].kp, 3.0, 0.0);
+    CHECK_NEAR(w.reflex[1].kp, 1.91, TOL(1e-15, 1e-6));
+    walker_params_get(&w, p);
+    CHECK_NEAR(p[31], 3.0, 0.0);
+    /* an intact gain set by name reaches the prosthetic leg's unused laws too */
+    CHECK_EQ_INT(walker_param_set_named(&w, "g_sol", WM_R(1.5)), 1);
+    CHECK_NEAR(w.reflex[0].g_sol, 1.5, 0.0);
+    CHECK_NEAR(w.reflex[0].kp, 3.0, 0.0);
+    /* the absent muscles stay still and exert nothing; the run is finite */
+    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_NEAR(res_a.y[WALKER_ACT + WM_REFLEX_VAS], 0.01, TOL(1e-15, 1e-7));
+    for (i = 0; i < WALKER_STATES; ++i) CHECK(wm_isfinite(res_a.y[i]));
+    v = w;
+    v.ankle_k[0] = WM_R(NAN);
+    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    v = w;
+    v.ankle_c[0] = WM_R(-1.0);
+    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+}
+
 int main(void)
 {
     test_geometry();
     test_torque_and_stops();
     test_cost_and_params();
     test_rerun();
+    test_amputee();
     return CHECK_DONE();
 }

@@ -37,14 +37,33 @@ from walkmech import optimize  # noqa: E402
 
 WALKER = os.path.join(ROOT, "build", "examples", "reflex_walker")
 ANGLES = {"phi_off", "theta_ref", "stance_hip", "stance_knee", "stance_ankle", "swing_hip",
-          "swing_knee", "swing_ankle", "trunk"}
+          "swing_knee", "swing_ankle", "trunk", "p_phi_off", "p_theta_ref"}
 
 
-def published():
-    out = subprocess.run([WALKER, "--published", "--list"], check=True, stdout=subprocess.PIPE,
-                         universal_newlines=True).stdout
+def published(flags):
+    out = subprocess.run([WALKER, "--published", "--list"] + flags, check=True,
+                         stdout=subprocess.PIPE, universal_newlines=True).stdout
     rows = [line.split() for line in out.splitlines() if line.strip()]
     return [r[0] for r in rows], np.array([float(r[1]) for r in rows])
+
+
+# The search's box, in physical units: gains non-negative, offsets of normalised lengths near
+# 1, angles within a walking pose (our bounds: they keep each reflex law the law it is, e.g. a
+# positive force feedback stays positive); the prosthetic leg's p_* as their intact namesakes.
+BOX = {"s0": (0.001, 0.1), "g_sol": (0.3, 3), "g_solta": (0, 2), "g_ta": (0, 3),
+       "loff_ta": (0.5, 1.0), "g_gas": (0.2, 3), "g_vas": (0.3, 3), "s0_vas": (0, 0.3),
+       "k_phi": (0, 5), "phi_off": (0, 0.5), "kp": (0.5, 5), "kd": (0, 1), "s0_bal": (0, 0.3),
+       "theta_ref": (0, 0.3), "k_glu": (0, 1.5), "delta_s": (0, 0.6), "g_hfl": (0, 3),
+       "loff_hfl": (0.4, 1.0), "g_hamhfl": (0, 10), "loff_ham": (0.6, 1.2), "k_lean": (0, 4),
+       "g_ham": (0, 2), "g_glu": (0, 2), "speed": (0.8, 1.8), "stance_hip": (-0.2, 0.4),
+       "stance_knee": (0.05, 0.4), "stance_ankle": (-0.2, 0.3), "swing_hip": (0.2, 0.9),
+       "swing_knee": (0.05, 0.8), "swing_ankle": (-0.3, 0.3), "trunk": (-0.1, 0.3)}
+
+
+def box(names, p0, scale):
+    lo = np.array([BOX[n[2:] if n.startswith("p_") else n][0] for n in names], dtype=float)
+    hi = np.array([BOX[n[2:] if n.startswith("p_") else n][1] for n in names], dtype=float)
+    return np.stack([(lo - p0) / scale, (hi - p0) / scale], axis=1)
 
 
 def scales(names, p0):
@@ -55,10 +74,10 @@ def scales(names, p0):
 class WalkerCost(object):
     """Cost of x (scaled) through one reflex_walker --cost server per process."""
 
-    def __init__(self, p0, scale, duration, by_distance=False):
+    def __init__(self, p0, scale, duration, flags, by_distance=False):
         self.p0, self.scale = p0, scale
         self.program = optimize.ProgramCost([WALKER, "--published", "--cost", str(duration)] +
-                                            (["--by-distance"] if by_distance else []))
+                                            flags + (["--by-distance"] if by_distance else []))
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
@@ -76,26 +95,35 @@ def main():
     ap.add_argument("--start", default=None, help="a parameter file to start from")
     ap.add_argument("--out", default=os.path.join(ROOT, "data", "walker_params.txt"))
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--amputee", action="store_true", help="the transfemoral amputee with the 3R60")
+    ap.add_argument("--free", action="store_true", help="no box on the parameters")
+    ap.add_argument("--terrains", type=int, default=1,
+                    help="the mean cost over Timmers's first N terrains (flat, then rough)")
     ap.add_argument("--by-distance", action="store_true",
                     help="the search's cost measures the run not walked by distance")
     a = ap.parse_args()
     if a.quick:
         a.stages, a.out = "2:2", os.path.join(ROOT, "build", "walker_params_quick.txt")
-    names, p0 = published()
+    flags = (["--amputee"] if a.amputee else []) + (["--terrains", str(a.terrains)]
+                                                   if a.terrains > 1 else [])
+    names, p0 = published(["--amputee"] if a.amputee else [])
     scale = scales(names, p0)
     x = np.zeros(len(names))
     if a.start:
+        # a start file's values; the prosthetic leg's p_* gains from the intact leg's if absent
         start = dict(optimize.read_parameters(a.start))
-        x = (np.array([start.get(n, v) for n, v in zip(names, p0)]) - p0) / scale
+        x = (np.array([start.get(n, start.get(n[2:], v) if n.startswith("p_") else v)
+                       for n, v in zip(names, p0)]) - p0) / scale
     t0 = time.perf_counter()
     history, evaluations = [], 0
     for stage in a.stages.split(","):
         duration, generations = float(stage.split(":")[0]), int(stage.split(":")[1])
-        cost = WalkerCost(p0, scale, duration, a.by_distance)
+        cost = WalkerCost(p0, scale, duration, flags, a.by_distance)
         ev = optimize.PoolEvaluator(cost, a.pool) if a.pool > 1 else optimize.SerialEvaluator(cost)
         print("stage: %.0f s runs, %d generations, from cost %.6g" % (duration, generations, cost(x)))
         sys.stdout.flush()
         r = optimize.minimize(ev, x, a.sigma, seed=a.seed, generations=generations,
+                              bounds=None if a.free else box(names, p0, scale),
                               log=lambda s: (print(s), sys.stdout.flush()))
         if hasattr(ev, "close"):
             ev.close()
@@ -104,13 +132,17 @@ def main():
         evaluations += r.evaluations
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
-    final = WalkerCost(p0, scale, 20.0).program.answer(WalkerCost(p0, scale, 20.0).params(x))
+    last = WalkerCost(p0, scale, 20.0, flags)
+    final = last.program.answer(last.params(x))
     p = p0 + x * scale
     moved = np.abs(p - p0) / scale
-    header = ("written by examples/python/reflex_optimize.py (CMA-ES, python3-cmaes, seed %d, "
-              "stages %s, sigma %.3g) on %s from Geyer's published set;\n"
+    header = ("written by examples/python/reflex_optimize.py %s%s(CMA-ES, python3-cmaes, seed %d, "
+              "stages %s, sigma %.3g) on %s from %s;\n"
               "read by examples/reflex_walker.c. %d evaluations in %.0f s; a 20 s run: cost "
-              "%.6g, walked %.2f s" % (a.seed, a.stages, a.sigma, datetime.date.today(),
+              "%.6g, walked %.2f s" % (" ".join(flags + (["--by-distance"] if a.by_distance else [])) + " ",
+                                       "--free " if a.free else "",
+                                       a.seed, a.stages, a.sigma, datetime.date.today(),
+                                       os.path.relpath(a.start, ROOT) if a.start else "Geyer's published set",
                                        evaluations, wall, final[0], final[1]))
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     optimize.write_parameters(a.out, names, p, comment=header)
