@@ -133,7 +133,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
     }
     if (c->csv && c->n % 5 == 0) {
         /* the HAT's top, the hips, and each leg's knee, ankle, heel and ball, for a stick figure */
-        const wm_vec2 top = wm_mb_point(work.eval.kin, 0, wm_vec2_make(0, 0.8), NULL);
+        const wm_vec2 top = wm_mb_point(work.eval.kin, 0, wm_vec2_make(WM_R(0.0), WM_R(0.8)), NULL);
         fprintf(c->csv, "%.4f,%.5f,%.5f,%.3f", (double)t, (double)y[0], (double)y[1],
                 (double)(-y[2] / WM_DEG));
         for (i = 0; i < 6; ++i) fprintf(c->csv, ",%.3f", (double)(o->joint[i] / WM_DEG));
@@ -253,7 +253,7 @@ static double asi(double left, double right)
 {
     wm_real a;
     if (!isfinite(left) || !isfinite(right)) return NAN;
-    return wm_gait_asi((wm_real)left, (wm_real)right, &a) == WM_OK ? (double)a : NAN;
+    return wm_gait_asi((wm_real)left, (wm_real)right, &a) == WM_OK ? (double)a : (double)NAN;
 }
 
 static void print_gait(const walker_t *w, double g[2][GAIT_N])
@@ -299,6 +299,7 @@ static void print_gait(const walker_t *w, double g[2][GAIT_N])
 int main(int argc, char **argv)
 {
     static wm_knee_t knee;
+    static walker_3r60_t r3r60;
     walker_t w = walker_default();
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
@@ -318,8 +319,8 @@ int main(int argc, char **argv)
         else csv_path = argv[i];
     }
     if (amputee) {
-        knee = wm_knee_default(WM_KNEE_3R60);
-        walker_amputee(&w, &knee);
+        knee = walker_knee_3r60(&r3r60);
+        walker_amputee(&w, &knee, &r3r60);
     }
     if (!params) params = amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
     if (!published) {
@@ -370,7 +371,6 @@ int main(int argc, char **argv)
            result.fell ? "fell" : "walking", (double)result.t_end, result.n_td[0], result.n_td[1],
            (int)result.status);
     printf("walked_s = %.3f s\n", (double)result.t_end);
-    printf("simulated_s = %.3f s\n", (double)result.t_end);
     printf("fell = %d\n", result.fell);
     printf("distance_m = %.3f m\n", (double)result.distance);
     printf("speed = %.4f m/s\n", (double)result.speed);
@@ -384,5 +384,6 @@ int main(int argc, char **argv)
     printf("cost_eq3 = %.6g\n", (double)walker_cost(&w, &result, (wm_real)duration, 0));
     printf("peak_grf_bw = %.3f BW\n", (double)result.peak_force_bw);
     printf("realtime_factor = %.1f\n", wall > 0 ? (double)result.t_end / wall : 0.0);
+    printf("simulated_s = %.3f s\n", (double)result.t_end);
     return 0;
 }

@@ -41,7 +41,13 @@
 #define WALKER_ACT (WM_BIPED_STATES + 2 * WALKER_MUSCLES) /* first activation in y */
 #define WALKER_STATES (WM_BIPED_STATES + 4 * WALKER_MUSCLES)
 #define WALKER_MAX_EVENTS 128 /* touchdowns (and lift-offs) a leg recorded */
-#define WALKER_DEBOUNCE 10    /* control samples a contact change must last to be a gait event */
+#define WALKER_DEBOUNCE 40    /* control samples a contact change must last to be a gait event */
+
+/* The amputee's 3R60 and the stance switch of its one knee joint (walker_knee_3r60). */
+typedef struct walker_3r60_t {
+    wm_knee_t r3r60;   /* the library's 3R60 (wm_knee_default(WM_KNEE_3R60)) */
+    int loaded;        /* the foot on the ground: the stance element acts */
+} walker_3r60_t;
 
 /* The initial pose (Geyer's nms_model_MechInit: the left leg in stance). */
 typedef struct walker_pose_t {
@@ -59,6 +65,7 @@ typedef struct walker_t {
     wm_metabolic_t metabolic;
     wm_reflex_t reflex[2];         /* each leg's (the same for an able-bodied walker) */
     const wm_knee_t *knee;         /* NULL, or a prosthetic knee on the right knee */
+    walker_3r60_t *r3r60;          /* NULL, or the switch of walker_knee_3r60's knee */
     wm_real ankle_k[2], ankle_c[2]; /* a passive ankle-foot's spring (N m/rad) and damper
                                       (N m s/rad) about dorsiflexion 0 (0: none) */
     int amputee;                   /* 1: the right leg is prosthetic (walker_amputee) */
@@ -70,13 +77,15 @@ typedef struct walker_t {
     wm_real control_dt;            /* s (1 ms) */
     wm_real h;                     /* RK4 step, s */
     wm_real fall_height;           /* the run ends when the hips drop below this, m */
+    wm_real fly_height;            /* or rise above this (a launched walker), m */
     wm_real v_ref;                 /* target speed of the cost, m/s */
 } walker_t;
 
 /* What a run reports. */
 typedef struct walker_result {
     wm_status status;              /* WM_OK, or the status that stopped the run */
-    int fell;                      /* the hips fell below fall_height (or the trunk tipped) */
+    int fell;                      /* the hips left [fall_height, fly_height] or the trunk
+                                      tipped over 1 rad */
     wm_real t_end;                 /* s simulated */
     wm_real distance;              /* the hips' forward travel, m */
     wm_real speed;                 /* distance / t_end, m/s */
@@ -221,6 +230,7 @@ static inline walker_t walker_default(void)
     }
     w.reflex[0] = w.reflex[1] = wm_reflex_default();
     w.knee = NULL;
+    w.r3r60 = NULL;
     w.ankle_k[0] = w.ankle_k[1] = w.ankle_c[0] = w.ankle_c[1] = WM_R(0.0);
     w.amputee = 0;
     /* nms_model_MechInit: 1.3 m/s; stance leg hip 175, knee 175, ankle 85 deg (5 deg of hip
@@ -237,21 +247,70 @@ static inline walker_t walker_default(void)
     w.control_dt = WM_R(0.001);
     w.h = WM_R(1e-4);
     w.fall_height = WM_R(0.6);
+    w.fly_height = WM_R(1.3);
     w.v_ref = WM_R(1.2);
     return w;
+}
+
+/* The 3R60 for the amputee walker, on the biped's one knee joint. The real knee flexes in
+   stance about a second joint (sigma, its EBS: at most about 15 deg, resisted by the stance
+   element, Timmers App. B) while its polycentric geometry keeps the knee joint extended; the
+   biped has one knee joint, so the walker switches it: from a touchdown with the knee within
+   the stance-flexion range until the foot lifts (`loaded`, set by walker_run each control
+   sample; a foot that lands with the knee flexed further buckles it) the knee's flexion is the
+   stance flexion (wm_knee_stance_torque, the stance element) with a stop at 15 deg; in swing it is
+   the knee's (wm_knee_torque, the swing element and friction). Both with stiff stops at 0 and
+   140 deg (5000 N m/rad, 50 N m s/rad: our assumption; the library's default knee stop is the
+   test platform's soft 0-70 deg limit). A user knee of the interface (WM_KNEE_USER). */
+#define WALKER_EBS_MAX (WM_R(15.0) * WM_DEG) /* the 3R60's stance flexion range (our reading) */
+
+static inline wm_force walker_3r60_torque_(void *ctx, wm_real kappa, wm_real kappa_dot)
+{
+    const walker_3r60_t *p = WM_CAST(const walker_3r60_t *, ctx);
+    const wm_knee_state none = wm_knee_state_init();
+    wm_force f;
+    if (!p->loaded) return wm_knee_torque(&p->r3r60, &none, kappa, kappa_dot, WM_R(0.0));
+    f = wm_knee_stance_torque(&p->r3r60, kappa, kappa_dot);
+    if (kappa > WALKER_EBS_MAX) { /* the end of the stance flexion */
+        const wm_real stop = -WM_R(5000.0) * (kappa - WALKER_EBS_MAX) - WM_R(50.0) * kappa_dot;
+        if (stop < WM_R(0.0)) {
+            f.f += stop;
+            f.df_dx -= WM_R(5000.0);
+            f.df_dv -= WM_R(50.0);
+        }
+    }
+    return f;
+}
+
+/* The knee of the interface that carries p (p outlives the knee). */
+static inline wm_knee_t walker_knee_3r60(walker_3r60_t *p)
+{
+    wm_knee_t k = wm_knee_default(WM_KNEE_USER);
+    p->r3r60 = wm_knee_default(WM_KNEE_3R60);
+    p->r3r60.stop.has_lo = p->r3r60.stop.has_hi = 0; /* the stops are the user knee's */
+    p->loaded = 0;
+    k.user = walker_3r60_torque_;
+    k.user_ctx = p;
+    k.stop.has_lo = k.stop.has_hi = 1;
+    k.stop.lo = WM_R(0.0);
+    k.stop.hi = WM_R(140.0) * WM_DEG;
+    k.stop.k = WM_R(5000.0);
+    k.stop.c = WM_R(50.0);
+    return k;
 }
 
 /* The transfemoral amputee of Timmers's model on this body: the right leg prosthetic, its
    thigh the residual limb with the socket (Timmers Table A-1: 7.5 kg, 0.15 kg m^2; the knee
    axis kept 0.5 m below the hip, our assumption), the shank a pylon (0.2 kg, 0.002 kg m^2)
-   carrying `knee` (the 3R60, the caller's, alive as long as the walker), a prosthetic foot
+   carrying `knee` (walker_knee_3r60 on `r3r60`, both the caller's and alive as long as the
+   walker), a prosthetic foot
    (0.55 kg) on a passive ankle of 400 N m/rad and 2 N m s/rad (our assumption: a stiff
    SACH-like foot); the residual hip keeps Timmers Table C-3's amputated-side HFL, GLU and HAM
    (mono-articular) with their Table C-2 attachments (his HAB and HAD act out of the plane,
    his mono-articular RF is left out with the vasti it replaces), the other four muscles
    gone. Its hip laws have their own gains (the p_* parameters), starting from the intact
    leg's. */
-static inline void walker_amputee(walker_t *w, const wm_knee_t *knee)
+static inline void walker_amputee(walker_t *w, const wm_knee_t *knee, walker_3r60_t *r3r60)
 {
     static const wm_muscle_id amp[3] = {WM_MUSCLE_AMP_HAM, WM_MUSCLE_AMP_GLU, WM_MUSCLE_AMP_HFL};
     static const int slot[3] = {WM_REFLEX_HAM, WM_REFLEX_GLU, WM_REFLEX_HFL};
@@ -271,6 +330,7 @@ static inline void walker_amputee(walker_t *w, const wm_knee_t *knee)
         w->present[0][slot[i]] = 1;
     }
     w->knee = knee;
+    w->r3r60 = r3r60;
     w->ankle_k[0] = WM_R(400.0);
     w->ankle_c[0] = WM_R(2.0);
     w->amputee = 1;
@@ -297,7 +357,8 @@ static inline wm_status walker_check(const walker_t *w)
     }
     if (w->knee && (st = wm_knee_check(w->knee)) != WM_OK) return st;
     if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
-        !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->v_ref))
+        !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->fly_height) ||
+        !wm_isfinite(w->v_ref))
         return WM_ENONFINITE;
     for (i = 0; i < 3; ++i)
         if (!wm_isfinite(w->pose.stance[i]) || !wm_isfinite(w->pose.swing[i])) return WM_ENONFINITE;
@@ -583,6 +644,7 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
     wm_rk4 rk;
     wm_status st;
     int leg, i, down[2], run[2], steps_per_control, n_steps, step;
+    long taken = 0;
     wm_real pa_max[2] = {WM_R(0.0), WM_R(0.0)}, imp[2][3];
     const wm_real mass = walker_mass(w);
     if (!w || !k || !res) return WM_EINVAL;
@@ -675,14 +737,19 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
                 imp[leg][2] += o.grf[leg].z / mass * dtc;
             }
         }
+        if (w->r3r60) { /* the 3R60's stance element engages at a touchdown near extension */
+            if (!in[0].contact) w->r3r60->loaded = 0;
+            else if (!w->r3r60->loaded && in[0].knee <= WALKER_EBS_MAX) w->r3r60->loaded = 1;
+        }
         /* RK4 over the control period */
         for (i = 0; i < steps_per_control && st == WM_OK; ++i) {
             st = wm_rk4_step(&rk, t, w->h, y, y);
-            t += w->h;
+            ++taken;
+            t = WM_CAST(wm_real, taken) * w->h; /* by count: no drift in float */
             if (st == WM_OK) wm_biped_update(&k->sim, t, y);
         }
         if (st != WM_OK) break;
-        if (y[1] < w->fall_height || wm_fabs(y[2]) > WM_R(1.0)) {
+        if (y[1] < w->fall_height || y[1] > w->fly_height || wm_fabs(y[2]) > WM_R(1.0)) {
             res->fell = 1;
             break;
         }

@@ -231,12 +231,27 @@ if want reproducible; then
         ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror tests/walker_digest.c -o build/walker_digest_O2 -lm &&
         a=$(./build/walker_digest_O0 3) && b=$(./build/walker_digest_O2 3) && c=$(./build/walker_digest_O2 3) &&
         [ "$a" = "$b" ] && [ "$b" = "$c" ]; then
-        echo "reproducible: 1 passed, 0 failed ($b)"
+        echo "reproducible: -O0, -O2 and a rerun agree bitwise ($b)"
         total_pass=$((total_pass + 1))
     else
         echo "reproducible: FAILED (-O0: ${a:-?}; -O2: ${b:-?}; rerun: ${c:-?})"
         total_fail=$((total_fail + 1))
     fi
+    # the shipped parameter files reproduce the 20 s run their header records (cost to %.6g)
+    for f in data/walker_params.txt data/amputee_params.txt; do
+        [ -f "$f" ] || continue
+        want=$(sed -n 's/.*a 20 s run: cost \([^,]*\),.*/\1/p' "$f")
+        flag=""; case $f in *amputee*) flag=--amputee ;; esac
+        got=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
+            ./build/examples/reflex_walker $flag --params "$f" | sed -n 's/^cost_eq3 = //p')
+        if [ -n "$want" ] && [ "$want" = "$got" ]; then
+            echo "reproducible: $f walks its recorded 20 s run again (cost $got)"
+            total_pass=$((total_pass + 1))
+        else
+            echo "reproducible: FAILED: $f records cost ${want:-?}, the run gives ${got:-?}"
+            total_fail=$((total_fail + 1))
+        fi
+    done
 fi
 
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.

@@ -138,12 +138,13 @@ static void test_rerun(void)
 static void test_amputee(void)
 {
     static wm_knee_t knee;
+    static walker_3r60_t r3r60;
     walker_t w = walker_default(), v;
     wm_real p[WALKER_PARAMS_MAX];
     int i, n = 0;
     SECTION("walker amputee");
-    knee = wm_knee_default(WM_KNEE_3R60);
-    walker_amputee(&w, &knee);
+    knee = walker_knee_3r60(&r3r60);
+    walker_amputee(&w, &knee, &r3r60);
     CHECK_EQ_INT(walker_check(&w), WM_OK);
     CHECK_EQ_INT(walker_params_count(&w), 44);
     for (i = 0; i < WALKER_MUSCLES; ++i) n += w.present[0][i];

@@ -132,7 +132,8 @@ def main():
         evaluations += r.evaluations
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
-    last = WalkerCost(p0, scale, 20.0, flags)
+    # the record: a 20 s run on flat ground (what reflex_walker runs), eq 3 as printed
+    last = WalkerCost(p0, scale, 20.0, ["--amputee"] if a.amputee else [])
     final = last.program.answer(last.params(x))
     p = p0 + x * scale
     moved = np.abs(p - p0) / scale

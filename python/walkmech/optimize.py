@@ -17,6 +17,9 @@ by hand. What this module adds is the plumbing a simulation study needs:
 - minimize() prints one progress line per generation (best, median, sigma, evaluations per
   second), keeps the best candidate, and is deterministic for a given seed whatever the
   evaluator (the candidates come from CMA's seeded generator and come back in order);
+- ProgramCost(argv) is the cost computed by a C program that serves costs over a pipe (one
+  line of numbers in, one line out: e.g. examples/reflex_walker.c's --cost mode), for models
+  that live outside the shared object;
 - write_parameters()/read_parameters() keep the best vector in a plain text file (one
   "name value" line each) that a C program reads with fscanf.
 """
@@ -246,18 +249,20 @@ class ProgramCost(object):
 
     def __init__(self, argv):
         self.argv = list(argv)
-        self._proc = None
+        self._proc, self._owner = None, None
 
     def __getstate__(self):
         return {"argv": self.argv}
 
     def __setstate__(self, state):
-        self.argv, self._proc = state["argv"], None
+        self.argv, self._proc, self._owner = state["argv"], None, None
 
     def answer(self, x):
         """The server's whole answer line for x, as floats."""
         import subprocess
-        if self._proc is None or self._proc.poll() is not None:
+        # a forked worker inherits its parent's server with the object: it starts its own
+        if self._proc is None or self._owner != os.getpid() or self._proc.poll() is not None:
+            self._owner = os.getpid()
             self._proc = subprocess.Popen(self.argv, stdin=subprocess.PIPE,
                                           stdout=subprocess.PIPE, universal_newlines=True,
                                           bufsize=1)

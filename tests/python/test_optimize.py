@@ -1,7 +1,8 @@
 """Tests of the optimisation tooling (python/walkmech/optimize.py) on the biped's flat cost
 (wm_biped_problem_cost): the C cost against eq 5 computed here from the run's own record and the
 references; a known optimum (the gains that made a recorded trajectory cost exactly 0 and
-CMA-ES finds them from elsewhere); determinism (the same seed gives the same generations
+CMA-ES finds them from elsewhere); a cost served over a pipe (ProgramCost), serially and over a
+pool; determinism (the same seed gives the same generations
 serially and over a process pool, and, with --mpi under mpirun, over MPI ranks); the parameter
 file's round trip.
 
@@ -110,6 +111,18 @@ optimize.minimize(optimize.SerialEvaluator(target_cost), [2.0, 0.0], 0.3, seed=7
                   log=lines.append)
 check(len(lines) == 2 and "best" in lines[0] and "evaluations/s" in lines[0],
       "a progress line per generation")
+
+# a cost served by a program over a pipe (ProgramCost): a Python server answers x0^2 + x1^2
+# and its line count
+SERVER = ("import sys\nn = 0\nwhile True:\n    line = sys.stdin.readline()\n    if not line: break\n"
+          "    n += 1\n    a, b = map(float, line.split())\n    print(a * a + b * b, n, flush=True)\n")
+served = optimize.ProgramCost([sys.executable, "-c", SERVER])
+check(served([3.0, 4.0]) == 25.0 and served.answer([1.0, 2.0]) == [5.0, 2.0],
+      "ProgramCost: 3^2 + 4^2 = 25, then 1 + 4 = 5 on the same server (its 2nd line)")
+pool = optimize.PoolEvaluator(served, 2)
+check(pool([[1.0, 1.0], [2.0, 0.0], [0.0, 3.0]]) == [2.0, 4.0, 9.0],
+      "ProgramCost over a process pool (a server per worker)")
+pool.close()
 
 # the parameter file
 path = os.path.join(tempfile.mkdtemp(), "best.txt")
