@@ -159,3 +159,23 @@ done
 grep -v realtime_factor $d/ex.txt
 grep realtime_factor $d/ex.txt
 rm -f $d/ex.txt
+
+# Both legs' reflex controllers on the Cortex-M4F (float, -O2) under QEMU: instructions per
+# sample by SysTick with -icount shift=0 (calibrated on a loop of 1,000,000 instructions), and
+# the reflex code's flash (-Os, not inlined, --gc-sections: every wm_ symbol the program keeps).
+if command -v arm-none-eabi-gcc >/dev/null 2>&1 && command -v qemu-system-arm >/dev/null 2>&1; then
+    m4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld"
+    q="qemu-system-arm -M mps2-an386 -nographic -icount shift=0 -semihosting-config enable=on,target=native -kernel"
+    arm-none-eabi-gcc -std=c99 -O2 $m4 tests/m4f/startup.c tests/size/calibrate_m4f.c -o $d/cal.elf &&
+    arm-none-eabi-gcc -std=c99 -O2 -DWM_FLOAT $m4 tests/m4f/startup.c tests/size/reflex_m4f.c -lm -o $d/reflex.elf &&
+    arm-none-eabi-gcc -std=c99 -Os -fno-inline -DWM_FLOAT -ffunction-sections -fdata-sections -Wl,--gc-sections \
+        $m4 tests/m4f/startup.c tests/size/reflex_m4f.c -lm -o $d/reflex_os.elf && {
+        cal=$(timeout 60 $q $d/cal.elf 2>/dev/null | awk '{ print $2 }')
+        ticks=$(timeout 60 $q $d/reflex.elf 2>/dev/null | awk '{ print $2 }')
+        flash=$(arm-none-eabi-nm -S $d/reflex_os.elf | awk '$4 ~ /^wm_/ { print $2 }' | while read h; do echo $((16#$h)); done | awk '{ s += $1 } END { print s }')
+        echo "$cal $ticks $flash" | awk '{ printf "reflex_m4f_instructions_both_legs = %.0f (a 1 kHz sample; goal 20,000)\n", $2 * 1e6 / $1 / 1000
+            printf "reflex_m4f_flash_bytes = %d (wm_reflex_*, wm_delay_* and their helpers at -Os; goal 4096)\n", $3 }'
+    }
+else
+    echo "SKIP reflex on Cortex-M4F: arm-none-eabi-gcc or qemu-system-arm missing"
+fi
