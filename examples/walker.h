@@ -23,10 +23,17 @@
 
    API
      walker_default, walker_check         the model and its published parameters
-     walker_params_count/_get/_set/_name  the optimised parameters as a flat vector
+     walker_amputee, walker_knee_3r60     the transfemoral amputee: the 3R60 on the right knee
+                                          (its stance switch), a passive foot, the residual hip
+     walker_params_count/_get/_set/_name, walker_param_set_named
+                                          the optimised parameters as a flat vector
      walker_init                          the initial state from the initial pose
      walker_run                           a run: RK4, the controller, gait events and metrics
      walker_cost                          Timmers eq 3 from a run's result
+     walker_mass, walker_muscle_name
+   Limits: Geyer's walking controller has no standing balance: set down on both feet the
+   walker does not stand (tried from 288 poses with the published set and 200 with
+   data/walker_params.txt: every one falls within 5 s).
 */
 #ifndef WALKER_H
 #define WALKER_H
@@ -421,25 +428,10 @@ static inline void walker_params_get(const walker_t *w, wm_real *p)
 static inline void walker_params_set(walker_t *w, const wm_real *p)
 {
     int i;
-    wm_reflex_t prosthetic;
-    for (i = 0; i < walker_params_count(w); ++i) *walker_param_(w, i) = p[i];
-    prosthetic = w->reflex[0];
-    w->reflex[0] = w->reflex[1]; /* the left leg's gains, and for an amputee its own hip laws */
-    if (w->amputee) {
-        w->reflex[0].kp = prosthetic.kp;
-        w->reflex[0].kd = prosthetic.kd;
-        w->reflex[0].s0_bal = prosthetic.s0_bal;
-        w->reflex[0].theta_ref = prosthetic.theta_ref;
-        w->reflex[0].k_glu = prosthetic.k_glu;
-        w->reflex[0].delta_s = prosthetic.delta_s;
-        w->reflex[0].g_hfl = prosthetic.g_hfl;
-        w->reflex[0].loff_hfl = prosthetic.loff_hfl;
-        w->reflex[0].g_hamhfl = prosthetic.g_hamhfl;
-        w->reflex[0].loff_ham = prosthetic.loff_ham;
-        w->reflex[0].k_lean = prosthetic.k_lean;
-        w->reflex[0].g_ham = prosthetic.g_ham;
-        w->reflex[0].g_glu = prosthetic.g_glu;
-    }
+    for (i = 0; i < WALKER_PARAMS; ++i) *walker_param_(w, i) = p[i];
+    w->reflex[0] = w->reflex[1]; /* the right leg takes the left leg's gains, */
+    for (i = WALKER_PARAMS; i < walker_params_count(w); ++i) /* an amputee's its own hip laws */
+        *walker_param_(w, i) = p[i];
 }
 
 /* Sets one parameter by name; 0 if the name is unknown (or not one of this walker's). */
