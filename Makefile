@@ -188,6 +188,7 @@ plots: $(addprefix build/examples/,$(PLOTTED))
 	@command -v gnuplot >/dev/null 2>&1 || { echo "SKIP plots: gnuplot not found (apt-get install gnuplot-nox)"; exit 0; }; \
 	mkdir -p build/plots; \
 	for e in $(PLOTTED); do ./build/examples/$$e build/examples/$$e.csv > /dev/null || exit 1; done; \
+	./build/examples/reflex_walker --amputee build/examples/reflex_walker_amputee.csv > /dev/null || exit 1; \
 	gnuplot tests/plots/plots.gp && ls build/plots/*.png
 
 # make install / uninstall: the headers in include/walkmech/, a CMake package and walkmech.pc

@@ -107,11 +107,11 @@ typedef struct log_ctx {
     int n;
 } log_ctx;
 
-/* Every control sample of the right leg, for the stride averages: t, hip, knee, ankle (deg),
-   the ground force (N/kg, forward and vertical), the seven stimulations. */
+/* Every control sample of each leg, for the stride averages: hip, knee, ankle (deg), the ground
+   force (N/kg, forward and vertical), the ankle's rate, the seven stimulations. */
 #define LOG_MAX 60000
 #define LOG_COLS (6 + WALKER_MUSCLES)
-static double log_t[LOG_MAX], log_x[LOG_COLS][LOG_MAX];
+static double log_t[LOG_MAX], log_x[2][LOG_COLS][LOG_MAX];
 static int log_n;
 
 static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
@@ -123,12 +123,15 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
         printf("t %5.1f s  hips x %6.2f m  z %.3f m  trunk %5.1f deg\n", (double)t, (double)y[0],
                (double)y[1], (double)(-y[2] / WM_DEG));
     if (log_n < LOG_MAX) {
+        int leg;
         log_t[log_n] = (double)t;
-        for (i = 0; i < 3; ++i) log_x[i][log_n] = (double)(o->joint[i] / WM_DEG);
-        log_x[3][log_n] = (double)(o->grf[0].x / o->mass);
-        log_x[4][log_n] = (double)(o->grf[0].z / o->mass);
-        log_x[5][log_n] = (double)(o->joint_rate[2]);
-        for (i = 0; i < WALKER_MUSCLES; ++i) log_x[6 + i][log_n] = (double)stim[0][i];
+        for (leg = 0; leg < 2; ++leg) {
+            for (i = 0; i < 3; ++i) log_x[leg][i][log_n] = (double)(o->joint[3 * leg + i] / WM_DEG);
+            log_x[leg][3][log_n] = (double)(o->grf[leg].x / o->mass);
+            log_x[leg][4][log_n] = (double)(o->grf[leg].z / o->mass);
+            log_x[leg][5][log_n] = (double)(o->joint_rate[3 * leg + 2]);
+            for (i = 0; i < WALKER_MUSCLES; ++i) log_x[leg][6 + i][log_n] = (double)stim[leg][i];
+        }
         ++log_n;
     }
     if (c->csv && c->n % 5 == 0) {
@@ -156,39 +159,49 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
     ++c->n;
 }
 
-/* The right leg's strides from its third touchdown on, each resampled onto 0..100 % in 2 %
-   steps (wm_gait_resample) and averaged: "<out>_stride.csv". Returns the strides averaged. */
+/* Each leg's strides from its third touchdown on (its own heel strike to heel strike), each
+   resampled onto 0..100 % in 2 % steps (wm_gait_resample) and averaged: "<out>_stride.csv",
+   the right leg's columns, then the left's. Returns the right leg's strides averaged. */
 static int stride_average(const walker_result *r, const char *out)
 {
     static wm_real t[LOG_MAX], x[LOG_MAX];
+    static double mean[2][LOG_COLS][51];
     wm_real one[51];
-    double mean[LOG_COLS][51] = {{0}};
-    int s, c, k, n = 0, i0, i1;
+    int s, c, k, leg, n[2] = {0, 0}, i0, i1;
     FILE *f;
-    for (s = 2; s + 1 < r->n_td[0]; ++s) {
-        const double t0 = (double)r->td[0][s], t1 = (double)r->td[0][s + 1];
-        for (i0 = 0; i0 < log_n && log_t[i0] < t0 - 0.01; ++i0) {}
-        for (i1 = i0; i1 < log_n && log_t[i1] <= t1 + 0.01; ++i1) {}
-        if (i1 - i0 < 8 || i1 >= log_n) break;
-        for (c = 0; c < LOG_COLS; ++c) {
-            for (k = i0; k < i1; ++k) t[k - i0] = (wm_real)log_t[k], x[k - i0] = (wm_real)log_x[c][k];
-            if (wm_gait_resample(t, x, i1 - i0, (wm_real)t0, (wm_real)t1, one, 51) != WM_OK) return n;
-            for (k = 0; k < 51; ++k) mean[c][k] += (double)one[k];
+    memset(mean, 0, sizeof mean);
+    for (leg = 0; leg < 2; ++leg)
+        for (s = 2; s + 1 < r->n_td[leg]; ++s) {
+            const double t0 = (double)r->td[leg][s], t1 = (double)r->td[leg][s + 1];
+            for (i0 = 0; i0 < log_n && log_t[i0] < t0 - 0.01; ++i0) {}
+            for (i1 = i0; i1 < log_n && log_t[i1] <= t1 + 0.01; ++i1) {}
+            if (i1 - i0 < 8 || i1 >= log_n) break;
+            for (c = 0; c < LOG_COLS; ++c) {
+                for (k = i0; k < i1; ++k) t[k - i0] = (wm_real)log_t[k], x[k - i0] = (wm_real)log_x[leg][c][k];
+                if (wm_gait_resample(t, x, i1 - i0, (wm_real)t0, (wm_real)t1, one, 51) != WM_OK) break;
+                for (k = 0; k < 51; ++k) mean[leg][c][k] += (double)one[k];
+            }
+            if (c < LOG_COLS) break;
+            ++n[leg];
         }
-        ++n;
+    if (!n[0] || !n[1] || !(f = sibling_csv(out, "_stride"))) return n[0];
+    fprintf(f, "# each leg's strides from its third touchdown, averaged (%d right, %d left)\n", n[0], n[1]);
+    fprintf(f, "pct");
+    for (leg = 0; leg < 2; ++leg) {
+        const char *l = leg ? "L" : "R";
+        fprintf(f, ",hip_deg_%s,knee_deg_%s,ankle_deg_%s,grf_forward_%s,grf_vertical_%s,ankle_rate_%s",
+                l, l, l, l, l, l);
+        for (c = 0; c < WALKER_MUSCLES; ++c) fprintf(f, ",stim_%s_%s", walker_muscle_name(c), l);
     }
-    if (!n || !(f = sibling_csv(out, "_stride"))) return n;
-    fprintf(f, "# the right leg's strides from its third touchdown, averaged (%d strides)\n", n);
-    fprintf(f, "pct,hip_deg,knee_deg,ankle_deg,grf_forward_N_per_kg,grf_vertical_N_per_kg,ankle_rate");
-    for (c = 0; c < WALKER_MUSCLES; ++c) fprintf(f, ",stim_%s", walker_muscle_name(c));
     fprintf(f, "\n");
     for (k = 0; k < 51; ++k) {
         fprintf(f, "%d", 2 * k);
-        for (c = 0; c < LOG_COLS; ++c) fprintf(f, ",%.5f", mean[c][k] / n);
+        for (leg = 0; leg < 2; ++leg)
+            for (c = 0; c < LOG_COLS; ++c) fprintf(f, ",%.5f", mean[leg][c][k] / n[leg]);
         fprintf(f, "\n");
     }
     fclose(f);
-    return n;
+    return n[0];
 }
 
 /* Each leg's means over its stances from the fifth step on (Timmers sec II-G leaves out the
@@ -230,7 +243,8 @@ static const char *const gait_name[GAIT_N] = {
 static const char *const gait_unit[GAIT_N] = {"s", "s", "s", "s", "m", "W/kg", "N s/kg",
                                               "N s/kg", "N s/kg"};
 /* Timmers Tables II-III at 1.2 m/s: the healthy model M_H (both sides averaged), and the
-   amputee's intact (I) and prosthetic (P) sides (the double stance: IP, PI); NAN: not printed */
+   amputee's intact (I) and prosthetic (P) sides (the double stance: IP, then PI; its ASI is
+   Timmers's of IP against PI); NAN: not printed */
 static const double timmers_h[GAIT_N] = {0.65, 0.47, 0.09, 0.56, 0.68, 1.06, -0.27, 0.28, 5.50};
 static const double timmers_i[GAIT_N] = {0.69, 0.38, 0.08, 0.46, 0.59, 2.91, -0.47, 0.45, 6.23};
 static const double timmers_p[GAIT_N] = {0.52, 0.55, 0.06, 0.61, 0.72, NAN, -0.15, 0.21, 4.27};
@@ -275,11 +289,14 @@ static void print_gait(const walker_t *w, double g[2][GAIT_N])
     }
     printf("\n%-20s %9s %9s %9s %9s %9s %9s\n", "gait (1.2 m/s)", "intact", "prosth.", "ASI %",
            "Timmers I", "P", "ASI %");
+    /* the double stance as Timmers tabulates it: IP (from the intact leg onto the prosthesis:
+       from the prosthetic foot's touchdown) in the intact column, PI in the prosthetic one */
     for (k = 0; k < GAIT_N; ++k) {
-        printf("%-20s", gait_name[k]);
-        cell(g[1][k], 9);
-        cell(g[0][k], 9);
-        cell(asi(g[1][k], g[0][k]), 9);
+        const double a = k == 2 ? g[0][k] : g[1][k], b = k == 2 ? g[1][k] : g[0][k];
+        printf("%-20s", k == 2 ? "double_stance IP/PI" : gait_name[k]);
+        cell(a, 9);
+        cell(b, 9);
+        cell(asi(a, b), 9);
         cell(timmers_i[k], 9);
         cell(timmers_p[k], 9);
         cell(timmers_asi[k], 9);
@@ -287,12 +304,13 @@ static void print_gait(const walker_t *w, double g[2][GAIT_N])
     }
     for (k = 0; k < GAIT_N; ++k) {
         char name[64];
-        sprintf(name, "intact_%s", gait_name[k]);
-        summary(name, g[1][k], gait_unit[k]);
-        sprintf(name, "prosthetic_%s", gait_name[k]);
-        summary(name, g[0][k], gait_unit[k]);
+        const double a = k == 2 ? g[0][k] : g[1][k], b = k == 2 ? g[1][k] : g[0][k];
+        sprintf(name, "%s_%s", k == 2 ? "ip" : "intact", gait_name[k]);
+        summary(name, a, gait_unit[k]);
+        sprintf(name, "%s_%s", k == 2 ? "pi" : "prosthetic", gait_name[k]);
+        summary(name, b, gait_unit[k]);
         sprintf(name, "asi_%s", gait_name[k]);
-        summary(name, asi(g[1][k], g[0][k]), "%");
+        summary(name, asi(a, b), "%");
     }
 }
 

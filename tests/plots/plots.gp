@@ -212,3 +212,37 @@ set autoscale y
 unset multiplot
 set key top left
 set terminal pngcairo size 900,560 noenhanced font ",10"
+
+set output "build/plots/reflex_walker_amputee.png"
+# The transfemoral amputee walker (examples/walker.h walker_amputee: the 3R60 on the right
+# knee, a passive foot, the residual hip's three muscles; data/amputee_params.txt): a stride as a
+# stick figure, each leg's joints over its own stride against Winter 1991, the ground forces,
+# and the residual hip's and the intact leg's stimulations (Timmers Figs 5(b), F-6, F-8)
+set terminal pngcairo size 1300,1000 noenhanced font ",9"
+set multiplot layout 3, 2 title "Transfemoral amputee walker (3R60, passive foot): a stride, both legs against Winter 1991, ground forces, stimulations"
+set title "one stride from t = 10 s, every 40 ms (prosthetic leg purple, intact red)"
+set xlabel "x (m)"; set ylabel "z (m)"
+set size ratio -1
+unset key
+stick_amp(leg) = sprintf("< awk -F, 'NR > 1 && $1 >= 10 && $1 < 11.6 && (NR %% 8) == 0 { if (%d == 0) printf \"%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n\\n\", $29, $30, $2, $3, $31, $32, $33, $34, $35, $36, $37, $38, $33, $34; else printf \"%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n\\n\", $2, $3, $39, $40, $41, $42, $43, $44, $45, $46, $41, $42 }' build/examples/reflex_walker_amputee.csv", leg)
+plot stick_amp(0) using 1:2 with lines lw 1 lc 1, stick_amp(1) using 1:2 with lines lw 1 lc 7
+set size noratio
+set key top right
+ra = "build/examples/reflex_walker_amputee_stride.csv"
+set xlabel "% stride (each leg's heel strike to heel strike)"
+set title "hip flexion"; set ylabel "deg"
+plot w91 using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:2 with lines lw 2 lc 1 title "prosthetic", ra using 1:15 with lines lw 2 lc 7 title "intact"
+set title "knee flexion"
+plot w91 using 1:4 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:3 with lines lw 2 lc 1 title "prosthetic (3R60)", ra using 1:16 with lines lw 2 lc 7 title "intact"
+set title "ankle dorsiflexion"
+plot w91 using 1:6 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:4 with lines lw 2 lc 1 title "prosthetic (passive)", ra using 1:17 with lines lw 2 lc 7 title "intact"
+set title "vertical ground force"; set ylabel "N/kg"
+plot w91 using 1:20 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:6 with lines lw 2 lc 1 title "prosthetic", ra using 1:19 with lines lw 2 lc 7 title "intact"
+set title "stimulations: residual hip (solid), intact leg (dashed)"; set ylabel "stimulation"
+set yrange [0:1.05]
+plot ra using 1:12 with lines lw 2 lc 1 title "HAM, residual", ra using 1:13 with lines lw 2 lc 2 title "GLU, residual", ra using 1:14 with lines lw 2 lc 3 title "HFL, residual", \
+     ra using 1:21 with lines lw 1.5 dt 2 lc 4 title "SOL, intact", ra using 1:24 with lines lw 1.5 dt 2 lc 5 title "VAS, intact", ra using 1:27 with lines lw 1.5 dt 2 lc 6 title "HFL, intact"
+set autoscale y
+unset multiplot
+set key top left
+set terminal pngcairo size 900,560 noenhanced font ",10"
