@@ -368,7 +368,12 @@ static inline wm_status walker_check(const walker_t *w)
         !wm_isfinite(w->v_ref))
         return WM_ENONFINITE;
     for (i = 0; i < 3; ++i)
-        if (!wm_isfinite(w->pose.stance[i]) || !wm_isfinite(w->pose.swing[i])) return WM_ENONFINITE;
+        if (!wm_isfinite(w->pose.stance[i]) || !wm_isfinite(w->pose.swing[i]) ||
+            !wm_isfinite(w->stop_lo[i]) || !wm_isfinite(w->stop_hi[i]))
+            return WM_ENONFINITE;
+    if (!wm_isfinite(w->stop_k) || !wm_isfinite(w->stop_lambda)) return WM_ENONFINITE;
+    if (w->stop_k < WM_R(0.0) || w->stop_lambda < WM_R(0.0) || !(w->fly_height > w->fall_height))
+        return WM_EDOMAIN;
     if (!(w->h > WM_R(0.0)) || !(w->control_dt >= w->h) || w->control_dt > WM_R(0.002))
         return WM_EDOMAIN;
     return WM_OK;
