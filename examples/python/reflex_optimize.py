@@ -14,8 +14,9 @@ all, searched as x = (p - p_published) / scale with scale = |p_published| (at le
 per kind), so sigma0 is a relative step. Stages of growing run length (a curriculum: 5, 10,
 20 s) start each from the last stage's best.
 
-Usage: python3 examples/python/reflex_optimize.py [--pool N] [--seed K] [--quick]
-           [--stages 5:60,10:30,20:20] [--out data/walker_params.txt]
+Usage: python3 examples/python/reflex_optimize.py [--pool N] [--seed K] [--quick] [--free]
+           [--by-distance] [--amputee] [--terrains N] [--start FILE] [--sigma S]
+           [--stages 5:80,10:40,20:30] [--out data/walker_params.txt]
   (needs build/examples/reflex_walker: `make examples`; writes the best parameters with a
   header saying how they were found, and <out>_convergence.csv; --quick: two short
   generations, for make test, written to build/)
@@ -91,7 +92,7 @@ def main():
     ap.add_argument("--pool", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sigma", type=float, default=0.15)
-    ap.add_argument("--stages", default="5:60,10:30,20:20")
+    ap.add_argument("--stages", default="5:80,10:40,20:30")
     ap.add_argument("--start", default=None, help="a parameter file to start from")
     ap.add_argument("--out", default=os.path.join(ROOT, "data", "walker_params.txt"))
     ap.add_argument("--quick", action="store_true")

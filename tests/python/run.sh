@@ -2,7 +2,8 @@
 # make python-test: the Python package (python/walkmech) over both shared objects against the
 # same computations compiled in C (tests/python/test_python.py), a packed-struct build that it
 # must refuse, the README's Python example, the worked example, and the CMA-ES tooling (a
-# process pool, MPI over two ranks) (examples/python/knee_sweep.py --quick) with its figure
+# process pool, MPI over two ranks; the biped experiment and the reflex walker's optimisation,
+# --quick) (examples/python/knee_sweep.py --quick) with its figure
 # checked for curves. Runs under a python3 that has numpy and matplotlib when there is one
 # (Debian's python3-numpy and python3-matplotlib live in /usr/bin/python3, which a pyenv
 # python3 earlier in PATH does not see). Ends with "N passed, M failed".
@@ -64,6 +65,13 @@ if $py -c 'import cmaes, numpy' 2>/dev/null; then
     tail -n 1 $b/biped_quick.log | grep -q '^optimisation_wall_s = ' && ! grep -qi 'nan\|inf ' $b/biped_quick.log &&
         grep -q '^knee_rmse_tuned_deg_natural = ' $b/biped_quick.log && [ -s $b/biped_quick_gains.txt ]
     res "biped experiment (biped_experiment.py --quick)" $((st + $?))
+    # the reflex walker's CMA-ES through its cost server (ProgramCost), two short generations
+    ${MAKE:-make} -s build/examples/reflex_walker >$b/reflex_quick.build.log 2>&1 &&
+        $py examples/python/reflex_optimize.py --quick --pool 2 --by-distance >$b/reflex_quick.log 2>&1
+    st=$?
+    grep -q '^walked_20s_run_s = ' $b/reflex_quick.log && ! grep -qi 'nan\|inf ' $b/reflex_quick.log &&
+        [ -s $b/walker_params_quick.txt ]
+    res "reflex walker optimisation (reflex_optimize.py --quick)" $((st + $?))
     if command -v mpirun >/dev/null 2>&1 && $py -c 'import mpi4py' 2>/dev/null; then
         timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 $py tests/python/test_optimize.py --mpi \
             >$b/optimize_mpi.log 2>&1
