@@ -172,7 +172,7 @@ if command -v arm-none-eabi-gcc >/dev/null 2>&1 && command -v qemu-system-arm >/
         $m4 tests/m4f/startup.c tests/size/reflex_m4f.c -lm -o $d/reflex_os.elf && {
         cal=$(timeout 60 $q $d/cal.elf 2>/dev/null | awk '{ print $2 }')
         ticks=$(timeout 60 $q $d/reflex.elf 2>/dev/null | awk '{ print $2 }')
-        flash=$(arm-none-eabi-nm -S $d/reflex_os.elf | awk '$4 ~ /^wm_/ { print $2 }' | while read h; do echo $((16#$h)); done | awk '{ s += $1 } END { print s }')
+        flash=$(arm-none-eabi-nm -S $d/reflex_os.elf | awk '$4 ~ /^wm_/ { print $2 }' | while read h; do printf '%d\n' "0x$h"; done | awk '{ s += $1 } END { print s }')
         echo "$cal $ticks $flash" | awk '{ printf "reflex_m4f_instructions_both_legs = %.0f (a 1 kHz sample; goal 20,000)\n", $2 * 1e6 / $1 / 1000
             printf "reflex_m4f_flash_bytes = %d (wm_reflex_*, wm_delay_* and their helpers at -Os; goal 4096)\n", $3 }'
     }
