@@ -72,6 +72,11 @@ if $py -c 'import cmaes, numpy' 2>/dev/null; then
     grep -q '^walked_20s_run_s = ' $b/reflex_quick.log && ! grep -qi 'nan\|inf ' $b/reflex_quick.log &&
         [ -s $b/walker_params_quick.txt ]
     res "reflex walker optimisation (reflex_optimize.py --quick)" $((st + $?))
+    # deterministic for a seed: a second run (serial this time) finds the same parameters
+    grep -v '^#' $b/walker_params_quick.txt >$b/walker_params_quick.1
+    $py examples/python/reflex_optimize.py --quick --pool 1 --by-distance >$b/reflex_quick2.log 2>&1 &&
+        grep -v '^#' $b/walker_params_quick.txt | cmp -s - $b/walker_params_quick.1
+    res "reflex walker optimisation: the same seed gives the same parameters (pool and serial)" $?
     if command -v mpirun >/dev/null 2>&1 && $py -c 'import mpi4py' 2>/dev/null; then
         timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 $py tests/python/test_optimize.py --mpi \
             >$b/optimize_mpi.log 2>&1
