@@ -29,22 +29,6 @@
 static walker_work work;
 static walker_result result;
 
-/* "name value" lines (walkmech.optimize.write_parameters); the number of names set, or -1 */
-static int read_params(const char *path, walker_t *w)
-{
-    char line[256], name[64];
-    double v;
-    int found = 0;
-    FILE *f = fopen(path, "r");
-    if (!f) return -1;
-    while (fgets(line, sizeof line, f)) {
-        if (line[0] == '#' || sscanf(line, "%63s %lf", name, &v) != 2) continue;
-        found += walker_param_set_named(w, name, (wm_real)v);
-    }
-    fclose(f);
-    return found;
-}
-
 /* Terrain k of Timmers's four (sec II-F): 0 flat, 1-3 rough (wm_terrain_rough, seed k: 1 cm,
    a height a metre after the first 10 m flat), on the walker's body. */
 #define TERRAIN_TILES 64
@@ -342,7 +326,7 @@ int main(int argc, char **argv)
     }
     if (!params) params = amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
     if (!published) {
-        const int n = read_params(params, &w);
+        const int n = walker_read_params(params, &w);
         if (n < 0 && cost_duration <= 0.0 && !list) {
             fprintf(stderr, "cannot open %s (run from the repository's top folder, or pass "
                             "--published)\n", params);

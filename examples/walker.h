@@ -25,8 +25,8 @@
      walker_default, walker_check         the model and its published parameters
      walker_amputee, walker_knee_3r60     the transfemoral amputee: the 3R60 on the right knee
                                           (its stance switch), a passive foot, the residual hip
-     walker_params_count/_get/_set/_name, walker_param_set_named
-                                          the optimised parameters as a flat vector
+     walker_params_count/_get/_set/_name, walker_param_set_named, walker_read_params
+                                          the optimised parameters as a flat vector, a file
      walker_init                          the initial state from the initial pose
      walker_run                           a run: RK4, the controller, gait events and metrics
      walker_cost                          Timmers eq 3 from a run's result
@@ -41,6 +41,7 @@
 #include "../prosthesis.h"
 #include "../muscle.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #define WALKER_MUSCLES WM_REFLEX_MUSCLES
@@ -122,6 +123,7 @@ typedef struct walker_work {
     wm_reflex_state reflex[2];
     wm_real tau[WM_BIPED_GENERATORS];  /* muscles and stops, the generators' senses */
     wm_real stop[WM_BIPED_GENERATORS]; /* the stops' share */
+    wm_muscle_rate rate[2][WALKER_MUSCLES]; /* each muscle's at the last evaluation */
     wm_real stim[2][WALKER_MUSCLES];
     wm_real rk[WM_RK4_WORK_LEN(WALKER_STATES)];
     const walker_t *model;
@@ -467,6 +469,23 @@ static inline wm_real walker_mass(const walker_t *w)
            b->shank[1].mass + b->foot[1].mass;
 }
 
+/* Reads "name value" lines (walkmech.optimize.write_parameters; '#' lines are comments) into w:
+   the number of names set, or -1 if the file does not open. */
+static inline int walker_read_params(const char *path, walker_t *w)
+{
+    char line[256], name[64];
+    double v;
+    int found = 0;
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || sscanf(line, "%63s %lf", name, &v) != 2) continue;
+        found += walker_param_set_named(w, name, WM_CAST(wm_real, v));
+    }
+    fclose(f);
+    return found;
+}
+
 /* ---- the dynamics ---- */
 /* The leg's joint angles in muscle.h's sense (hip extension, knee flexion, ankle
    plantarflexion) and their rates, from the biped's generator coordinates. */
@@ -522,9 +541,11 @@ static inline wm_real walker_stop_torque_(const walker_t *w, int j, wm_real q, w
 }
 
 /* The right-hand side: the muscles' torques on the biped, the biped, the muscles' states. */
-static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+/* One evaluation at (t, y): each muscle's rate (kept in k->rate for the sensors), the muscles'
+   and the stops' torques on the biped, dy, and the biped's outputs (out may be NULL). */
+static inline wm_status walker_eval_(walker_work *k, wm_real t, const wm_real *y, wm_real *dy,
+                                     wm_biped_out *out)
 {
-    walker_work *k = WM_CAST(walker_work *, ctx);
     const walker_t *w = k->model;
     int leg, i, j;
     for (j = 0; j < WM_BIPED_GENERATORS; ++j) k->tau[j] = WM_R(0.0);
@@ -537,6 +558,7 @@ static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, vo
             const int s = leg * WALKER_MUSCLES + i;
             wm_status st = walker_muscle_(w, leg, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
             if (st != WM_OK) return st;
+            k->rate[leg][i] = r;
             for (j = 0; j < 3; ++j) tj[j] += tm[j];
             dy[WALKER_LCE + s] = r.l_ce_dot;
             dy[WALKER_ACT + s] = w->present[leg][i] ? wm_muscle_activation_rate(&w->shape, y[WALKER_ACT + s],
@@ -556,30 +578,36 @@ static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, vo
         /* a passive ankle-foot: spring and damper about dorsiflexion 0 */
         k->tau[3 * leg + 2] += w->ankle_k[leg] * phi[WM_JOINT_ANKLE] + w->ankle_c[leg] * rate[WM_JOINT_ANKLE];
     }
-    return wm_biped_eval(&k->sim, t, y, dy, NULL);
+    return wm_biped_eval(&k->sim, t, y, dy, out);
+}
+
+/* The right-hand side for the stepper. */
+static inline wm_status walker_rhs_(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    return walker_eval_(WM_CAST(walker_work *, ctx), t, y, dy, NULL);
 }
 
 /* The sensors of leg `leg` for the reflex controller, and the muscles' metabolic rate (W). */
-static inline wm_real walker_sensors_(const walker_t *w, const wm_real *y, const wm_biped_out *o,
-                               const wm_real stim[WALKER_MUSCLES], int leg, wm_reflex_in *in)
+/* The sensors from the evaluation walker_eval_ made at (t, y) (its muscle rates k->rate and
+   the biped's outputs o). */
+static inline wm_real walker_sensors_(const walker_work *k, const wm_real *y, const wm_biped_out *o,
+                                      const wm_real stim[WALKER_MUSCLES], int leg, wm_reflex_in *in)
 {
+    const walker_t *w = k->model;
     wm_real phi[3], rate[3], e = WM_R(0.0);
     int i;
     walker_angles_(y, leg, phi, rate);
     for (i = 0; i < WALKER_MUSCLES; ++i) {
-        wm_muscle_rate r;
-        wm_real tm[3];
         const int s = leg * WALKER_MUSCLES + i;
         if (!w->present[leg][i]) {
             in->force[i] = WM_R(0.0);
             in->length[i] = WM_R(1.0);
             continue;
         }
-        (void)walker_muscle_(w, leg, i, phi, y[WALKER_LCE + s], y[WALKER_ACT + s], &r, tm);
-        in->force[i] = r.f_mtu / w->muscle[leg][i].f_max;
+        in->force[i] = k->rate[leg][i].f_mtu / w->muscle[leg][i].f_max;
         in->length[i] = y[WALKER_LCE + s] / w->muscle[leg][i].l_opt;
         e += wm_muscle_metabolic_rate_with(&w->metabolic, &w->muscle[leg][i], stim[i],
-                                           y[WALKER_ACT + s], &r).total;
+                                           y[WALKER_ACT + s], &k->rate[leg][i]).total;
     }
     in->knee = phi[WM_JOINT_KNEE];
     in->knee_rate = rate[WM_JOINT_KNEE];
@@ -668,11 +696,10 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
     n_steps = WM_CAST(int, duration / (w->h * WM_CAST(wm_real, steps_per_control)) + WM_R(0.5));
     x0 = y[0];
     /* the controller's first sample: the delays seeded with the initial sensors */
-    if ((st = walker_rhs_(t, y, k->rk, k)) != WM_OK) return res->status = st; /* the torques */
-    if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) return res->status = st;
+    if ((st = walker_eval_(k, t, y, k->rk, &o)) != WM_OK) return res->status = st;
     for (leg = 0; leg < 2; ++leg) {
         for (i = 0; i < WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex[leg].s0;
-        (void)walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
+        (void)walker_sensors_(k, y, &o, k->stim[leg], leg, &in[leg]);
         if ((st = wm_reflex_init(&w->reflex[leg], w->control_dt, &in[leg], &k->reflex[leg])) != WM_OK)
             return res->status = st;
         down[leg] = in[leg].contact;
@@ -683,10 +710,9 @@ static inline wm_status walker_run(const walker_t *w, const wm_real *y0, wm_real
         const wm_real dtc = w->h * WM_CAST(wm_real, steps_per_control);
         wm_real p_met = WM_R(0.0);
         /* the controller: sensors at t, stimulations held until the next sample */
-        if ((st = walker_rhs_(t, y, k->rk, k)) != WM_OK) break; /* the muscles' torques at t */
-        if ((st = wm_biped_eval(&k->sim, t, y, NULL, &o)) != WM_OK) break;
+        if ((st = walker_eval_(k, t, y, k->rk, &o)) != WM_OK) break; /* torques, outputs at t */
         for (leg = 0; leg < 2; ++leg) {
-            p_met += walker_sensors_(w, y, &o, k->stim[leg], leg, &in[leg]);
+            p_met += walker_sensors_(k, y, &o, k->stim[leg], leg, &in[leg]);
             if ((st = wm_reflex_step(&w->reflex[leg], &k->reflex[leg], &in[leg], k->stim[leg])) != WM_OK)
                 break;
         }

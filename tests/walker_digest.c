@@ -15,17 +15,10 @@ static walker_result result;
 int main(int argc, char **argv)
 {
     walker_t w = walker_default();
-    char line[256], name[64];
-    double v, seconds = argc > 1 ? atof(argv[1]) : 2.0;
-    FILE *f = fopen("data/walker_params.txt", "r");
+    const double seconds = argc > 1 ? atof(argv[1]) : 2.0;
     unsigned long long h = 1469598103934665603ull; /* FNV-1a over the state's bytes */
     size_t i;
-    if (f) {
-        while (fgets(line, sizeof line, f))
-            if (line[0] != '#' && sscanf(line, "%63s %lf", name, &v) == 2)
-                (void)walker_param_set_named(&w, name, v);
-        fclose(f);
-    }
+    (void)walker_read_params("data/walker_params.txt", &w); /* absent: the published set */
     (void)walker_run(&w, NULL, seconds, &work, &result, NULL, NULL);
     for (i = 0; i < sizeof result.y; ++i) {
         h ^= ((const unsigned char *)result.y)[i];
