@@ -2,14 +2,15 @@
 #   add_subdirectory(walkmech) or FetchContent, then target_link_libraries(app walkmech::walkmech);
 #   cmake --install puts the headers in include/walkmech/, the package in share/walkmech/cmake
 #   (find_package(walkmech)), walkmech.pc in share/pkgconfig and LICENSE in share/doc/walkmech.
-# Consumers include "walkmech.h", "prosthesis.h", "muscle.h", "cmg.h". The tests are `make test`.
+# Consumers include "walkmech.h", "prosthesis.h", "muscle.h", "cmg.h", "bodies.h" (headers.txt,
+# the one list of them). The tests are `make test`.
 cmake_minimum_required(VERSION 3.14)
 project(walkmech VERSION 0.1.0 LANGUAGES C)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(WALKMECH_HEADERS walkmech.h prosthesis.h muscle.h cmg.h)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/headers.txt WALKMECH_HEADERS) # the one list of headers
 
 add_library(walkmech INTERFACE)
 add_library(walkmech::walkmech ALIAS walkmech)

@@ -12,7 +12,9 @@ RV_CC    ?= riscv64-unknown-elf-gcc
 QEMU_ARM ?= qemu-system-arm
 PREFIX   ?= /usr/local
 
-HEADERS  := walkmech.h prosthesis.h muscle.h cmg.h
+# the library's headers, core first: headers.txt is the one list (Makefile, CMake, coverage,
+# fuzzing, the FFI generator; make arduino-test checks the Arduino and PlatformIO metadata)
+HEADERS  := $(shell cat headers.txt)
 TESTS    := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c))
 EXAMPLES := $(patsubst examples/%.c,%,$(wildcard examples/*.c))
 FLAGSHIP ?= test_platform
@@ -22,7 +24,7 @@ WARN     := -Wall -Wextra -Wpedantic -Werror
 FLOATW   := -DWM_FLOAT -Wdouble-promotion -Wfloat-conversion -Wconversion
 M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
-DEPS     := $(HEADERS) tests/check.h examples/walker.h
+DEPS     := $(HEADERS) tests/check.h examples/walker_params.h
 
 .PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example arduino-test python-test clean
 .SUFFIXES:
@@ -77,7 +79,7 @@ headers-check: build/walkmech_so.c
 	 echo "stack: every function within 1024 bytes at -O0, double and float: ok"
 
 # ---- examples ----
-build/examples/%: examples/%.c $(HEADERS) examples/walker.h examples/winter.h
+build/examples/%: examples/%.c $(HEADERS) examples/walker_params.h examples/winter.h
 	@mkdir -p $(@D)
 	$(GCC) $(STD) -O2 $(WARN) -I. $< -o $@ -lm
 
@@ -156,7 +158,7 @@ build/libwalkmech_float.so: build/walkmech_ffi.c
 FUZZ_SECONDS ?= 60
 # extra libFuzzer flags: make test passes a fixed seed and run count so that CI is repeatable
 FUZZ_FLAGS ?=
-FUZZERS := walkmech prosthesis muscle cmg
+FUZZERS := $(basename $(HEADERS))
 fuzz:
 	@fail=0; for h in $(FUZZERS); do \
 	  mkdir -p build/fuzz/$$h/corpus && cp tests/fuzz/corpus/$$h/* build/fuzz/$$h/corpus/ && \

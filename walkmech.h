@@ -7,7 +7,9 @@
    configuration (real type, math wrappers, linkage), status codes, planar geometry, a
    fixed-step RK4 stepper with zero-crossing event location, spring / damper / friction /
    contact laws with their partial derivatives, a PD torque law, and the WalkMECH device
-   elements. The modules prosthesis.h, muscle.h and cmg.h include this file.
+   elements. The modules prosthesis.h, muscle.h and cmg.h include this file; bodies.h, the
+   whole bodies that combine the modules, includes those three. Three floors, no arrow up:
+   core (walkmech.h), modules (prosthesis.h, muscle.h, cmg.h), whole bodies (bodies.h).
 
    CONFIGURATION (define before the first #include)
      WM_FLOAT            wm_real is float (default double). Literals go through WM_R(x).
@@ -95,7 +97,7 @@
      *_default, *_check                 every parameter struct: a default with its source stated,
                                         a check that rejects NaN in every field
      wm_walkmech_*                      WalkMECH's C2, C3, CL, slider logic and heel/toe
-                                        contact (Unal sec III); the leg is in prosthesis.h
+                                        contact (Unal sec III); the leg is in bodies.h
 
    EXAMPLE
      #define WM_FLOAT
@@ -326,7 +328,7 @@ WM_API wm_real wm_time_diff(wm_time a, wm_time b);
      - two crossings inside one sample interval cancel and are not seen; an odd number inside
        one interval reports one of them (the located root), not necessarily the first;
      - a guard that only touches zero (a double root) never changes sign and is not an event:
-       build guards from distinct factors (see the WalkMECH slider guard in prosthesis.h);
+       build guards from distinct factors (see the WalkMECH slider guard in bodies.h);
      - the located time is within event_tol of the root, or at the resolution of the time
        offset inside the step when event_tol is finer than that (float builds).
    ------------------------------------------------------------------------------------------- */

@@ -20,7 +20,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "prosthesis.h"
+#include "bodies.h"
 #include "winter.h"
 
 #define N_SAMPLES 40

@@ -21,7 +21,7 @@
           reflex_walker --list [--published]          the parameters, "name value" a line
           reflex_walker --cost S [--amputee] [--by-distance] [--terrains N] [--params FILE]
                         the optimiser's server:
-                        reads parameter vectors (WALKER_PARAMS numbers a line, on stdin),
+                        reads parameter vectors (WM_WALKER_PARAMS numbers a line, on stdin),
                         answers each with the cost of an S-second run (Timmers eq 3, or its
                         variant by distance), the walked time and the distance
    Ends with summary lines `name = value unit`. */
@@ -31,17 +31,17 @@
 #include <math.h>
 #include <time.h>
 
-#include "walker.h"
+#include "walker_params.h"
 #include "winter.h"
 
-static walker_work work;
-static walker_result result;
+static wm_walker_work work;
+static wm_walker_result result;
 
 /* Terrain k of Timmers's four (sec II-F): 0 flat, 1-3 rough (wm_terrain_rough, seed k: 1 cm,
    a height a metre after the first 10 m flat), on the walker's body. */
 #define TERRAIN_TILES 64
 static wm_real terrain[4][TERRAIN_TILES];
-static void set_terrain(walker_t *w, int k)
+static void set_terrain(wm_walker_t *w, int k)
 {
     if (k <= 0) {
         w->body.terrain = NULL;
@@ -57,13 +57,13 @@ static void set_terrain(walker_t *w, int k)
 /* The --cost server: one line of parameters in, "cost walked_s distance_m" out; with
    n_terrains > 1 the cost is the mean over Timmers's terrains 0 .. n_terrains - 1 and the walked
    time and distance the least. */
-static int serve_costs(const walker_t *base, double duration, int by_distance, int n_terrains)
+static int serve_costs(const wm_walker_t *base, double duration, int by_distance, int n_terrains)
 {
     char line[4096];
     while (fgets(line, sizeof line, stdin)) {
-        walker_t w = *base;
-        wm_real p[WALKER_PARAMS_MAX];
-        const int n = walker_params_count(base);
+        wm_walker_t w = *base;
+        wm_real p[WM_WALKER_PARAMS_MAX];
+        const int n = wm_walker_params_count(base);
         char *s = line, *end;
         int i;
         for (i = 0; i < n; ++i, s = end) {
@@ -73,16 +73,16 @@ static int serve_costs(const walker_t *base, double duration, int by_distance, i
         if (i < n) {
             printf("nan 0\n");
         } else {
-            walker_params_set(&w, p);
-            if (walker_check(&w) != WM_OK) {
+            wm_walker_params_set(&w, p);
+            if (wm_walker_check(&w) != WM_OK) {
                 printf("%.17g 0 0\n", 1e7);
             } else {
                 double cost = 0.0, walked = 1e300, dist = 1e300;
                 int k;
                 for (k = 0; k < n_terrains; ++k) {
                     set_terrain(&w, k);
-                    (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, NULL, NULL);
-                    cost += (double)walker_cost(&w, &result, (wm_real)duration, by_distance) / n_terrains;
+                    (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, NULL, NULL);
+                    cost += (double)wm_walker_cost(&w, &result, (wm_real)duration, by_distance) / n_terrains;
                     if ((double)result.t_end < walked) walked = (double)result.t_end;
                     if ((double)result.distance < dist) dist = (double)result.distance;
                 }
@@ -102,12 +102,12 @@ typedef struct log_ctx {
 /* Every control sample of each leg, for the stride averages: hip, knee, ankle (deg), the ground
    force (N/kg, forward and vertical), the ankle's rate, the seven stimulations. */
 #define LOG_MAX 60000
-#define LOG_COLS (6 + WALKER_MUSCLES)
+#define LOG_COLS (6 + WM_WALKER_MUSCLES)
 static double log_t[LOG_MAX], log_x[2][LOG_COLS][LOG_MAX];
 static int log_n;
 
 static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
-                    const wm_real stim[2][WALKER_MUSCLES])
+                    const wm_real stim[2][WM_WALKER_MUSCLES])
 {
     log_ctx *c = (log_ctx *)ctx;
     int i;
@@ -122,7 +122,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
             log_x[leg][3][log_n] = (double)(o->grf[leg].x / o->mass);
             log_x[leg][4][log_n] = (double)(o->grf[leg].z / o->mass);
             log_x[leg][5][log_n] = (double)(o->joint_rate[3 * leg + 2]);
-            for (i = 0; i < WALKER_MUSCLES; ++i) log_x[leg][6 + i][log_n] = (double)stim[leg][i];
+            for (i = 0; i < WM_WALKER_MUSCLES; ++i) log_x[leg][6 + i][log_n] = (double)stim[leg][i];
         }
         ++log_n;
     }
@@ -134,8 +134,8 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
         for (i = 0; i < 6; ++i) fprintf(c->csv, ",%.3f", (double)(o->joint[i] / WM_DEG));
         for (i = 0; i < 2; ++i)
             fprintf(c->csv, ",%.2f,%.2f", (double)o->grf[i].x, (double)o->grf[i].z);
-        for (i = 0; i < 2 * WALKER_MUSCLES; ++i)
-            fprintf(c->csv, ",%.4f", (double)stim[i / WALKER_MUSCLES][i % WALKER_MUSCLES]);
+        for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i)
+            fprintf(c->csv, ",%.4f", (double)stim[i / WM_WALKER_MUSCLES][i % WM_WALKER_MUSCLES]);
         fprintf(c->csv, ",%.4f,%.4f", (double)top.x, (double)top.z);
         for (i = 0; i < 2; ++i) {
             const wm_vec2 knee = wm_mb_point(work.eval.kin, 3 * i + 2, wm_vec2_make(0, 0), NULL);
@@ -154,7 +154,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
 /* Each leg's strides from its third touchdown on (its own heel strike to heel strike), each
    resampled onto 0..100 % in 2 % steps (wm_gait_resample) and averaged: "<out>_stride.csv",
    the right leg's columns, then the left's. Returns the right leg's strides averaged. */
-static int stride_average(const walker_result *r, const char *out)
+static int stride_average(const wm_walker_result *r, const char *out)
 {
     static wm_real t[LOG_MAX], x[LOG_MAX];
     static double mean[2][LOG_COLS][51];
@@ -183,7 +183,7 @@ static int stride_average(const walker_result *r, const char *out)
         const char *l = leg ? "L" : "R";
         fprintf(f, ",hip_deg_%s,knee_deg_%s,ankle_deg_%s,grf_forward_%s,grf_vertical_%s,ankle_rate_%s",
                 l, l, l, l, l, l);
-        for (c = 0; c < WALKER_MUSCLES; ++c) fprintf(f, ",stim_%s_%s", walker_muscle_name(c), l);
+        for (c = 0; c < WM_WALKER_MUSCLES; ++c) fprintf(f, ",stim_%s_%s", wm_walker_muscle_name(c), l);
     }
     fprintf(f, "\n");
     for (k = 0; k < 51; ++k) {
@@ -200,7 +200,7 @@ static int stride_average(const walker_result *r, const char *out)
    first four): stance, swing, double stance (from this leg's touchdown), step time, step
    length, peak ankle power, braking, propelling and vertical impulses. NAN where too few. */
 #define GAIT_N 9
-static void gait_summary(const walker_result *r, double out[2][GAIT_N])
+static void gait_summary(const wm_walker_result *r, double out[2][GAIT_N])
 {
     const int skip = 2; /* strides a leg: four steps */
     int leg, i, k;
@@ -262,7 +262,7 @@ static double asi(double left, double right)
     return wm_gait_asi((wm_real)left, (wm_real)right, &a) == WM_OK ? (double)a : (double)NAN;
 }
 
-static void print_gait(const walker_t *w, double g[2][GAIT_N])
+static void print_gait(const wm_walker_t *w, double g[2][GAIT_N])
 {
     int k;
     if (!w->amputee) {
@@ -318,10 +318,10 @@ typedef struct trip_ctx {
 
 /* The left ball's path (to place the obstacle) and, with a CSV, the gimbal each sample. */
 static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
-                         const wm_real stim[2][WALKER_MUSCLES])
+                         const wm_real stim[2][WM_WALKER_MUSCLES])
 {
     const trip_ctx *c = (const trip_ctx *)ctx;
-    const walker_gimbal *g = &work.gimbal;
+    const wm_walker_gimbal *g = &work.gimbal;
     const wm_vec2 ball = wm_mb_point(work.eval.kin, 6, work.model->body.contact[1], NULL);
     (void)stim;
     if (trip_n < TRIP_MAX) {
@@ -343,17 +343,17 @@ static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_
 }
 
 /* One run with the obstacle (fall control on or off); prints its line; 1 if it walked on. */
-static int trip_run(const walker_t *base, double duration, int fall_control, const char *csv_path,
+static int trip_run(const wm_walker_t *base, double duration, int fall_control, const char *csv_path,
                     const char *label)
 {
-    walker_t w = *base;
+    wm_walker_t w = *base;
     trip_ctx c = {NULL};
     w.cmg.fall_control = fall_control;
     if (csv_path && (c.csv = fopen(csv_path, "w")))
         fprintf(c.csv, "t,x,z,trunk_deg,gamma_deg,gamma_dot,tau_gm,tau_ap,mode,fz_R,fz_L,fx_R,fx_L,"
                        "trip_mag,dH,obstacle_N\n");
     trip_n = 0;
-    (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, trip_observe, &c);
+    (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, trip_observe, &c);
     if (c.csv) fclose(c.csv);
     trip_simulated += (double)result.t_end;
     printf("  %-22s collision %6.3f s  detected %6.3f s  %s at %6.3f s (hips at %.3f m, trunk %.0f deg)  "
@@ -370,14 +370,14 @@ static int trip_run(const walker_t *base, double duration, int fall_control, con
    run. */
 static double trip_clear = 0.03; /* the box's top over the ball's height then, m (--trip-clear) */
 
-static int place_obstacle(walker_t *w, double t_trip, double phase)
+static int place_obstacle(wm_walker_t *w, double t_trip, double phase)
 {
-    walker_t probe = *w;
+    wm_walker_t probe = *w;
     trip_ctx c = {NULL};
     int i, n;
     probe.obstacle.height = WM_R(0.0);
     trip_n = 0;
-    (void)walker_run(&probe, NULL, (wm_real)(t_trip + 3.0), &work, &result, trip_observe, &c);
+    (void)wm_walker_run(&probe, NULL, (wm_real)(t_trip + 3.0), &work, &result, trip_observe, &c);
     trip_simulated += (double)result.t_end;
     for (n = 0; n < result.n_lo[1] && (double)result.lo[1][n] < t_trip; ++n) {}
     for (i = 0; i < result.n_td[1] && result.td[1][i] <= (n < result.n_lo[1] ? result.lo[1][n] : 1e9); ++i) {}
@@ -400,7 +400,7 @@ static int place_obstacle(walker_t *w, double t_trip, double phase)
 /* The case study: the walk controller's parasitic torque over a run without an obstacle, then
    the trip with and without the fall controller; --trip-scan: strides and phases, counting
    the recoveries. */
-static int trip_study(walker_t *w, double t_trip, double phase, int scan, const char *csv_path)
+static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, const char *csv_path)
 {
     const double after = 5.0;
     int with, without;
@@ -414,7 +414,7 @@ static int trip_study(walker_t *w, double t_trip, double phase, int scan, const 
         printf("trip scan: 6 strides from %.1f s x 4 phases of the intact leg's swing\n", t_trip);
         for (k = 0; k < 6; ++k)
             for (j = 0; j < 4; ++j) {
-                walker_t v = *w;
+                wm_walker_t v = *w;
                 const double t0 = t_trip + 1.3 * k;
                 if (!place_obstacle(&v, t0, phases[j])) continue;
                 ++n;
@@ -450,9 +450,7 @@ static int trip_study(walker_t *w, double t_trip, double phase, int scan, const 
 
 int main(int argc, char **argv)
 {
-    static wm_knee_t knee;
-    static walker_3r60_t r3r60;
-    walker_t w = walker_default();
+    static wm_walker_t w;
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
     int i, published = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, strides, n_terrains = 1, terrain_k = 0;
@@ -461,6 +459,7 @@ int main(int argc, char **argv)
     int y_right = 0;
     log_ctx lc = {NULL, 0};
     clock_t c0;
+    (void)wm_walker_default(&w);
     for (i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--params") && i + 1 < argc) params = argv[++i];
         else if (!strcmp(argv[i], "--published")) published = 1;
@@ -481,30 +480,25 @@ int main(int argc, char **argv)
         else csv_path = argv[i];
     }
     if (amputee) {
-        knee = walker_knee_3r60(&r3r60);
-        walker_amputee(&w, &knee, &r3r60);
-        if (cmg) walker_add_cmg(&w);
+        (void)wm_walker_amputee(&w);
+        if (cmg) (void)wm_walker_add_cmg(&w);
         if (cmg && trip_threshold > 0.0) w.cmg.trip.threshold = (wm_real)trip_threshold;
         w.cmg.y_right = y_right;
     }
     if (!params)
         params = cmg ? "data/amputee_cmg_params.txt" : amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
     if (!published) {
-        const int n = walker_read_params(params, &w);
-        if (n < 0 && cost_duration <= 0.0 && !list) {
-            fprintf(stderr, "cannot open %s (run from the repository's top folder, or pass "
-                            "--published)\n", params);
-            return 1;
-        }
-        if (cost_duration <= 0.0 && !list) printf("parameters: %s (%d of %d set)\n", params, n, walker_params_count(&w));
+        const int n = walker_params_read(params, &w);
+        if (n < 0) return 1;
+        if (cost_duration <= 0.0 && !list) printf("parameters: %s (%d of %d set)\n", params, n, wm_walker_params_count(&w));
     } else if (!list && cost_duration <= 0.0) {
         printf("parameters: Geyer's published set (wm_reflex_default, nms_model_MechInit)\n");
     }
     if (cost_duration > 0.0) return serve_costs(&w, cost_duration, by_distance, n_terrains);
     if (list) {
-        wm_real p[WALKER_PARAMS_MAX];
-        walker_params_get(&w, p);
-        for (i = 0; i < walker_params_count(&w); ++i) printf("%s %.17g\n", walker_param_name(i), (double)p[i]);
+        wm_real p[WM_WALKER_PARAMS_MAX];
+        wm_walker_params_get(&w, p);
+        for (i = 0; i < wm_walker_params_count(&w); ++i) printf("%s %.17g\n", wm_walker_param_name(i), (double)p[i]);
         return 0;
     }
     if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path);
@@ -513,9 +507,9 @@ int main(int argc, char **argv)
         if (lc.csv) {
             fprintf(lc.csv, "t,x,z,trunk_deg,hip_R,knee_R,ankle_R,hip_L,knee_L,ankle_L,"
                             "fx_R,fz_R,fx_L,fz_L");
-            for (i = 0; i < 2 * WALKER_MUSCLES; ++i)
-                fprintf(lc.csv, ",stim_%s_%s", i < WALKER_MUSCLES ? "R" : "L",
-                        walker_muscle_name(i % WALKER_MUSCLES));
+            for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i)
+                fprintf(lc.csv, ",stim_%s_%s", i < WM_WALKER_MUSCLES ? "R" : "L",
+                        wm_walker_muscle_name(i % WM_WALKER_MUSCLES));
             fprintf(lc.csv, ",top_x,top_z,knee_R_x,knee_R_z,ankle_R_x,ankle_R_z,heel_R_x,heel_R_z,"
                             "ball_R_x,ball_R_z,knee_L_x,knee_L_z,ankle_L_x,ankle_L_z,heel_L_x,"
                             "heel_L_z,ball_L_x,ball_L_z\n");
@@ -528,12 +522,12 @@ int main(int argc, char **argv)
     set_terrain(&w, terrain_k);
     if (terrain_k) printf("terrain: rough %d (1 cm, flat for 10 m)\n", terrain_k);
     c0 = clock();
-    (void)walker_run(&w, NULL, (wm_real)duration, &work, &result, observe, &lc);
+    (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, observe, &lc);
     wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
     if (lc.csv) fclose(lc.csv);
     gait_summary(&result, gait);
     strides = csv_path ? stride_average(&result, csv_path) : 0;
-    mass = (double)walker_mass(&w);
+    mass = (double)wm_walker_mass(&w);
     printf("\n%s after %.2f s (%d and %d steps), status %d\n",
            result.fell ? "fell" : "walking", (double)result.t_end, result.n_td[0], result.n_td[1],
            (int)result.status);
@@ -548,7 +542,7 @@ int main(int argc, char **argv)
     if (result.distance > 0)
         printf("cost_of_transport = %.4f J/(kg m)\n",
                (double)result.metabolic / (mass * (double)result.distance));
-    printf("cost_eq3 = %.6g\n", (double)walker_cost(&w, &result, (wm_real)duration, 0));
+    printf("cost_eq3 = %.6g\n", (double)wm_walker_cost(&w, &result, (wm_real)duration, 0));
     printf("peak_grf_bw = %.3f BW\n", (double)result.peak_force_bw);
     if (w.cmg.on) { /* the walk controller alone (no obstacle): its parasitic torque */
         printf("cmg_tau_ap_walk_peak = %.4f N m (planar: D-8's -w_z is 0 and D-7 cancels the rest)\n",

@@ -39,7 +39,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "prosthesis.h"
+#include "bodies.h"
 #include "winter.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */

@@ -36,7 +36,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "prosthesis.h"
+#include "bodies.h"
 #include "winter.h"
 
 #define ERR_ATOL 1e-4 /* the error-controlled run's tolerances: m, rad, m/s, rad/s, J */

@@ -14,7 +14,7 @@ The parser reads the headers' own style (one `typedef struct name { ... } name;`
 `typedef enum name { ... } name;`, prototypes starting with WM_API); names ending in `_` are
 private and skipped. A declaration it cannot read stops the generation with its text.
 
-Usage: python3 python/gen_ffi.py out.c walkmech.h prosthesis.h muscle.h cmg.h
+Usage: python3 python/gen_ffi.py out.c $(cat headers.txt)
 """
 import re
 import sys
@@ -40,11 +40,11 @@ def normalise_type(t):
 
 def parameter_type(p):
     """The type of one parameter declaration, its name removed ('const wm_real *y' ->
-    'const wm_real *'; 'wm_real y[2]' -> 'wm_real *')."""
+    'const wm_real *'; 'wm_real y[2]' and 'wm_real s[2][7]' -> 'wm_real *')."""
     p = p.strip()
     if p in ("", "void"):
         return None
-    m = re.match(r"^(.*?)(%s)\s*(\[[^\]]*\])?$" % IDENT, p)
+    m = re.match(r"^(.*?)(%s)\s*((?:\[[^\]]*\])*)$" % IDENT, p)
     if not m or not m.group(1).strip():
         raise SystemExit("gen_ffi: cannot read parameter %r" % p)
     t = m.group(1)

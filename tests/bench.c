@@ -12,10 +12,7 @@
 #include <gsl/gsl_odeiv2.h>
 #endif
 
-#include "../cmg.h"
-#include "../muscle.h"
-#include "../prosthesis.h"
-#include "../examples/walker.h"
+#include "../bodies.h"
 
 static volatile double sink;
 static double final_state[2]; /* the swing leg's last state: `bench NAME COUNT print` shows it */
@@ -432,15 +429,16 @@ static double b_reflex_step(long n)
     return (double)sum;
 }
 
-/* n RK4 steps of 0.1 ms of the reflex walker (examples/walker.h: the biped, 14 muscles, Geyer's
+/* n RK4 steps of 0.1 ms of the reflex walker (bodies.h: the biped, 14 muscles, Geyer's
    contact and stops) from Geyer's initial pose, its reflex controller every 10 steps (1 kHz):
-   walker_run for n / 10 control periods */
+   wm_walker_run for n / 10 control periods */
 static double b_walker_step(long n)
 {
-    static walker_work w;
-    static walker_result r;
-    const walker_t m = walker_default();
-    (void)walker_run(&m, NULL, WM_R(1e-4) * (wm_real)n, &w, &r, NULL, NULL);
+    static wm_walker_work w;
+    static wm_walker_result r;
+    static wm_walker_t m;
+    (void)wm_walker_default(&m);
+    (void)wm_walker_run(&m, NULL, WM_R(1e-4) * (wm_real)n, &w, &r, NULL, NULL);
     return (double)r.y[0];
 }
 

@@ -5,7 +5,7 @@
 # the closing `branch_coverage_pct = X` over all headers. Used by `make coverage`.
 set -eu
 GCC=${GCC:-gcc}
-HEADERS=${HEADERS:-walkmech.h prosthesis.h muscle.h cmg.h}
+HEADERS=${HEADERS:-$(cat headers.txt)}
 dir=build/coverage
 rm -rf "$dir" && mkdir -p "$dir"
 for src in tests/test_*.c; do

@@ -8,7 +8,7 @@
    DISPLACEMENT condition's drives against the FORCE condition's at a perfect track. */
 #include <string.h>
 
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 
 /* ---- a motor on a flywheel: y = (i, omega), voltage fixed ---- */

@@ -6,7 +6,7 @@
    the interface the books close too; external loads (a push and a couple) move the centre of
    mass by the momentum theorem and their power closes the books; eq 5's tracking cost by hand;
    the statuses. */
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 
 static wm_biped_tracking tracking;

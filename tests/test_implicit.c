@@ -9,7 +9,7 @@
 #include <float.h>
 #include <string.h>
 
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 
 #define GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2), Verwer et al. 1999 */

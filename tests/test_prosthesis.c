@@ -1,7 +1,7 @@
 /* Tests of prosthesis.h: leg dynamics against identities (inverse then forward dynamics, energy
    conservation, a locked knee's pendulum period, Jacobians by finite differences), the knees at
    hand-computed points from the sources' tables, and every metric on hand-made series. */
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 #include "winter_natural.h"
 

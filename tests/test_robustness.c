@@ -9,7 +9,7 @@
 
 #include "../cmg.h"
 #include "../muscle.h"
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 
 /* ---- generic field poking ---- */

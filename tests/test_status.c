@@ -7,7 +7,7 @@
 
 #include "../cmg.h"
 #include "../muscle.h"
-#include "../prosthesis.h"
+#include "../bodies.h"
 #include "check.h"
 
 #define NaN WM_R(NAN)

@@ -1,24 +1,40 @@
-/* Tests of the reflex walker (examples/walker.h): Geyer's attachments in the library's angles
+/* Tests of the reflex walker (bodies.h): Geyer's attachments in the library's angles
    (the lengths and arms his files give, converted by hand), his torque r(phi) F, his stops'
    law, Timmers eq 3 by hand, the parameter vector's round trip, a rerun that is bitwise the
    same, and the checks; the CMG case study: a leg's points against the multibody's, the
    obstacle's faces by hand, the CMG's torque conserving the angular momentum it exchanges
    with the body, the walk controller neutral in the plane, the new fields' checks; standing:
    the reflexes alone fall, with the standing-balance reflex the shipped gains stand 5 s. */
-#include "../examples/walker.h"
+#include "../examples/walker_params.h"
 #include "check.h"
 
 #include <string.h>
 
-static walker_work work_a, work_b;
-static walker_result res_a, res_b;
+static wm_walker_work work_a, work_b;
+static wm_walker_result res_a, res_b;
+
+/* Geyer's published walker (wm_walker_default fills in place). */
+static wm_walker_t published(void)
+{
+    wm_walker_t w;
+    CHECK_EQ_INT(wm_walker_default(&w), WM_OK);
+    return w;
+}
+
+/* Timmers's amputee on the published walker. */
+static wm_walker_t amputee(void)
+{
+    wm_walker_t w = published();
+    CHECK_EQ_INT(wm_walker_amputee(&w), WM_OK);
+    return w;
+}
 
 static void test_geometry(void)
 {
-    const walker_t w = walker_default();
+    const wm_walker_t w = published();
     wm_real phi[3] = {WM_R(0.0), WM_R(0.0), WM_R(0.0)}, arm[3], l0, l1;
     SECTION("walker geometry (Geyer's attachments)");
-    CHECK_EQ_INT(walker_check(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
     /* SOL at Geyer's phi_ref (80 deg: 10 deg of dorsiflexion) has l_MTU = l_opt + l_slack */
     phi[WM_JOINT_ANKLE] = WM_R(-10.0) * WM_DEG;
     l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_SOL], &w.geometry[0][WM_REFLEX_SOL], phi, arm);
@@ -51,33 +67,33 @@ static void test_geometry(void)
 
 static void test_torque_and_stops(void)
 {
-    walker_t w = walker_default();
+    wm_walker_t w = published();
     wm_real phi[3] = {WM_R(-30.0) * WM_DEG, WM_R(0.0), WM_R(0.0)}, tau[3];
     wm_muscle_rate r;
     SECTION("walker torque r F and Geyer's stops");
     /* GLU with its CE 1 cm short of l_MTU - l_slack: the tendon 1 cm over its slack length,
        F = F_max (0.01 / 0.13 / 0.04)^2; Geyer's hip torque is r0 F = 0.1 F (extension) */
-    CHECK_EQ_INT(walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
+    CHECK_EQ_INT(wm_walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
     CHECK_NEAR(r.f_mtu, 1500.0 * (0.01 / 0.13 / 0.04) * (0.01 / 0.13 / 0.04), TOL(1e-9, 0.5));
     CHECK_NEAR(tau[WM_JOINT_HIP], 0.1 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 0; /* energy-consistent: rho r0 F */
-    CHECK_EQ_INT(walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
+    CHECK_EQ_INT(wm_walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
     CHECK_NEAR(tau[WM_JOINT_HIP], 0.05 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 1;
     /* the knee 2 deg past its 5 deg stop, closing at 3 deg/s: 0.3 N m/deg * 2 deg * (1 + 3) */
-    CHECK_NEAR(walker_stop_torque_(&w, 1, WM_R(3.0) * WM_DEG, WM_R(-3.0) * WM_DEG),
+    CHECK_NEAR(wm_walker_stop_torque_(&w, 1, WM_R(3.0) * WM_DEG, WM_R(-3.0) * WM_DEG),
                0.3 * 2.0 * 4.0, TOL(1e-9, 1e-4));
     /* opening faster than 1 deg/s: no torque (the law never pulls) */
-    CHECK_NEAR(walker_stop_torque_(&w, 1, WM_R(3.0) * WM_DEG, WM_R(2.0) * WM_DEG), 0.0, 0.0);
+    CHECK_NEAR(wm_walker_stop_torque_(&w, 1, WM_R(3.0) * WM_DEG, WM_R(2.0) * WM_DEG), 0.0, 0.0);
     /* the ankle 1 deg past 20 deg of dorsiflexion, still: -0.3 N m (towards plantarflexion) */
-    CHECK_NEAR(walker_stop_torque_(&w, 2, WM_R(21.0) * WM_DEG, WM_R(0.0)), -0.3, TOL(1e-9, 1e-4));
-    CHECK_NEAR(walker_stop_torque_(&w, 2, WM_R(0.0), WM_R(5.0)), 0.0, 0.0);
+    CHECK_NEAR(wm_walker_stop_torque_(&w, 2, WM_R(21.0) * WM_DEG, WM_R(0.0)), -0.3, TOL(1e-9, 1e-4));
+    CHECK_NEAR(wm_walker_stop_torque_(&w, 2, WM_R(0.0), WM_R(5.0)), 0.0, 0.0);
 }
 
 static void test_cost_and_params(void)
 {
-    walker_t w = walker_default(), v;
-    wm_real p[WALKER_PARAMS_MAX], q[WALKER_PARAMS_MAX]; /* walker_params_count(w) of them used */
+    wm_walker_t w = published(), v;
+    wm_real p[WM_WALKER_PARAMS_MAX], q[WM_WALKER_PARAMS_MAX]; /* wm_walker_params_count(w) of them used */
     int i, same = 1;
     SECTION("walker cost (Timmers eq 3) and parameters");
     memset(&res_a, 0, sizeof res_a);
@@ -87,65 +103,65 @@ static void test_cost_and_params(void)
     res_a.speed = WM_R(1.0);
     res_a.stop_torque = WM_R(5.0);
     /* 1000 / (80 kg 10 m) + 100 |1.0 - 1.2| + 0.01 * 5 + 1e5 (20 / 10 - 1) */
-    CHECK_NEAR(walker_cost(&w, &res_a, WM_R(20.0), 0), 1.25 + 20.0 + 0.05 + 1e5, TOL(1e-9, 0.02));
+    CHECK_NEAR(wm_walker_cost(&w, &res_a, WM_R(20.0), 0), 1.25 + 20.0 + 0.05 + 1e5, TOL(1e-9, 0.02));
     /* by distance: 1e5 (1.2 * 20 / 10 - 1) */
-    CHECK_NEAR(walker_cost(&w, &res_a, WM_R(20.0), 1), 1.25 + 20.0 + 0.05 + 1.4e5, TOL(1e-9, 0.02));
+    CHECK_NEAR(wm_walker_cost(&w, &res_a, WM_R(20.0), 1), 1.25 + 20.0 + 0.05 + 1.4e5, TOL(1e-9, 0.02));
     res_a.status = WM_ENONFINITE;
-    CHECK(walker_cost(&w, &res_a, WM_R(20.0), 0) > WM_R(1e6));
+    CHECK(wm_walker_cost(&w, &res_a, WM_R(20.0), 0) > WM_R(1e6));
     /* the flat vector round trip, and names */
-    walker_params_get(&w, p);
+    wm_walker_params_get(&w, p);
     CHECK_NEAR(p[1], 1.2, TOL(1e-15, 1e-7)); /* g_sol */
     CHECK_NEAR(p[23], 1.3, TOL(1e-15, 1e-7)); /* speed */
-    for (i = 0; i < WALKER_PARAMS; ++i) p[i] += WM_R(0.001) * WM_CAST(wm_real, i);
+    for (i = 0; i < WM_WALKER_PARAMS; ++i) p[i] += WM_R(0.001) * WM_CAST(wm_real, i);
     v = w;
-    walker_params_set(&v, p);
-    walker_params_get(&v, q);
-    for (i = 0; i < WALKER_PARAMS; ++i) same = same && !memcmp(&p[i], &q[i], sizeof p[i]);
+    wm_walker_params_set(&v, p);
+    wm_walker_params_get(&v, q);
+    for (i = 0; i < WM_WALKER_PARAMS; ++i) same = same && !memcmp(&p[i], &q[i], sizeof p[i]);
     CHECK(same);
-    CHECK_EQ_INT(walker_param_set_named(&v, "k_lean", WM_R(2.5)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_lean", WM_R(2.5)), 1);
     CHECK_NEAR(v.reflex[1].k_lean, 2.5, 0.0);
     CHECK_NEAR(v.reflex[0].k_lean, 2.5, 0.0); /* able-bodied: both legs */
-    CHECK_EQ_INT(walker_param_set_named(&v, "k_lea", WM_R(2.5)), 0);
-    CHECK_EQ_INT(walker_param_set_named(&v, "k_leann", WM_R(2.5)), 0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_lea", WM_R(2.5)), 0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_leann", WM_R(2.5)), 0);
     /* checks: NaN in the pose, a step longer than the control period */
     v = w;
     v.pose.swing[1] = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.h = WM_R(0.002);
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.stop_lo[1] = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.stop_lambda = WM_R(INFINITY);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.stop_k = WM_R(-1.0);
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.fly_height = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.fly_height = v.fall_height;
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.muscle[1][WM_REFLEX_VAS].l_opt = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.reflex[0].kp = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
-    CHECK_EQ_INT(walker_run(&v, NULL, WM_R(1.0), &work_a, &res_a, NULL, NULL), WM_ENONFINITE);
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(-1.0), &work_a, &res_a, NULL, NULL), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(1.0), &work_a, &res_a, NULL, NULL), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(-1.0), &work_a, &res_a, NULL, NULL), WM_EDOMAIN);
 }
 
 static void test_rerun(void)
 {
-    const walker_t w = walker_default();
+    const wm_walker_t w = published();
     SECTION("walker rerun bitwise");
     /* Geyer's published set from its initial pose: the first step, twice */
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(0.5), &work_a, &res_a, NULL, NULL), WM_OK);
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(0.5), &work_b, &res_b, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(0.5), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(0.5), &work_b, &res_b, NULL, NULL), WM_OK);
     CHECK(!memcmp(res_a.y, res_b.y, sizeof res_a.y));
     CHECK(!memcmp(&res_a.metabolic, &res_b.metabolic, sizeof res_a.metabolic));
     CHECK_EQ_INT(res_a.fell, 0);
@@ -158,45 +174,41 @@ static void test_rerun(void)
 
 static void test_amputee(void)
 {
-    static wm_knee_t knee;
-    static walker_3r60_t r3r60;
-    walker_t w = walker_default(), v;
-    wm_real p[WALKER_PARAMS_MAX];
+    wm_walker_t w = amputee(), v;
+    wm_real p[WM_WALKER_PARAMS_MAX];
     int i, n = 0;
     SECTION("walker amputee");
-    knee = walker_knee_3r60(&r3r60);
-    walker_amputee(&w, &knee, &r3r60);
-    CHECK_EQ_INT(walker_check(&w), WM_OK);
-    CHECK_EQ_INT(walker_params_count(&w), 44);
-    for (i = 0; i < WALKER_MUSCLES; ++i) n += w.present[0][i];
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_params_count(&w), 44);
+    for (i = 0; i < WM_WALKER_MUSCLES; ++i) n += w.present[0][i];
     CHECK_EQ_INT(n, 3); /* HAM, GLU, HFL on the residual hip */
     CHECK(w.present[0][WM_REFLEX_HFL] && !w.present[0][WM_REFLEX_VAS]);
     CHECK_NEAR(w.muscle[0][WM_REFLEX_GLU].f_max, 900.0, 0.0); /* Timmers Table C-3 */
     /* the prosthetic hip's own gains: p_kp moves the right leg's, not the left's */
-    CHECK_EQ_INT(walker_param_set_named(&w, "p_kp", WM_R(3.0)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&w, "p_kp", WM_R(3.0)), 1);
     CHECK_NEAR(w.reflex[0].kp, 3.0, 0.0);
     CHECK_NEAR(w.reflex[1].kp, 1.91, TOL(1e-15, 1e-6));
-    walker_params_get(&w, p);
+    wm_walker_params_get(&w, p);
     CHECK_NEAR(p[31], 3.0, 0.0);
     /* an intact gain set by name reaches the prosthetic leg's unused laws too */
-    CHECK_EQ_INT(walker_param_set_named(&w, "g_sol", WM_R(1.5)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&w, "g_sol", WM_R(1.5)), 1);
     CHECK_NEAR(w.reflex[0].g_sol, 1.5, 0.0);
     CHECK_NEAR(w.reflex[0].kp, 3.0, 0.0);
     /* the absent muscles stay still and exert nothing; the run is finite */
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
-    CHECK_NEAR(res_a.y[WALKER_ACT + WM_REFLEX_VAS], 0.01, TOL(1e-15, 1e-7));
-    for (i = 0; i < WALKER_STATES; ++i) CHECK(wm_isfinite(res_a.y[i]));
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_NEAR(res_a.y[WM_WALKER_ACT + WM_REFLEX_VAS], 0.01, TOL(1e-15, 1e-7));
+    for (i = 0; i < WM_WALKER_STATES; ++i) CHECK(wm_isfinite(res_a.y[i]));
     v = w;
     v.ankle_k[0] = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.ankle_c[0] = WM_R(-1.0);
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
 }
 
 /* The body's angular momentum about its centre of mass in the biped's angle sense (about -y),
-   from the segments' centres of mass (walker_leg_point) and rates. */
-static double body_momentum(const walker_t *w, const wm_real *y)
+   from the segments' centres of mass (wm_walker_leg_point) and rates. */
+static double body_momentum(const wm_walker_t *w, const wm_real *y)
 {
     const wm_real *qd = y + WM_BIPED_DOF;
     wm_vec2 p[7], v[7];
@@ -214,7 +226,7 @@ static double body_momentum(const walker_t *w, const wm_real *y)
         for (seg = 0; seg < 3; ++seg) {
             const wm_segment_t *g = seg == 0 ? &w->body.thigh[leg] : seg == 1 ? &w->body.shank[leg] : &w->body.foot[leg];
             i = 1 + 3 * leg + seg;
-            p[i] = walker_leg_point(w, y, NULL, leg, seg, g->com, &v[i], NULL);
+            p[i] = wm_walker_leg_point(w, y, NULL, leg, seg, g->com, &v[i], NULL);
             m[i] = (double)g->mass;
             I[i] = (double)g->inertia;
             om[i] = (double)qd[3 + 3 * leg + seg];
@@ -238,56 +250,45 @@ static double body_momentum(const walker_t *w, const wm_real *y)
 
 static void test_cmg(void)
 {
-    static wm_knee_t knee;
-    static walker_3r60_t r3r60;
-    walker_t w = walker_default(), v;
-    wm_real y[WALKER_STATES], y1[WALKER_STATES], dy[WALKER_STATES];
+    wm_walker_t w = amputee(), v;
+    wm_walker_books_ books;
+    wm_real y[WM_WALKER_STATES], y1[WM_WALKER_STATES], dy[WM_WALKER_STATES];
     wm_biped_out o;
     wm_vec2 p, vel, acc, pm, vm, F;
     double H, L0, L1, dsin, m0;
     const double k = 80.0 * 9.81 / 0.01; /* the ground's k: BW per cm */
     int i, leg, seg;
     SECTION("walker CMG case study");
-    knee = walker_knee_3r60(&r3r60);
-    walker_amputee(&w, &knee, &r3r60);
-    m0 = (double)walker_mass(&w);
-    walker_add_cmg(&w);
-    CHECK_EQ_INT(walker_check(&w), WM_OK);
+    m0 = (double)wm_walker_mass(&w);
+    CHECK_EQ_INT(wm_walker_add_cmg(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
     /* the CMG's 1 kg joins the prosthetic shank, 0.05 m below its centre of mass */
-    CHECK_NEAR(walker_mass(&w), m0 + 1.0, TOL(1e-12, 1e-5));
+    CHECK_NEAR(wm_walker_mass(&w), m0 + 1.0, TOL(1e-12, 1e-5));
     CHECK_NEAR(w.body.shank[0].com.z, (0.2 * -0.25 + 1.0 * -0.30) / 1.2, TOL(1e-12, 1e-6));
     /* a leg's points against the multibody's (position, velocity) and, for the acceleration,
        the velocity's central difference along the state's own rates */
-    CHECK_EQ_INT(walker_init(&w, y), WM_OK);
-    work_a.model = &w;
-    work_a.sim.model = &w.body;
-    work_a.sim.tracking = NULL;
-    work_a.sim.tau = work_a.tau;
-    work_a.sim.knee = w.knee;
-    work_a.sim.knee_state = wm_knee_state_init();
-    work_a.sim.contact = wm_biped_contact_init();
-    work_a.sim.work = &work_a.eval;
-    memset(&work_a.gimbal, 0, sizeof work_a.gimbal);
-    for (i = 0; i < WM_BIPED_GENERATORS; ++i) work_a.tau[i] = WM_R(0.0);
-    for (i = 0; i < 2 * WALKER_MUSCLES; ++i) work_a.stim[i / WALKER_MUSCLES][i % WALKER_MUSCLES] = WM_R(0.1);
+    CHECK_EQ_INT(wm_walker_init(&w, y), WM_OK);
+    for (i = 0; i < WM_WALKER_STATES; ++i) work_a.y[i] = y[i];
+    CHECK_EQ_INT(wm_walker_start_(&w, &work_a, &books, &res_a), WM_OK); /* the run's own setup */
+    for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i) work_a.stim[i / WM_WALKER_MUSCLES][i % WM_WALKER_MUSCLES] = WM_R(0.1);
     y[WM_BIPED_DOF + 4] += WM_R(2.0); /* the prosthetic shank turning */
     y[WM_BIPED_DOF + 7] -= WM_R(3.0);
-    CHECK_EQ_INT(walker_eval_(&work_a, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK_EQ_INT(wm_walker_eval_(&work_a, WM_R(0.0), y, dy, &o), WM_OK);
     for (leg = 0; leg < 2; ++leg)
         for (seg = 0; seg < 3; ++seg) {
             const wm_vec2 at = wm_vec2_make(WM_R(0.03), WM_R(-0.1));
             double e = 1e-6;
             wm_vec2 va, vb;
-            p = walker_leg_point(&w, y, work_a.eval.qdd, leg, seg, at, &vel, &acc);
+            p = wm_walker_leg_point(&w, y, work_a.eval.qdd, leg, seg, at, &vel, &acc);
             pm = wm_mb_point(work_a.eval.kin, 3 * leg + 1 + seg, at, &vm);
             CHECK_NEAR(p.x, pm.x, TOL(1e-12, 1e-5));
             CHECK_NEAR(p.z, pm.z, TOL(1e-12, 1e-5));
             CHECK_NEAR(vel.x, vm.x, TOL(1e-12, 1e-5));
             CHECK_NEAR(vel.z, vm.z, TOL(1e-12, 1e-5));
-            for (i = 0; i < WALKER_STATES; ++i) y1[i] = y[i] + (wm_real)e * dy[i];
-            (void)walker_leg_point(&w, y1, NULL, leg, seg, at, &va, NULL);
-            for (i = 0; i < WALKER_STATES; ++i) y1[i] = y[i] - (wm_real)e * dy[i];
-            (void)walker_leg_point(&w, y1, NULL, leg, seg, at, &vb, NULL);
+            for (i = 0; i < WM_WALKER_STATES; ++i) y1[i] = y[i] + (wm_real)e * dy[i];
+            (void)wm_walker_leg_point(&w, y1, NULL, leg, seg, at, &va, NULL);
+            for (i = 0; i < WM_WALKER_STATES; ++i) y1[i] = y[i] - (wm_real)e * dy[i];
+            (void)wm_walker_leg_point(&w, y1, NULL, leg, seg, at, &vb, NULL);
             if (sizeof(wm_real) == sizeof(double)) {
                 CHECK_NEAR(acc.x, ((double)va.x - (double)vb.x) / (2 * e), 1e-4 * (1 + fabs((double)acc.x)));
                 CHECK_NEAR(acc.z, ((double)va.z - (double)vb.z) / (2 * e), 1e-4 * (1 + fabs((double)acc.z)));
@@ -298,18 +299,18 @@ static void test_cmg(void)
     v.obstacle.x = WM_R(1.0);
     v.obstacle.width = WM_R(0.1);
     v.obstacle.height = WM_R(0.1);
-    CHECK(walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.005), WM_R(0.05)), wm_vec2_make(0, 0), &F));
+    CHECK(wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.005), WM_R(0.05)), wm_vec2_make(0, 0), &F));
     CHECK_NEAR(F.x, -k * 0.005, TOL(1e-9, 1e-2));
     CHECK_NEAR(F.z, 0.0, TOL(1e-9, 1e-3));
-    CHECK(walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.05), WM_R(0.098)), wm_vec2_make(0, 0), &F));
+    CHECK(wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.05), WM_R(0.098)), wm_vec2_make(0, 0), &F));
     CHECK_NEAR(F.z, k * 0.002, TOL(1e-9, 1e-2));
-    CHECK(walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.097), WM_R(0.05)), wm_vec2_make(0, 0), &F));
+    CHECK(wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.097), WM_R(0.05)), wm_vec2_make(0, 0), &F));
     CHECK_NEAR(F.x, k * 0.003, TOL(1e-9, 1e-2));
     /* moving down the front face at 1 m/s: sliding friction mu N up the face */
-    CHECK(walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.005), WM_R(0.05)), wm_vec2_make(0, -1), &F));
+    CHECK(wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.005), WM_R(0.05)), wm_vec2_make(0, -1), &F));
     CHECK_NEAR(F.z, -0.8 * (double)F.x, 1e-4 * fabs((double)F.x)); /* regularised over v_eps = 0.01 m/s */
-    CHECK(!walker_obstacle_force_(&v, wm_vec2_make(WM_R(0.99), WM_R(0.05)), wm_vec2_make(0, 0), &F));
-    CHECK(!walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.05), WM_R(0.11)), wm_vec2_make(0, 0), &F));
+    CHECK(!wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(0.99), WM_R(0.05)), wm_vec2_make(0, 0), &F));
+    CHECK(!wm_walker_obstacle_force_(&v, wm_vec2_make(WM_R(1.05), WM_R(0.11)), wm_vec2_make(0, 0), &F));
     /* the CMG's torque on the body: in flight (no ground, gravity no torque about the centre
        of mass, muscles and stops internal) the body's angular momentum changes exactly as the
        flywheel's y momentum H sin gamma does (Timmers D-6: tau_s = -dH/dt); the fall
@@ -318,11 +319,11 @@ static void test_cmg(void)
     v.cmg.trip.threshold = WM_R(1e-9);
     v.cmg.fall_time = WM_R(1.0);
     v.fly_height = WM_R(10.0);
-    CHECK_EQ_INT(walker_init(&v, y), WM_OK);
+    CHECK_EQ_INT(wm_walker_init(&v, y), WM_OK);
     y[1] += WM_R(3.0);
     y[WM_BIPED_DOF + 3] += WM_R(3.0); /* the prosthetic leg swinging forward: D-11's rate term */
     L0 = body_momentum(&v, y);
-    CHECK_EQ_INT(walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
     CHECK((double)res_a.t_detect >= 0.0 && (double)res_a.t_detect < 0.01);
     L1 = body_momentum(&v, res_a.y);
     H = (double)(wm_cmg_inertia_ss(&v.cmg.cmg) * v.cmg.cmg.omega);
@@ -337,7 +338,7 @@ static void test_cmg(void)
     /* the shank's y axis to the right: the flywheel's y momentum counts the other way on the
        body's (about -y), -H sin gamma */
     v.cmg.y_right = 1;
-    CHECK_EQ_INT(walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
     dsin = H * (sin((double)work_a.gimbal.gamma) - sin((double)v.cmg.cmg.gamma0));
     CHECK(fabs(dsin) > 0.1);
     CHECK_NEAR(body_momentum(&v, res_a.y) - L0, -dsin, TOL(1e-6, 2e-3) * fabs(dsin));
@@ -346,60 +347,60 @@ static void test_cmg(void)
        D-7's feed-forward cancels the gyroscopic load, so gamma stays at gamma0 and tau_AP at 0
        (unless the motor saturates: |tau_GM| < tau_max here) */
     v.cmg.fall_control = 0;
-    CHECK_EQ_INT(walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&v, y, WM_R(0.3), &work_a, &res_a, NULL, NULL), WM_OK);
     CHECK(res_a.gm_peak < v.cmg.cmg.tau_max && (double)res_a.gm_peak > 0.0);
     CHECK_NEAR(res_a.ap_walk_peak, 0.0, 0.0);
     CHECK_NEAR(body_momentum(&v, res_a.y), L0, TOL(1e-6, 2e-3) * (1.0 + fabs(L0)));
     /* the checks of the new fields */
     v = w;
     v.cmg.fall_time = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.obstacle.x = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
     v = w;
     v.obstacle.feet = 4;
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.cmg.y_right = 2;
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.cmg.substeps = 0;
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v = w;
     v.cmg.cmg.omega = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&v), WM_ENONFINITE);
-    v = walker_default();
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
+    v = published();
     v.cmg.on = 1; /* a CMG needs the prosthetic shank */
-    CHECK_EQ_INT(walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
 }
 
 /* Standing: Geyer & Herr 2010's reflexes alone do not stand (a walking controller), with the
-   standing-balance reflex (walker_stand_t, our addition) the shipped gains stand. Both feet
+   standing-balance reflex (wm_walker_stand_t, our addition) the shipped gains stand. Both feet
    together, knees 6 deg flexed, at rest. */
 static void test_standing(void)
 {
-    walker_t w = walker_default();
+    wm_walker_t w = published();
     int i, n;
     SECTION("walker standing");
-    n = walker_read_params("data/walker_params.txt", &w);
+    n = walker_params_read("data/walker_params.txt", &w);
     if (n < 0) { /* the emulated Cortex-M4F has no file system */
         printf("     data/walker_params.txt not readable here: the standing test runs on the host builds\n");
         return;
     }
-    CHECK_EQ_INT(n, WALKER_PARAMS);
+    CHECK_EQ_INT(n, WM_WALKER_PARAMS);
     w.pose.speed = WM_R(0.0);
     w.pose.trunk = WM_R(0.0);
     for (i = 0; i < 3; ++i) w.pose.stance[i] = w.pose.swing[i] = WM_R(3.0) * WM_DEG;
     w.pose.stance[1] = w.pose.swing[1] = WM_R(6.0) * WM_DEG;
     /* the reflexes alone: down within 5 s */
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(5.0), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(5.0), &work_a, &res_a, NULL, NULL), WM_OK);
     CHECK_EQ_INT(res_a.fell, 1);
     CHECK((double)res_a.t_end < 5.0);
     /* with the balance reflex: 5 s up, the hips within 5 cm of where they stood, no step */
     w.stand.kp = WM_R(20.0);
-    CHECK_EQ_INT(walker_check(&w), WM_OK);
-    CHECK_EQ_INT(walker_run(&w, NULL, WM_R(5.0), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(5.0), &work_a, &res_a, NULL, NULL), WM_OK);
     CHECK_EQ_INT(res_a.fell, 0);
     CHECK_NEAR(res_a.t_end, 5.0, TOL(1e-9, 1e-4));
     CHECK(fabs((double)res_a.distance) < 0.05);
@@ -407,10 +408,10 @@ static void test_standing(void)
     CHECK_EQ_INT(res_a.n_td[0] + res_a.n_td[1], 2); /* the two feet's first contact only */
     CHECK_EQ_INT(res_a.n_lo[0] + res_a.n_lo[1], 0);
     w.stand.delay = WM_R(1.0); /* beyond the delay line */
-    CHECK_EQ_INT(walker_check(&w), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_EDOMAIN);
     w.stand.delay = WM_R(0.02);
     w.stand.kd = WM_R(NAN);
-    CHECK_EQ_INT(walker_check(&w), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_ENONFINITE);
 }
 
 int main(void)

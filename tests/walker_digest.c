@@ -2,24 +2,25 @@
    reproducibility check of tests/run.sh: the same source built at -O0 and at -O2 (and rerun)
    must print the same digits (Timmers found his gait numerically sensitive across computers;
    ours is bitwise the same across optimisation levels and reruns). Runs the parameters of
-   data/walker_params.txt (or Geyer's published set if the file is absent) for argv[1] s. */
+   data/walker_params.txt for argv[1] s. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../examples/walker.h"
+#include "../examples/walker_params.h"
 
-static walker_work work;
-static walker_result result;
+static wm_walker_work work;
+static wm_walker_result result;
 
 int main(int argc, char **argv)
 {
-    walker_t w = walker_default();
+    static wm_walker_t w;
     const double seconds = argc > 1 ? atof(argv[1]) : 2.0;
     unsigned long long h = 1469598103934665603ull; /* FNV-1a over the state's bytes */
     size_t i;
-    (void)walker_read_params("data/walker_params.txt", &w); /* absent: the published set */
-    (void)walker_run(&w, NULL, seconds, &work, &result, NULL, NULL);
+    (void)wm_walker_default(&w);
+    if (walker_params_read("data/walker_params.txt", &w) < 0) return 1;
+    (void)wm_walker_run(&w, NULL, seconds, &work, &result, NULL, NULL);
     for (i = 0; i < sizeof result.y; ++i) {
         h ^= ((const unsigned char *)result.y)[i];
         h *= 1099511628211ull;

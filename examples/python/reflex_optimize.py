@@ -1,13 +1,14 @@
 """reflex_optimize.py - CMA-ES for the reflex walker's parameters (Timmers eq 3).
 
-Geyer & Herr 2010's published reflex gains and initial pose make our walker (examples/walker.h:
-the library's biped, contact, Hill muscles and reflex laws) shuffle a step or two and stop:
+Geyer & Herr 2010's published reflex gains and initial pose make our walker (bodies.h's
+wm_walker_*: the library's biped, contact, Hill muscles and reflex laws) shuffle and fall:
 our equations are not his Simulink model (the contact's stick law, the stops, the HAT's
 inertia about its centre of mass, a fixed 0.1 ms RK4 step), and Timmers, Song & Geyer, Thatte
 and SCONE all re-optimise the published set for their own models. This script does the same
 with the library's tooling: CMA-ES (python3-cmaes through walkmech.optimize), a process per
-core, each candidate one run of `build/examples/reflex_walker --cost S` (Timmers eq 3 with
-Table I's factors: cost of transport, |v - 1.2 m/s|, stop torques, the share of S not walked).
+core, each candidate one run of the library's walker through the shared object
+(walkmech.optimize.WalkerCost: wm_walker_run and wm_walker_cost, Timmers eq 3 with Table I's
+factors: cost of transport, |v - 1.2 m/s|, stop torques, the share of S not walked).
 
 The parameters are the reflex gains and offsets (not the delays) and the initial pose, 31 in
 all, searched as x = (p - p_published) / scale with scale = |p_published| (at least a floor
@@ -16,16 +17,16 @@ per kind), so sigma0 is a relative step. Stages of growing run length (a curricu
 
 Usage: python3 examples/python/reflex_optimize.py [--pool N] [--seed K] [--quick] [--free]
            [--by-distance] [--amputee | --cmg] [--terrains N] [--start FILE] [--sigma S]
-           [--stages 5:80,10:40,20:30] [--out data/walker_params.txt]
-  (needs build/examples/reflex_walker: `make examples`; writes the best parameters with a
-  header saying how they were found, and <out>_convergence.csv; --quick: two short
-  generations, for make test, written to build/)
+           [--stages 5:80,10:40,20:30] [--out FILE]
+  (needs build/libwalkmech.so: `make shared`; writes the best parameters with a header saying
+  how they were found to FILE, by default build/<walker|amputee|amputee_cmg>_params.txt (the
+  shipped files under data/ are replaced only when --out names one), and
+  <out>_convergence.csv; --quick: two short generations, for make test)
 Ends with summary lines `name = value unit`.
 """
 import argparse
 import datetime
 import os
-import subprocess
 import sys
 import time
 
@@ -36,16 +37,13 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "python"))
 from walkmech import optimize  # noqa: E402
 
-WALKER = os.path.join(ROOT, "build", "examples", "reflex_walker")
 ANGLES = {"phi_off", "theta_ref", "stance_hip", "stance_knee", "stance_ankle", "swing_hip",
           "swing_knee", "swing_ankle", "trunk", "p_phi_off", "p_theta_ref"}
 
 
-def published(flags):
-    out = subprocess.run([WALKER, "--published", "--list"] + flags, check=True,
-                         stdout=subprocess.PIPE, universal_newlines=True).stdout
-    rows = [line.split() for line in out.splitlines() if line.strip()]
-    return [r[0] for r in rows], np.array([float(r[1]) for r in rows])
+def published(amputee, cmg):
+    c = optimize.WalkerCost(None, amputee=amputee, cmg=cmg)
+    return c.names(), np.array(c.start())
 
 
 # The search's box, in physical units: gains non-negative, offsets of normalised lengths near
@@ -72,19 +70,19 @@ def scales(names, p0):
     return np.maximum(np.abs(p0), floor)
 
 
-class WalkerCost(object):
-    """Cost of x (scaled) through one reflex_walker --cost server per process."""
+class ScaledCost(object):
+    """Cost of x (scaled: p = p0 + x scale) of the library's walker, in this process."""
 
-    def __init__(self, p0, scale, duration, flags, by_distance=False):
+    def __init__(self, p0, scale, duration, a, terrains=1):
         self.p0, self.scale = p0, scale
-        self.program = optimize.ProgramCost([WALKER, "--published", "--cost", str(duration)] +
-                                            flags + (["--by-distance"] if by_distance else []))
+        self.walker = optimize.WalkerCost(None, amputee=a.amputee, cmg=a.cmg, duration=duration,
+                                          by_distance=a.by_distance, terrains=terrains)
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
 
     def __call__(self, x):
-        return self.program(self.params(x))
+        return self.walker(self.params(x))
 
 
 def main():
@@ -94,7 +92,8 @@ def main():
     ap.add_argument("--sigma", type=float, default=0.15)
     ap.add_argument("--stages", default="5:80,10:40,20:30")
     ap.add_argument("--start", default=None, help="a parameter file to start from")
-    ap.add_argument("--out", default=os.path.join(ROOT, "data", "walker_params.txt"))
+    ap.add_argument("--out", default=None,
+                    help="the parameter file to write (default build/<walker>_params.txt)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--amputee", action="store_true", help="the transfemoral amputee with the 3R60")
     ap.add_argument("--cmg", action="store_true",
@@ -105,12 +104,17 @@ def main():
     ap.add_argument("--by-distance", action="store_true",
                     help="the search's cost measures the run not walked by distance")
     a = ap.parse_args()
-    if a.quick:
-        a.stages, a.out = "2:2", os.path.join(ROOT, "build", "walker_params_quick.txt")
+    if not 1 <= a.terrains <= 4:
+        ap.error("--terrains takes 1..4")
     a.amputee = a.amputee or a.cmg
+    kind = "amputee_cmg" if a.cmg else "amputee" if a.amputee else "walker"
+    if a.quick:
+        a.stages, a.out = "2:2", os.path.join(ROOT, "build", kind + "_params_quick.txt")
+    if a.out is None:
+        a.out = os.path.join(ROOT, "build", kind + "_params.txt")
     body = ["--cmg"] if a.cmg else ["--amputee"] if a.amputee else []
     flags = body + (["--terrains", str(a.terrains)] if a.terrains > 1 else [])
-    names, p0 = published(body)
+    names, p0 = published(a.amputee, a.cmg)
     scale = scales(names, p0)
     x = np.zeros(len(names))
     if a.start:
@@ -122,7 +126,7 @@ def main():
     history, evaluations = [], 0
     for stage in a.stages.split(","):
         duration, generations = float(stage.split(":")[0]), int(stage.split(":")[1])
-        cost = WalkerCost(p0, scale, duration, flags, a.by_distance)
+        cost = ScaledCost(p0, scale, duration, a, a.terrains)
         ev = optimize.PoolEvaluator(cost, a.pool) if a.pool > 1 else optimize.SerialEvaluator(cost)
         print("stage: %.0f s runs, %d generations, from cost %.6g" % (duration, generations, cost(x)))
         sys.stdout.flush()
@@ -137,8 +141,9 @@ def main():
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
     # the record: a 20 s run on flat ground (what reflex_walker runs), eq 3 as printed
-    last = WalkerCost(p0, scale, 20.0, body)
-    final = last.program.answer(last.params(x))
+    flat = argparse.Namespace(**dict(vars(a), by_distance=False))
+    last = ScaledCost(p0, scale, 20.0, flat)
+    final = last.walker.answer(last.params(x))
     p = p0 + x * scale
     moved = np.abs(p - p0) / scale
     header = ("written by examples/python/reflex_optimize.py %s%s(CMA-ES, python3-cmaes, seed %d, "

@@ -7,7 +7,7 @@
     knee = wm.wm_knee_default(wm.WM_KNEE_ATK)
     wm.check(wm.wm_knee_check(knee))      # raises walkmech.Error on a status other than WM_OK
 
-Every WM_API function of the four headers is an attribute of the loaded library, with its
+Every WM_API function of the headers (headers.txt) is an attribute of the loaded library, with its
 argument and return types set; every public struct is a ctypes.Structure class of the same
 name (wm.wm_knee_t), every enumerator and numeric #define a number (wm.WM_OK, wm.WM_MB_MAX_BODIES),
 every callback type a ctypes.CFUNCTYPE (wm.wm_rhs_fn), every workspace-length macro a

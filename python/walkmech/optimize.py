@@ -241,6 +241,100 @@ class BipedTrackingCost(object):
         return c
 
 
+class WalkerCost(object):
+    """Timmers eq 3 of a run of the library's reflex walker (bodies.h), called in this process
+    through the shared object (no subprocess): the same answer as `reflex_walker --cost`.
+
+      base:        a list of (name, value) pairs over the published walker (read_parameters
+                   of a shipped file), or None for Geyer's published set
+      amputee:     Timmers's amputee (wm_walker_amputee); cmg: with his CMG (wm_walker_add_cmg)
+      duration:    s of each run; by_distance: the share not walked measured by distance
+      terrains:    the mean over Timmers's terrains 0 .. terrains - 1 (0 flat; 1-3 rough,
+                   wm_terrain_rough seed k: 1 cm, a height a metre after the first 10 m flat)
+      real:        "double" or "float"
+    A vector is wm_walker_params_count numbers (wm_walker_params_set's order). Picklable: each
+    process loads the library and builds its walker on first use."""
+
+    def __init__(self, base=None, amputee=False, cmg=False, duration=20.0, by_distance=False,
+                 terrains=1, real="double"):
+        if not 1 <= terrains <= 4:
+            raise ValueError("terrains takes 1..4")
+        self.spec = {"base": list(base or []), "amputee": bool(amputee or cmg), "cmg": bool(cmg),
+                     "duration": float(duration), "by_distance": bool(by_distance),
+                     "terrains": int(terrains), "real": real}
+        self._built = None
+
+    def __getstate__(self):
+        return {"spec": self.spec, "_built": None}
+
+    def _build(self):
+        s = self.spec
+        wm = walkmech.load(real=s["real"])
+        ct = walkmech.ctypes
+        w = wm.wm_walker_t()
+        wm.check(wm.wm_walker_default(ct.byref(w)))
+        if s["amputee"]:
+            wm.check(wm.wm_walker_amputee(ct.byref(w)))
+        if s["cmg"]:
+            wm.check(wm.wm_walker_add_cmg(ct.byref(w)))
+        for name, v in s["base"]:
+            if not wm.wm_walker_param_set_named(ct.byref(w), name.encode(), v):
+                raise ValueError("%r is not a parameter of this walker" % name)
+        wm.check(wm.wm_walker_check(ct.byref(w)))
+        tiles = []
+        for k in range(4):
+            t = wm.reals(64)
+            if k:
+                wm.check(wm.wm_terrain_rough(k, 64, 0.01, t))
+            tiles.append(t)
+        self._built = (wm, w, tiles, wm.wm_walker_work(), wm.wm_walker_result())
+        return self._built
+
+    def n_parameters(self):
+        wm, w = (self._built or self._build())[:2]
+        return wm.wm_walker_params_count(walkmech.ctypes.byref(w))
+
+    def names(self):
+        wm = (self._built or self._build())[0]
+        return [wm.wm_walker_param_name(i).decode() for i in range(self.n_parameters())]
+
+    def start(self):
+        """The base walker's parameter vector."""
+        wm, w = (self._built or self._build())[:2]
+        p = wm.reals(wm.WM_WALKER_PARAMS + wm.WM_WALKER_HIP_GAINS)
+        n = wm.wm_walker_params_get(walkmech.ctypes.byref(w), p)
+        return [p[i] for i in range(n)]
+
+    def answer(self, x):
+        """[cost, the least walked time (s), the least distance (m)] over the terrains, as
+        reflex_walker --cost answers (cost 1e7 for a walker its check refuses)."""
+        wm, base, tiles, work, res = self._built or self._build()
+        ct = walkmech.ctypes
+        s = self.spec
+        n = wm.wm_walker_params_count(ct.byref(base))
+        if len(x) != n:
+            raise ValueError("the walker takes %d parameters, not %d" % (n, len(x)))
+        w = wm.wm_walker_t()
+        ct.pointer(w)[0] = base
+        wm.wm_walker_params_set(ct.byref(w), wm.reals([float(v) for v in x]))
+        if wm.wm_walker_check(ct.byref(w)) != wm.WM_OK:
+            return [1e7, 0.0, 0.0]
+        cost, walked, dist = 0.0, 1e300, 1e300
+        for k in range(s["terrains"]):
+            if k:
+                w.body.terrain = ct.cast(tiles[k], type(w.body.terrain))
+                w.body.terrain_n, w.body.terrain_flat, w.body.terrain_tile = 64, 10.0, 1.0
+            else:
+                w.body.terrain = None
+            wm.wm_walker_run(ct.byref(w), None, s["duration"], ct.byref(work), ct.byref(res), None, None)
+            cost += wm.wm_walker_cost(ct.byref(w), ct.byref(res), s["duration"], int(s["by_distance"])) / s["terrains"]
+            walked, dist = min(walked, res.t_end), min(dist, res.distance)
+        return [cost, walked, dist]
+
+    def __call__(self, x):
+        return self.answer(x)[0]
+
+
 class ProgramCost(object):
     """The cost computed by a program that serves costs: each parameter vector goes to its
     standard input as one line of numbers, and its answer line's first number is the cost

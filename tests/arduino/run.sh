@@ -25,6 +25,14 @@ h = open("walkmech.h").read().split("#define WM_VERSION_STRING \"")[1].split("\"
 c = open("CMakeLists.txt").read().split("project(walkmech VERSION ")[1].split()[0]
 sys.exit(1 if miss or not (j["version"] == v == h == c) else 0)'
 res "library.json (fields; one version in it, library.properties, CMakeLists.txt, walkmech.h)" $?
+python3 -c '
+import json, sys
+want = open("headers.txt").read().split()
+j = json.load(open("library.json"))
+props = open("library.properties").read().split("includes=")[1].split()[0].split(",")
+exported = [e for e in j["export"]["include"] if e.endswith(".h")]
+sys.exit(0 if j["headers"] == props == exported == want else 1)'
+res "library.json and library.properties list the headers of headers.txt" $?
 if ${GXX:-g++} -std=c++11 -O2 -Wall -Wextra -Werror -I. tests/arduino/arduino_shim.cpp -o $b/host >$b/host.log 2>&1 &&
     ./$b/host >>$b/host.log 2>&1 && tail -n 1 $b/host.log | grep -q ', 0 failed$'; then res "sketch on the host" 0
 else res "sketch on the host" 1; cat $b/host.log; fi

@@ -8,7 +8,7 @@ of pseudo-random bytes. Deterministic (a fixed LCG), so the corpus is reproducib
 import os
 import sys
 
-FAMILIES = {"walkmech": 12, "prosthesis": 5, "muscle": 6, "cmg": 3}
+FAMILIES = {"walkmech": 12, "prosthesis": 4, "muscle": 6, "cmg": 3, "bodies": 4}
 
 
 def lcg(seed):

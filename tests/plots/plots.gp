@@ -179,7 +179,7 @@ set key top left
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/reflex_walker.png"
-# The reflex walker (examples/walker.h, data/walker_params.txt): a stride as a stick figure
+# The reflex walker (bodies.h wm_walker_*, data/walker_params.txt): a stride as a stick figure
 # (every 40 ms from the 10th second), the right leg's joints and ground force averaged over its
 # strides against Winter 1991's natural cadence, and the right leg's stimulations over the
 # stride (the counterparts of Geyer & Herr 2010 Figs 5-6 and Timmers Figs 5, F-5, F-7)
@@ -214,7 +214,7 @@ set key top left
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/reflex_walker_amputee.png"
-# The transfemoral amputee walker (examples/walker.h walker_amputee: the 3R60 on the right
+# The transfemoral amputee walker (bodies.h wm_walker_amputee: the 3R60 on the right
 # knee, a passive foot, the residual hip's three muscles; data/amputee_params.txt): a stride as a
 # stick figure, each leg's joints over its own stride against Winter 1991, the ground forces,
 # and the residual hip's and the intact leg's stimulations (Timmers Figs 5(b), F-6, F-8)

@@ -65,17 +65,23 @@ if $py -c 'import cmaes, numpy' 2>/dev/null; then
     tail -n 1 $b/biped_quick.log | grep -q '^optimisation_wall_s = ' && ! grep -qi 'nan\|inf ' $b/biped_quick.log &&
         grep -q '^knee_rmse_tuned_deg_natural = ' $b/biped_quick.log && [ -s $b/biped_quick_gains.txt ]
     res "biped experiment (biped_experiment.py --quick)" $((st + $?))
-    # the reflex walker's CMA-ES through its cost server (ProgramCost), two short generations
+    # the reflex walker's CMA-ES in process (WalkerCost over the shared object), two short generations
+    shipped=$(cat data/*_params.txt | cksum)
     ${MAKE:-make} -s build/examples/reflex_walker >$b/reflex_quick.build.log 2>&1 &&
         $py examples/python/reflex_optimize.py --quick --pool 2 --by-distance >$b/reflex_quick.log 2>&1
     st=$?
     grep -q '^walked_20s_run_s = ' $b/reflex_quick.log && ! grep -qi 'nan\|inf ' $b/reflex_quick.log &&
-        [ -s $b/walker_params_quick.txt ]
+        [ -s build/walker_params_quick.txt ]
     res "reflex walker optimisation (reflex_optimize.py --quick)" $((st + $?))
+    # the search writes under build/ and leaves the shipped parameter files as they were
+    $py examples/python/reflex_optimize.py --stages 1:1 --pool 1 >$b/reflex_default_out.log 2>&1 &&
+        grep -q '^parameters_file = build/walker_params.txt$' $b/reflex_default_out.log &&
+        [ "$(cat data/*_params.txt | cksum)" = "$shipped" ]
+    res "reflex_optimize.py writes build/ by default, data/ untouched" $?
     # deterministic for a seed: a second run (serial this time) finds the same parameters
-    grep -v '^#' $b/walker_params_quick.txt >$b/walker_params_quick.1
+    grep -v "^#" build/walker_params_quick.txt >$b/walker_params_quick.1
     $py examples/python/reflex_optimize.py --quick --pool 1 --by-distance >$b/reflex_quick2.log 2>&1 &&
-        grep -v '^#' $b/walker_params_quick.txt | cmp -s - $b/walker_params_quick.1
+        grep -v "^#" build/walker_params_quick.txt | cmp -s - $b/walker_params_quick.1
     res "reflex walker optimisation: the same seed gives the same parameters (pool and serial)" $?
     if command -v mpirun >/dev/null 2>&1 && $py -c 'import mpi4py' 2>/dev/null; then
         timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 $py tests/python/test_optimize.py --mpi \

@@ -131,4 +131,27 @@ back = optimize.read_parameters(path)
 check([n for n, _ in back] == ["kp_knee_r", "kd_knee_r"] and
       all(v == g for (_, v), g in zip(back, gains)), "parameters round trip")
 
+# the reflex walker in this process (WalkerCost: wm_walker_run through the shared object) gives
+# the C program's answer to the digit: the amputee's shipped parameters over two terrains, by
+# distance, a 1 s run, against `reflex_walker --cost 1` (examples/reflex_walker.c's server)
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+program = os.path.join(ROOT, "build", "examples", "reflex_walker")
+shipped = os.path.join(ROOT, "data", "amputee_params.txt")
+inproc = optimize.WalkerCost(optimize.read_parameters(shipped), amputee=True, duration=1.0,
+                             by_distance=True, terrains=2)
+x = inproc.start()
+check(len(x) == 44 and inproc.names()[31] == "p_kp", "the amputee's 44 parameters, named")
+if os.path.exists(program):
+    server = optimize.ProgramCost([program, "--amputee", "--params", shipped, "--cost", "1",
+                                   "--by-distance", "--terrains", "2"])
+    a, b = inproc.answer(x), server.answer(x)
+    check(abs(a[0] - b[0]) <= 1e-12 * abs(b[0]) and abs(a[1] - b[1]) < 1e-5 and abs(a[2] - b[2]) < 1e-5,
+          "WalkerCost %r = reflex_walker --cost %r" % (a, b))
+    x[1] += 0.01
+    a, b = inproc.answer(x), server.answer(x)
+    check(abs(a[0] - b[0]) <= 1e-12 * abs(b[0]), "and after a change of g_sol (%r, %r)" % (a[0], b[0]))
+else:
+    print("SKIP WalkerCost against reflex_walker --cost: make build/examples/reflex_walker")
+check(inproc.answer([float("nan")] * 44)[0] == 1e7, "a vector the check refuses costs 1e7")
+
 done()
