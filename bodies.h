@@ -2373,30 +2373,38 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
         w->present[0][i] = w->present[1][i] = 1;
     }
     {
-        /* Geyer's attachments in the library's angles (hip extension, knee flexion, ankle
-           plantarflexion; docs/readings.md converts them): r(phi) = r0 cos(phi - phi_max) is
-           the library's variable arm with s = 1 (phi_min = phi_max + 1 rad, r_min = r0 cos 1) */
-        static const struct { int m, j, variable; wm_real r0, max_deg, ref_deg, rho; int d; } a[] = {
-            {WM_REFLEX_SOL, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(20.0), WM_R(-10.0), WM_R(0.5), -1},
-            {WM_REFLEX_TA, WM_JOINT_ANKLE, 1, WM_R(0.04), WM_R(-10.0), WM_R(20.0), WM_R(0.7), +1},
-            {WM_REFLEX_GAS, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(20.0), WM_R(-10.0), WM_R(0.7), -1},
-            {WM_REFLEX_GAS, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(40.0), WM_R(15.0), WM_R(0.7), -1},
-            {WM_REFLEX_VAS, WM_JOINT_KNEE, 1, WM_R(0.06), WM_R(15.0), WM_R(55.0), WM_R(0.7), +1},
-            {WM_REFLEX_HAM, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(0.0), WM_R(0.0), WM_R(0.7), -1},
-            {WM_REFLEX_HAM, WM_JOINT_HIP, 0, WM_R(0.08), WM_R(0.0), WM_R(-25.0), WM_R(0.7), -1},
-            {WM_REFLEX_GLU, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(-30.0), WM_R(0.5), -1},
-            {WM_REFLEX_HFL, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(0.0), WM_R(0.0), WM_R(0.5), +1}};
+        /* Geyer's attachments as his nms_model_MechInit prints them: r0 (m), phi_max and
+           phi_ref in his internal angles (deg: ankle 90 neutral, knee and hip 180 straight,
+           each growing in plantarflexion, extension and extension), rho, and his sign s (the
+           length l = l_opt + l_slack + s rho r0 [sin(phi - phi_max) - sin(phi_ref - phi_max)],
+           or s rho r0 (phi - phi_ref) at the hip's constant arms; facts in docs/readings.md).
+           Converted once to the library's angles (walkmech.h: hip flexion, knee flexion, ankle
+           dorsiflexion): phi = c - phi_Geyer with c = 90 deg at the ankle and 180 deg at the
+           knee and hip, so sin(phi_Geyer - phi_max) turns sign and d = -s. His arm
+           r0 cos(phi - phi_max) is the library's variable arm with r_min = r0 cos 1 at
+           phi_min = phi_max - 1 rad (its shape factor -1: the cosine is even). */
+        static const struct { int m, j, variable; wm_real r0, max_deg, ref_deg, rho; int s; } a[] = {
+            {WM_REFLEX_SOL, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(110.0), WM_R(80.0), WM_R(0.5), -1},
+            {WM_REFLEX_TA, WM_JOINT_ANKLE, 1, WM_R(0.04), WM_R(80.0), WM_R(110.0), WM_R(0.7), +1},
+            {WM_REFLEX_GAS, WM_JOINT_ANKLE, 1, WM_R(0.05), WM_R(110.0), WM_R(80.0), WM_R(0.7), -1},
+            {WM_REFLEX_GAS, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(140.0), WM_R(165.0), WM_R(0.7), +1},
+            {WM_REFLEX_VAS, WM_JOINT_KNEE, 1, WM_R(0.06), WM_R(165.0), WM_R(125.0), WM_R(0.7), -1},
+            {WM_REFLEX_HAM, WM_JOINT_KNEE, 1, WM_R(0.05), WM_R(180.0), WM_R(180.0), WM_R(0.7), +1},
+            {WM_REFLEX_HAM, WM_JOINT_HIP, 0, WM_R(0.08), WM_R(180.0), WM_R(155.0), WM_R(0.7), -1},
+            {WM_REFLEX_GLU, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(180.0), WM_R(150.0), WM_R(0.5), -1},
+            {WM_REFLEX_HFL, WM_JOINT_HIP, 0, WM_R(0.10), WM_R(180.0), WM_R(180.0), WM_R(0.5), +1}};
         for (i = 0; i < WM_CAST(int, sizeof a / sizeof a[0]); ++i) {
             wm_muscle_arm_t *j = &w->geometry[0][a[i].m].joint[a[i].j];
+            const wm_real c = a[i].j == WM_JOINT_ANKLE ? WM_R(90.0) : WM_R(180.0);
             j->kind = a[i].variable ? WM_ARM_VARIABLE : WM_ARM_CONSTANT;
             j->r0 = a[i].r0;
             j->r_max = a[i].r0;
             j->r_min = a[i].r0 * wm_cos(WM_R(1.0));
-            j->phi_max = a[i].max_deg * WM_DEG;
-            j->phi_min = j->phi_max + WM_R(1.0);
-            j->phi_ref = a[i].ref_deg * WM_DEG;
+            j->phi_max = (c - a[i].max_deg) * WM_DEG;
+            j->phi_min = j->phi_max - WM_R(1.0);
+            j->phi_ref = (c - a[i].ref_deg) * WM_DEG;
             j->rho = a[i].rho;
-            j->d = a[i].d;
+            j->d = -a[i].s;
         }
     }
     w->shape = wm_muscle_shape_default();
@@ -2736,22 +2744,22 @@ static inline void wm_walker_zero_(void *p, size_t n)
     for (i = 0; i < n; ++i) b[i] = 0;
 }
 
-/* The leg's joint angles in muscle.h's sense (hip extension, knee flexion, ankle
-   plantarflexion) and their rates, from the biped's generator coordinates. */
+/* The leg's joint angles (the library's: hip flexion, knee flexion, ankle dorsiflexion, the
+   biped's generator coordinates) and their rates. */
 static inline void wm_walker_angles_(const wm_real *y, int leg, wm_real phi[3], wm_real rate[3])
 {
     const wm_real *q = y, *qd = y + WM_BIPED_DOF;
     const int th = 3 + 3 * leg;
-    phi[WM_JOINT_HIP] = -(q[th] - q[2]);
+    phi[WM_JOINT_HIP] = q[th] - q[2];
     phi[WM_JOINT_KNEE] = q[th] - q[th + 1];
-    phi[WM_JOINT_ANKLE] = -(q[th + 2] - q[th + 1]);
-    rate[WM_JOINT_HIP] = -(qd[th] - qd[2]);
+    phi[WM_JOINT_ANKLE] = q[th + 2] - q[th + 1];
+    rate[WM_JOINT_HIP] = qd[th] - qd[2];
     rate[WM_JOINT_KNEE] = qd[th] - qd[th + 1];
-    rate[WM_JOINT_ANKLE] = -(qd[th + 2] - qd[th + 1]);
+    rate[WM_JOINT_ANKLE] = qd[th + 2] - qd[th + 1];
 }
 
-/* Muscle i of a leg at angles phi: its rate and its torques on the three joints (muscle.h's
-   senses). */
+/* Muscle i of a leg at angles phi: its rate and its torques on the three joints (the
+   joints' senses, which are the generators'). */
 static inline wm_status wm_walker_muscle_(const wm_walker_t *w, int leg, int i, const wm_real phi[3],
                                        wm_real l_ce, wm_real a, wm_muscle_rate *r, wm_real tau[3])
 {
@@ -2973,18 +2981,19 @@ static inline wm_status wm_walker_eval_(wm_walker_work *k, wm_real t, const wm_r
                                                                                 k->stim[leg][i])
                                                     : WM_R(0.0);
         }
-        /* to the generators' senses: hip flexion, knee flexion, ankle dorsiflexion */
-        k->tau[3 * leg + 0] = -tj[WM_JOINT_HIP];
+        /* the muscles' torques are the generators' (one convention: hip flexion, knee flexion,
+           ankle dorsiflexion) */
+        k->tau[3 * leg + 0] = tj[WM_JOINT_HIP];
         k->tau[3 * leg + 1] = tj[WM_JOINT_KNEE];
-        k->tau[3 * leg + 2] = -tj[WM_JOINT_ANKLE];
-        k->stop[3 * leg + 0] = wm_walker_stop_torque_(w, 0, -phi[WM_JOINT_HIP], -rate[WM_JOINT_HIP]);
+        k->tau[3 * leg + 2] = tj[WM_JOINT_ANKLE];
+        k->stop[3 * leg + 0] = wm_walker_stop_torque_(w, 0, phi[WM_JOINT_HIP], rate[WM_JOINT_HIP]);
         k->stop[3 * leg + 1] = (leg == 0 && w->knee_kind != WM_WALKER_KNEE_INTACT) ? WM_R(0.0) /* the prosthetic knee's own stops */
                                                        : wm_walker_stop_torque_(w, 1, phi[WM_JOINT_KNEE],
                                                                              rate[WM_JOINT_KNEE]);
-        k->stop[3 * leg + 2] = wm_walker_stop_torque_(w, 2, -phi[WM_JOINT_ANKLE], -rate[WM_JOINT_ANKLE]);
+        k->stop[3 * leg + 2] = wm_walker_stop_torque_(w, 2, phi[WM_JOINT_ANKLE], rate[WM_JOINT_ANKLE]);
         for (j = 0; j < 3; ++j) k->tau[3 * leg + j] += k->stop[3 * leg + j];
         /* a passive ankle-foot: spring and damper about dorsiflexion 0 */
-        k->tau[3 * leg + 2] += w->ankle_k[leg] * phi[WM_JOINT_ANKLE] + w->ankle_c[leg] * rate[WM_JOINT_ANKLE];
+        k->tau[3 * leg + 2] -= w->ankle_k[leg] * phi[WM_JOINT_ANKLE] + w->ankle_c[leg] * rate[WM_JOINT_ANKLE];
     }
     return wm_biped_eval_loaded(&k->sim, (w->cmg.on || w->obstacle.height > WM_R(0.0)) ? wm_walker_load_ : NULL, k,
                                 t, y, dy, out);

@@ -25,10 +25,13 @@
 
    CONVENTIONS
      Lengths in m, forces in N, velocities in m/s (v_CE > 0 lengthening), angles in rad.
-     Joint angles follow Timmers App. A-1: hip EXTENSION, hip abduction, knee FLEXION and
-     ankle PLANTARFLEXION are positive. The tables keep Timmers' printed reference angles.
-     A moment arm here is -d l_MTU / d phi: the torque the MTU force applies to the joint in
-     the +phi sense is arm * F_MTU (virtual work). Geyer's models apply r F without the factor
+     Joint angles are the library's (walkmech.h): hip FLEXION, knee FLEXION and ankle
+     DORSIFLEXION positive, the senses of prosthesis.h's knees, the biped's generators and
+     Winter's data; HAB and HAD's hip angle is abduction (a frontal-plane angle, positive
+     outward). Timmers prints Table C-2 in App. A-1's convention (hip extension and ankle
+     plantarflexion positive): wm_muscle_geometry converts its hip and ankle rows once, at
+     their definition. A moment arm here is -d l_MTU / d phi: the torque the MTU force applies
+     to the joint in the +phi sense is arm * F_MTU (virtual work). Geyer's models apply r F without the factor
      rho that the length change carries; ours is the energy-consistent torque.
 
    ROBUSTNESS (our documented guards)
@@ -641,7 +644,12 @@ WM_API const wm_muscle_t *wm_muscle_params(wm_muscle_id id)
 }
 #undef WM_MTU_
 
-/* Timmers Table C-2, cm and deg as printed; rho printed in percent. d: our signs. */
+/* Timmers Table C-2, cm and deg as printed; rho printed in percent. d: our signs. The table
+   prints its angles in App. A-1's convention (hip extension, knee flexion, ankle plantarflexion
+   positive); the library's (walkmech.h: hip flexion, knee flexion, ankle dorsiflexion) turns
+   the hip and the ankle the other way, so their rows are converted here, once: every angle
+   negated and with it the sign d (the length and the arm as functions of the joint are the
+   same). The knee and the frontal-plane HAB and HAD (abduction positive) keep theirs. */
 #define WM_ARM0_ { WM_ARM_NONE, 0, 0, 0, 0, 0, 0, 0, 0 }
 #define WM_ARMC_(r0_cm, ref_deg, rho_pct, d) \
     { WM_ARM_CONSTANT, WM_R(r0_cm * 0.01), 0, 0, 0, 0, WM_R(ref_deg * 0.017453292519943295), \
@@ -650,37 +658,44 @@ WM_API const wm_muscle_t *wm_muscle_params(wm_muscle_id id)
     { WM_ARM_VARIABLE, 0, WM_R(rmax_cm * 0.01), WM_R(rmin_cm * 0.01),                         \
       WM_R(max_deg * 0.017453292519943295), WM_R(min_deg * 0.017453292519943295),             \
       WM_R(ref_deg * 0.017453292519943295), WM_R(rho_pct * 0.01), d }
+/* a sagittal hip row and an ankle row as printed (App. A-1), in the library's convention */
+#define WM_HIPC_(r0_cm, ref_deg, rho_pct, d) WM_ARMC_(r0_cm, -(ref_deg), rho_pct, -(d))
+#define WM_ANKLEV_(rmax_cm, rmin_cm, max_deg, min_deg, ref_deg, rho_pct, d) \
+    WM_ARMV_(rmax_cm, rmin_cm, -(max_deg), -(min_deg), -(ref_deg), rho_pct, -(d))
 
 WM_API const wm_muscle_geometry_t *wm_muscle_geometry(wm_muscle_id id)
 {
-    /* Signs d from each muscle's action in the App. A-1 convention (hip extension, hip
-       abduction, knee flexion, ankle plantarflexion positive): an extensor of the hip, a
-       flexor of the knee, an abductor or a plantarflexor shortens as its angle grows (-1). */
+    /* Signs d from each muscle's action in the App. A-1 convention the rows are printed in
+       (hip extension, hip abduction, knee flexion, ankle plantarflexion positive): an extensor
+       of the hip, a flexor of the knee, an abductor or a plantarflexor shortens as its angle
+       grows (-1). WM_HIPC_ and WM_ANKLEV_ convert to the library's convention. */
     static const wm_muscle_geometry_t table[WM_MUSCLE_COUNT] = {
         {{WM_ARMC_(6, 10, 70, -1), WM_ARM0_, WM_ARM0_}},             /* HAB (hip abduction) */
         {{WM_ARMC_(3, 15, 100, +1), WM_ARM0_, WM_ARM0_}},            /* HAD (hip abduction) */
-        {{WM_ARMC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* HFL */
-        {{WM_ARMC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* GLU */
-        {{WM_ARMC_(8, -30, 50, -1), WM_ARMC_(5, 0, 50, -1), WM_ARM0_}}, /* HAM */
-        {{WM_ARMC_(8, -10, 30, +1), WM_ARMV_(6, 4, 15, 135, 55, 50, +1), WM_ARM0_}}, /* RF */
+        {{WM_HIPC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* HFL */
+        {{WM_HIPC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* GLU */
+        {{WM_HIPC_(8, -30, 50, -1), WM_ARMC_(5, 0, 50, -1), WM_ARM0_}}, /* HAM */
+        {{WM_HIPC_(8, -10, 30, +1), WM_ARMV_(6, 4, 15, 135, 55, 50, +1), WM_ARM0_}}, /* RF */
         {{WM_ARM0_, WM_ARMV_(6, 4, 15, 135, 60, 60, +1), WM_ARM0_}}, /* VAS */
         {{WM_ARM0_, WM_ARMC_(4, 20, 70, -1), WM_ARM0_}},             /* BFSH */
-        {{WM_ARM0_, WM_ARMV_(5, 2, 40, 135, 15, 70, -1), WM_ARMV_(6, 2, 10, 90, -10, 70, -1)}},
+        {{WM_ARM0_, WM_ARMV_(5, 2, 40, 135, 15, 70, -1), WM_ANKLEV_(6, 2, 10, 90, -10, 70, -1)}},
                                                                      /* GAS */
-        {{WM_ARM0_, WM_ARM0_, WM_ARMV_(6, 2, 10, 90, 0, 50, -1)}},   /* SOL */
-        {{WM_ARM0_, WM_ARM0_, WM_ARMV_(4, 1, -10, 90, 20, 70, +1)}}, /* TA */
+        {{WM_ARM0_, WM_ARM0_, WM_ANKLEV_(6, 2, 10, 90, 0, 50, -1)}},   /* SOL */
+        {{WM_ARM0_, WM_ARM0_, WM_ANKLEV_(4, 1, -10, 90, 20, 70, +1)}}, /* TA */
         {{WM_ARMC_(6, 10, 70, -1), WM_ARM0_, WM_ARM0_}},             /* amputated HAB */
         {{WM_ARMC_(3, 15, 100, +1), WM_ARM0_, WM_ARM0_}},            /* amputated HAD */
-        {{WM_ARMC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* amputated HFL */
-        {{WM_ARMC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated GLU */
-        {{WM_ARMC_(8, -30, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated HAM */
-        {{WM_ARMC_(8, -10, 30, +1), WM_ARM0_, WM_ARM0_}}             /* amputated RF */
+        {{WM_HIPC_(8, -20, 50, +1), WM_ARM0_, WM_ARM0_}},            /* amputated HFL */
+        {{WM_HIPC_(8, -60, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated GLU */
+        {{WM_HIPC_(8, -30, 50, -1), WM_ARM0_, WM_ARM0_}},            /* amputated HAM */
+        {{WM_HIPC_(8, -10, 30, +1), WM_ARM0_, WM_ARM0_}}             /* amputated RF */
     };
     return WM_CAST(unsigned, id) < WM_CAST(unsigned, WM_MUSCLE_COUNT) ? &table[id] : NULL;
 }
 #undef WM_ARM0_
 #undef WM_ARMC_
 #undef WM_ARMV_
+#undef WM_HIPC_
+#undef WM_ANKLEV_
 
 WM_API const char *wm_muscle_name(wm_muscle_id id)
 {

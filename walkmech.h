@@ -30,6 +30,11 @@
      Plane       sagittal x-z plane: x forward (direction of walking), z up. Planar angles are
                  counter-clockwise positive as drawn with x to the right and z up (the same
                  sense as Winter's absolute segment angles). Gravity is -z.
+     Joints      one joint-angle convention in every header: hip FLEXION, knee FLEXION and
+                 ankle DORSIFLEXION positive (Winter's, the clinical one), each joint's torque
+                 positive in the same sense. Where a source prints another (Timmers App. A-1
+                 and Geyer & Herr 2010: hip extension and ankle plantarflexion positive), its
+                 numbers are converted once, where the parameter is defined.
      Axial       an axial element (spring, damper, friction pair) has a length or coordinate x,
      elements    x' > 0 when it lengthens (extension). Its force F is TENSION-POSITIVE: F > 0
                  pulls its two ends together; the force on the coordinate is -F. The power the

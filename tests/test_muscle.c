@@ -287,6 +287,30 @@ static void test_geometry_tables(const wm_muscle_shape_t *s)
             CHECK_NEAR(tau[WM_JOINT_KNEE], 28.0, TOL(1e-11, 1e-4));
             CHECK_NEAR(tau[WM_JOINT_HIP], 0.0, 0.0);
         }
+        /* the library's convention (hip flexion, ankle dorsiflexion positive) from Table C-2's
+           App. A-1 rows: SOL's r_max 6 cm at phi_max = 10 deg of plantarflexion (-10 deg here),
+           rho 0.5: arm -0.03 m (a plantarflexor's torque is negative); TA's r_max 4 cm at 10 deg
+           of dorsiflexion, rho 0.7: +0.028 m; HFL 8 cm, rho 0.5: +0.04 m (a flexor), GLU
+           -0.04 m; SOL lengthens in dorsiflexion, GLU in hip flexion */
+        {
+            const wm_muscle_arm_t *sol = &wm_muscle_geometry(WM_MUSCLE_SOL)->joint[WM_JOINT_ANKLE];
+            const wm_muscle_arm_t *ta = &wm_muscle_geometry(WM_MUSCLE_TA)->joint[WM_JOINT_ANKLE];
+            const wm_muscle_arm_t *hfl = &wm_muscle_geometry(WM_MUSCLE_HFL)->joint[WM_JOINT_HIP];
+            const wm_muscle_arm_t *glu = &wm_muscle_geometry(WM_MUSCLE_GLU)->joint[WM_JOINT_HIP];
+            wm_real arm;
+            (void)wm_muscle_arm_length(sol, WM_R(-10.0) * WM_DEG, &arm);
+            CHECK_NEAR(arm, -0.5 * 0.06, TOL(1e-12, 1e-6));
+            (void)wm_muscle_arm_length(ta, WM_R(10.0) * WM_DEG, &arm);
+            CHECK_NEAR(arm, 0.7 * 0.04, TOL(1e-12, 1e-6));
+            (void)wm_muscle_arm_length(hfl, WM_R(0.3), &arm);
+            CHECK_NEAR(arm, 0.5 * 0.08, TOL(1e-12, 1e-6));
+            (void)wm_muscle_arm_length(glu, WM_R(0.3), &arm);
+            CHECK_NEAR(arm, -0.5 * 0.08, TOL(1e-12, 1e-6));
+            CHECK(wm_muscle_arm_length(sol, WM_R(0.2), NULL) > wm_muscle_arm_length(sol, WM_R(0.0), NULL));
+            CHECK(wm_muscle_arm_length(glu, WM_R(0.2), NULL) > wm_muscle_arm_length(glu, WM_R(0.0), NULL));
+            /* GLU's reference: Table C-2's -60 deg (of extension) is 60 deg of flexion */
+            CHECK_NEAR(glu->phi_ref, 60.0 * 0.017453292519943295, TOL(1e-12, 1e-6));
+        }
     }
 
     SECTION("parameter checks");

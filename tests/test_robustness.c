@@ -401,7 +401,7 @@ static void test_checks_muscle_cmg(void)
             I_(wm_muscle_geometry_t, joint[1].d, 0),      R_(wm_muscle_geometry_t, joint[1].rho, 0.0),
             R_(wm_muscle_geometry_t, joint[1].r_max, 0.0), R_(wm_muscle_geometry_t, joint[1].r_min, 0.0),
             R_(wm_muscle_geometry_t, joint[1].r_min, 0.06), /* r_min > r_max */
-            R_(wm_muscle_geometry_t, joint[2].phi_min, 0.1745), /* span below 1e-3 rad */
+            R_(wm_muscle_geometry_t, joint[2].phi_min, -0.1745), /* span below 1e-3 rad */
             I_(wm_muscle_geometry_t, joint[1].kind, 7)};
         const spoil_t sp_ham[] = {R_(wm_muscle_geometry_t, joint[0].r0, 0.0)};
         /* a joint the muscle does not span is not read: NaN there is allowed; every slot of a

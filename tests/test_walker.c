@@ -35,15 +35,18 @@ static void test_geometry(void)
     wm_real phi[3] = {WM_R(0.0), WM_R(0.0), WM_R(0.0)}, arm[3], l0, l1;
     SECTION("walker geometry (Geyer's attachments)");
     CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
-    /* SOL at Geyer's phi_ref (80 deg: 10 deg of dorsiflexion) has l_MTU = l_opt + l_slack */
-    phi[WM_JOINT_ANKLE] = WM_R(-10.0) * WM_DEG;
+    /* the library's angles: hip flexion, knee flexion, ankle dorsiflexion (Geyer's ankle
+       90 - phi, knee and hip 180 - phi in degrees). SOL at Geyer's phi_ref (80 deg: 10 deg of
+       dorsiflexion) has l_MTU = l_opt + l_slack */
+    phi[WM_JOINT_ANKLE] = WM_R(10.0) * WM_DEG;
     l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_SOL], &w.geometry[0][WM_REFLEX_SOL], phi, arm);
     CHECK_NEAR(l0, 0.04 + 0.26, TOL(1e-12, 1e-6));
-    /* at phi_max (110 deg: 20 deg of plantarflexion) the arm is r0 rho = 0.05 * 0.5, and the
-       length is l_opt + l_slack - rho r0 (sin 0 - sin(-30 deg)) = 0.3 - 0.0125 */
-    phi[WM_JOINT_ANKLE] = WM_R(20.0) * WM_DEG;
+    /* at phi_max (110 deg: 20 deg of plantarflexion) the arm is r0 rho = 0.05 * 0.5 towards
+       plantarflexion (-0.025 m in the dorsiflexion sense), and the length is l_opt + l_slack
+       - rho r0 (sin 0 - sin(-30 deg)) = 0.3 - 0.0125 */
+    phi[WM_JOINT_ANKLE] = WM_R(-20.0) * WM_DEG;
     l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_SOL], &w.geometry[0][WM_REFLEX_SOL], phi, arm);
-    CHECK_NEAR(arm[WM_JOINT_ANKLE], 0.025, TOL(1e-12, 1e-6));
+    CHECK_NEAR(arm[WM_JOINT_ANKLE], -0.025, TOL(1e-12, 1e-6));
     CHECK_NEAR(l1, 0.3 - 0.5 * 0.05 * 0.5, TOL(1e-12, 1e-6));
     /* Geyer's pitfall check: SOL lengthens in dorsiflexion, VAS in flexion */
     CHECK(l1 < l0);
@@ -55,11 +58,12 @@ static void test_geometry(void)
     l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_VAS], &w.geometry[0][WM_REFLEX_VAS], phi, arm);
     /* rho r0 (sin(65 - 15 deg) - sin(55 - 15 deg)) = 0.7 * 0.06 * (0.766044 - 0.642788) */
     CHECK_NEAR(l1 - l0, 0.7 * 0.06 * (0.76604444311897801 - 0.64278760968653925), TOL(1e-12, 1e-6));
-    /* the hip: GLU shortens by rho r0 per rad of extension (0.5 * 0.1) */
+    /* the hip: GLU (phi_ref 150 deg: 30 deg of flexion) shortens by rho r0 per rad of
+       extension (0.5 * 0.1) */
     phi[WM_JOINT_KNEE] = WM_R(0.0);
-    phi[WM_JOINT_HIP] = WM_R(-30.0) * WM_DEG;
+    phi[WM_JOINT_HIP] = WM_R(30.0) * WM_DEG;
     l0 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_GLU], &w.geometry[0][WM_REFLEX_GLU], phi, arm);
-    phi[WM_JOINT_HIP] = WM_R(-20.0) * WM_DEG;
+    phi[WM_JOINT_HIP] = WM_R(20.0) * WM_DEG;
     l1 = wm_muscle_mtu_length(&w.muscle[0][WM_REFLEX_GLU], &w.geometry[0][WM_REFLEX_GLU], phi, arm);
     CHECK_NEAR(l0, 0.11 + 0.13, TOL(1e-12, 1e-6));
     CHECK_NEAR(l1 - l0, -0.05 * 10.0 * 0.017453292519943295, TOL(1e-12, 1e-6));
@@ -68,17 +72,18 @@ static void test_geometry(void)
 static void test_torque_and_stops(void)
 {
     wm_walker_t w = published();
-    wm_real phi[3] = {WM_R(-30.0) * WM_DEG, WM_R(0.0), WM_R(0.0)}, tau[3];
+    wm_real phi[3] = {WM_R(30.0) * WM_DEG, WM_R(0.0), WM_R(0.0)}, tau[3]; /* 30 deg of hip flexion */
     wm_muscle_rate r;
     SECTION("walker torque r F and Geyer's stops");
     /* GLU with its CE 1 cm short of l_MTU - l_slack: the tendon 1 cm over its slack length,
-       F = F_max (0.01 / 0.13 / 0.04)^2; Geyer's hip torque is r0 F = 0.1 F (extension) */
+       F = F_max (0.01 / 0.13 / 0.04)^2; Geyer's hip torque is r0 F = 0.1 F of extension (-0.1 F
+       in the flexion sense) */
     CHECK_EQ_INT(wm_walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
     CHECK_NEAR(r.f_mtu, 1500.0 * (0.01 / 0.13 / 0.04) * (0.01 / 0.13 / 0.04), TOL(1e-9, 0.5));
-    CHECK_NEAR(tau[WM_JOINT_HIP], 0.1 * (double)r.f_mtu, TOL(1e-9, 1e-3));
+    CHECK_NEAR(tau[WM_JOINT_HIP], -0.1 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 0; /* energy-consistent: rho r0 F */
     CHECK_EQ_INT(wm_walker_muscle_(&w, 0, WM_REFLEX_GLU, phi, WM_R(0.10), WM_R(0.5), &r, tau), WM_OK);
-    CHECK_NEAR(tau[WM_JOINT_HIP], 0.05 * (double)r.f_mtu, TOL(1e-9, 1e-3));
+    CHECK_NEAR(tau[WM_JOINT_HIP], -0.05 * (double)r.f_mtu, TOL(1e-9, 1e-3));
     w.geyer_torque = 1;
     /* the knee 2 deg past its 5 deg stop, closing at 3 deg/s: 0.3 N m/deg * 2 deg * (1 + 3) */
     CHECK_NEAR(wm_walker_stop_torque_(&w, 1, WM_R(3.0) * WM_DEG, WM_R(-3.0) * WM_DEG),
