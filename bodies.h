@@ -498,8 +498,11 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
      limits    soft stops at Geyer's limits (knee 5 deg of flexion, ankle -40..20 deg of
                dorsiflexion, hip 50 deg of extension), his law tau = c dphi (1 + dphi'/w_max);
      control   wm_reflex_step for each leg at control_dt (1 kHz), the stimulations held over
-               the control period, stance = the foot in contact, leg load = the foot's vertical
-               ground force over the HAT's weight (Geyer's "pressure sheet" relative to it).
+               the control period, stance = the foot in contact, leg load = Geyer's thigh
+               pressure sheet relative to the HAT's weight (load_grf 0: the ground's force less
+               the weight of the leg below the sheet), the trailing leg's stimulations mixed by
+               its load (wm_reflex_t.trailing_mix, the Geyer-lab Simulink library's);
+     steps     RK4 at 20 us (h; Geyer's stiff ground law needs h under about 50 us).
    y = (biped q, qd: 18; l_CE[leg][muscle]: 14; a[leg][muscle]: 14), leg 0 right, 1 left.
    Limits: Geyer's walking controller has no standing balance: set down on both feet the
    walker does not stand. wm_walker_stand_t adds one (our addition, off by default). */
@@ -582,6 +585,16 @@ typedef struct wm_walker_t {
                                       dorsiflexion, rad (the generators' senses) */
     wm_real stop_k, stop_lambda;   /* the stops' law: N m/rad, N m s/rad^2 */
     int geyer_torque;              /* 1: r F (Geyer's models); 0: rho r F (energy-consistent) */
+    int seeded_delays;             /* the reflexes' delays at the start: 0 Simulink's TransportDelay
+                                      (0 until t = delay, Geyer's models); 1 seeded with the
+                                      initial sensors (our departure) */
+    int rolling_start;             /* the initial velocities: 0 Geyer's (every segment moving
+                                      forward at pose.speed, no joint turning); 1 the stance leg
+                                      turning about its still ankle (our departure) */
+    int load_grf;                  /* the leg-load sensor: 0 Geyer's thigh pressure sheet (the
+                                      published configuration); 1 the foot's vertical ground
+                                      force over the HAT's weight, clipped to 1 (our departure,
+                                      which the shipped optimised sets were found with) */
     wm_real control_dt;            /* s (1 ms) */
     wm_real h;                     /* RK4 step, s */
     wm_real fall_height;           /* the run ends when the hips drop below this, m */
@@ -705,8 +718,17 @@ WM_API const char *wm_walker_param_name(int i);
    for NULL. */
 WM_API int wm_walker_params_get(const wm_walker_t *w, wm_real *p);
 WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p);
-/* Sets one parameter by name: 1, or 0 if the name is unknown (or not one of this walker's). */
+/* Sets one parameter, or one of the model's options, by name: 1, or 0 if the name is unknown
+   (or not one of this walker's). The options are not in the vector (wm_walker_option_*). */
 WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v);
+/* The model's options that a parameter file may set by name beside the parameters: "h" (the
+   RK4 step, s), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
+   "seeded_delays", "rolling_start" (flags: 1 for any value but 0). Geyer's configuration
+   (wm_walker_default) is h 2e-5, load_grf 0, trailing_mix 1, seeded_delays 0, rolling_start 0;
+   the shipped optimised sets name the options they were found with. */
+#define WM_WALKER_OPTIONS 5
+WM_API const char *wm_walker_option_name(int i); /* "?" out of range */
+WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i); /* 0 for NULL or out of range */
 /* The body's mass, kg (0 for NULL). */
 WM_API wm_real wm_walker_mass(const wm_walker_t *w);
 /* A point of leg `leg` (0 right, 1 left)'s segment `seg` (0 thigh, 1 shank, 2 foot) at `local`
@@ -2431,7 +2453,15 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
     w->pose.trunk = WM_R(0.0);
     w->geyer_torque = 1;
     w->control_dt = WM_R(0.001);
-    w->h = WM_R(1e-4);
+    /* RK4 at 20 us: Geyer's ground law F = k d (1 + d'/0.03 m/s) damps a contact point with
+       c = k d / 0.03 m/s (9.4 kN s/m at a ball's 3.6 mm), and on the foot's small effective
+       mass at the ball (about 0.2 kg) that is a pole near -5e4 1/s: RK4 is stable only for h
+       below about 50 us. At 0.1 ms the stance foot chattered on and off the ground every
+       millisecond; from 30 us down the runs agree (docs/readings.md) */
+    w->h = WM_R(2e-5);
+    w->load_grf = 0;
+    w->seeded_delays = 0;
+    w->rolling_start = 0;
     w->fall_height = WM_R(0.6);
     w->fly_height = WM_R(1.3);
     w->v_ref = WM_R(1.2);
@@ -2593,6 +2623,9 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
     }
     if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_INTERFACE)) return WM_EDOMAIN;
     if ((st = wm_knee_check(&w->knee)) != WM_OK) return st;
+    if ((w->load_grf != 0 && w->load_grf != 1) || (w->geyer_torque != 0 && w->geyer_torque != 1) ||
+        (w->seeded_delays != 0 && w->seeded_delays != 1) || (w->rolling_start != 0 && w->rolling_start != 1))
+        return WM_EDOMAIN;
     if (w->knee_kind == WM_WALKER_KNEE_3R60 && w->knee.kind != WM_KNEE_3R60) return WM_EDOMAIN;
     if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
         !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->fly_height) ||
@@ -2706,22 +2739,55 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p)
     return n;
 }
 
+static inline int wm_walker_same_(const char *a, const char *b)
+{
+    int k;
+    for (k = 0; a[k] && a[k] == b[k]; ++k) {}
+    return !a[k] && !b[k];
+}
+
+WM_API const char *wm_walker_option_name(int i)
+{
+    static const char *const names[WM_WALKER_OPTIONS] = {"h", "load_grf", "trailing_mix", "seeded_delays",
+                                                         "rolling_start"};
+    return i >= 0 && i < WM_WALKER_OPTIONS ? names[i] : "?";
+}
+
+WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i)
+{
+    if (!w) return WM_R(0.0);
+    switch (i) {
+    case 0: return w->h;
+    case 1: return WM_CAST(wm_real, w->load_grf);
+    case 2: return WM_CAST(wm_real, w->reflex[1].trailing_mix);
+    case 3: return WM_CAST(wm_real, w->seeded_delays);
+    case 4: return WM_CAST(wm_real, w->rolling_start);
+    default: return WM_R(0.0);
+    }
+}
+
 WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v)
 {
     wm_real p[WM_WALKER_PARAMS_MAX];
-    int i, k;
-    if (!name) return 0;
+    int i;
+    if (!w || !name) return 0;
     for (i = 0; i < wm_walker_params_count(w); ++i) {
-        const char *a = wm_walker_param_name(i);
-        for (k = 0; a[k] && a[k] == name[k]; ++k) {}
-        if (!a[k] && !name[k]) {
+        if (wm_walker_same_(wm_walker_param_name(i), name)) {
             wm_walker_params_get(w, p);
             p[i] = v;
             wm_walker_params_set(w, p);
             return 1;
         }
     }
-    return 0;
+    /* the options: a flag is 1 for any v other than 0 (NaN included: the check sees it in h) */
+    if (wm_walker_same_("h", name)) w->h = v;
+    else if (wm_walker_same_("load_grf", name)) w->load_grf = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else if (wm_walker_same_("trailing_mix", name))
+        w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else if (wm_walker_same_("rolling_start", name)) w->rolling_start = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else return 0;
+    return 1;
 }
 
 static inline wm_real wm_walker_fmax_(wm_real a, wm_real b) { return a > b ? a : b; }
@@ -3031,7 +3097,19 @@ static inline wm_real wm_walker_sensors_(const wm_walker_work *k, const wm_real 
     in->knee_rate = rate[WM_JOINT_KNEE];
     in->trunk = -y[2]; /* forward lean: the HAT turned clockwise */
     in->trunk_rate = -y[WM_BIPED_DOF + 2];
-    in->load = o->grf[leg].z / (w->body.hat.mass * w->body.gravity);
+    if (w->load_grf) { /* our departure: the foot's vertical force over the HAT's weight */
+        in->load = wm_clamp(o->grf[leg].z / (w->body.hat.mass * w->body.gravity), WM_R(0.0), WM_R(1.0));
+    } else { /* Geyer's thigh pressure sheet at 4/5 of the thigh up from the knee, relative to the
+                HAT's weight (MechInit: k = m_HAT g / DeltaThRef): the ground's force less the
+                weight of the leg below the sheet (the foot, the shank and 4/5 of the thigh:
+                mass uniform along it, our assumption); static, the sheet's own spring-damper
+                dynamics and the leg's inertia left out (docs/readings.md) */
+        const wm_real below = w->body.foot[leg].mass + w->body.shank[leg].mass +
+                              WM_R(0.8) * w->body.thigh[leg].mass;
+        const wm_real carried = o->grf[leg].z - below * w->body.gravity;
+        in->load = o->contacts[leg] > 0 && carried > WM_R(0.0)
+                       ? carried / (w->body.hat.mass * w->body.gravity) : WM_R(0.0);
+    }
     in->contact = o->contacts[leg] > 0;
     in->contact_contra = o->contacts[1 - leg] > 0;
     return e;
@@ -3133,10 +3211,15 @@ WM_API wm_status wm_walker_init(const wm_walker_t *w, wm_real *y)
     }
     coord[WM_BIPED_HAT] = -w->pose.trunk;
     rate[WM_BIPED_HAT] = WM_R(0.0);
-    /* the stance leg turns about its still ankle at the speed's rate, its foot flat */
-    rate[3] = -w->pose.speed / leg_length;
-    rate[5] = w->pose.speed / leg_length;
+    if (w->rolling_start) { /* ours: the stance leg turns about its still ankle, its foot flat */
+        rate[3] = -w->pose.speed / leg_length;
+        rate[5] = w->pose.speed / leg_length;
+    }
     if ((st = wm_biped_pose(&w->body, coord, rate, 1, WM_R(0.0), WM_R(0.0), y)) != WM_OK) return st;
+    if (!w->rolling_start) { /* Geyer's MechInit: the whole body moving forward at vx0, no joint turning */
+        y[WM_BIPED_DOF] = w->pose.speed;
+        y[WM_BIPED_DOF + 1] = WM_R(0.0);
+    }
     for (leg = 0; leg < 2; ++leg) {
         wm_real phi[3], r[3];
         wm_walker_angles_(y, leg, phi, r);
@@ -3236,7 +3319,8 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     for (leg = 0; leg < 2; ++leg) {
         for (i = 0; i < WM_WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex[leg].s0;
         (void)wm_walker_sensors_(k, k->y, &k->out, k->stim[leg], leg, &k->in[leg]);
-        if ((st = wm_reflex_init(&w->reflex[leg], w->control_dt, &k->in[leg], &k->reflex[leg])) != WM_OK)
+        if ((st = wm_reflex_init(&w->reflex[leg], w->control_dt, w->seeded_delays ? &k->in[leg] : NULL,
+                                 &k->reflex[leg])) != WM_OK)
             return st;
         if ((st = wm_delay_init(&k->stand_delay[leg], w->stand.delay, w->control_dt, WM_R(0.0))) != WM_OK)
             return st;

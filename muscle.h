@@ -264,7 +264,9 @@ WM_API wm_metabolic wm_muscle_metabolic_total(const wm_metabolic *rates, size_t 
            + kd theta')]+, E = clip01((S0_BAL + P+) load), F = clip01((S0_BAL + P-) load)
      HAM = S0 + E;  GLU = S0 + K_GLU E - dS DS;  HFL = F + dS DS
    (DS: this leg is the trailing one of a double support: both feet down, the other touched
-   down while this one stood; feet that land at the same sample leave neither trailing); swing:
+   down while this one stood; feet that land at the same sample leave neither trailing; with
+   trailing_mix the trailing leg's stimulations are lambda S_stance + (1 - lambda) S_swing,
+   lambda = clip01(load): the Geyer-lab library's "Stimulation Mixing"); swing:
      HFL = S0 + G_HFL [l_HFL - loff_HFL]+ - G_HAMHFL [l_HAM - loff_HAM]+ + k_lean (theta - theta_ref)
      HAM = S0 + G_HAM F_HAM;  GLU = S0 + G_GLU F_GLU;  TA = S0 + G_TA [l_TA - loff_TA]+;
      SOL = GAS = VAS = S0
@@ -302,6 +304,11 @@ typedef struct wm_reflex_t {
     wm_real g_hfl, loff_hfl, g_hamhfl, loff_ham, k_lean;
     wm_real g_ham, g_glu;                /* swing force feedback */
     wm_real delay_long, delay_mid, delay_short; /* s */
+    int trailing_mix;                    /* 1: the trailing leg of a double support gets
+                                            lambda S_stance + (1 - lambda) S_swing, lambda its
+                                            load clipped to [0, 1] (the Geyer-lab Simulink
+                                            library's "Stimulation Mixing": Thatte's
+                                            NeuroMuscularLibrary, Timmers); 0: stance laws only */
 } wm_reflex_t;
 
 /* One leg's sensors at one sample, undelayed. */
@@ -310,7 +317,9 @@ typedef struct wm_reflex_in {
     wm_real length[WM_REFLEX_MUSCLES];   /* l_CE / l_opt */
     wm_real knee, knee_rate;             /* flexion, rad, rad/s */
     wm_real trunk, trunk_rate;           /* pitch from vertical, + forward lean, rad, rad/s */
-    wm_real load;                        /* leg load, 0..1 (e.g. vertical GRF / HAT weight) */
+    wm_real load;                        /* leg load relative to the HAT's weight, >= 0 (Geyer's
+                                            thigh pressure sheet; not clipped at 1: the balance
+                                            products are, as in the Geyer-lab library) */
     int contact, contact_contra;         /* this foot and the other on the ground */
 } wm_reflex_in;
 
@@ -327,11 +336,20 @@ typedef struct wm_reflex_state {
    G_HFL 0.5, loff_HFL 0.65, G_HAMHFL 4, loff_HAM 0.85, G_HAM 0.65, G_GLU 0.5 (printed there);
    K_GLU 1 (the file has no such factor; Thatte's and Timmers' 0.7 is theirs); k_lean 1.15
    (Timmers' and SCONE's GH2010 controller: Geyer's file shifts loff_HFL with the lean
-   instead); delays 20, 10 and 5 ms. Expect to re-optimise them for another body. */
+   instead); delays 20, 10 and 5 ms; the trailing leg's mixing on (trailing_mix 1: the
+   Geyer-lab Simulink library's "Stimulation Mixing", Thatte's and Timmers's models; Geyer's
+   files hold parameters only). Expect to re-optimise them for another body. */
 WM_API wm_reflex_t wm_reflex_default(void);
+/* The paper's Table 1 set as SCONE's GH2010 controller (ControllerGH2010.scone) quotes it, where
+   it differs from Geyer's file (wm_reflex_default): G_SOLTA 0.3, loff_TA 0.71, G_VAS 1.15,
+   S0_VAS 0.09, kd 0.25 s, theta_ref 0.105 rad, G_HFL 0.35, loff_HFL 0.60, G_GLU 0.4 (swing);
+   the rest as wm_reflex_default. */
+WM_API wm_reflex_t wm_reflex_table1(void);
 WM_API wm_status wm_reflex_check(const wm_reflex_t *r);
 /* The state for sample period dt, every delay seeded with the initial sensors (no start-up
-   transient) and no double support remembered. Statuses as wm_delay_init's. */
+   transient; initial NULL: every delay starts at 0 and gives 0 until t = its delay, as
+   Simulink's TransportDelay in Geyer's models does) and no double support remembered.
+   WM_EINVAL (NULL r or s), and statuses as wm_delay_init's. */
 WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_reflex_in *initial,
                                 wm_reflex_state *s);
 /* One sample: pushes the sensors through the delays, then stim[7] (indexed by
@@ -865,6 +883,22 @@ WM_API wm_reflex_t wm_reflex_default(void)
     r.delay_long = WM_R(0.02);
     r.delay_mid = WM_R(0.01);
     r.delay_short = WM_R(0.005);
+    r.trailing_mix = 1;
+    return r;
+}
+
+WM_API wm_reflex_t wm_reflex_table1(void)
+{
+    wm_reflex_t r = wm_reflex_default();
+    r.g_solta = WM_R(0.3); /* SCONE's ControllerGH2010.scone, quoting Geyer & Herr 2010 Table 1 */
+    r.loff_ta = WM_R(0.71);
+    r.g_vas = WM_R(1.15);
+    r.s0_vas = WM_R(0.09);
+    r.kd = WM_R(0.25);
+    r.theta_ref = WM_R(0.105);
+    r.g_hfl = WM_R(0.35);
+    r.loff_hfl = WM_R(0.60);
+    r.g_glu = WM_R(0.4);
     return r;
 }
 
@@ -882,17 +916,27 @@ WM_API wm_status wm_reflex_check(const wm_reflex_t *r)
         for (i = 0; i < sizeof v / sizeof v[0]; ++i)
             if (!wm_isfinite(v[i])) return WM_ENONFINITE;
     }
+    if (r->trailing_mix != 0 && r->trailing_mix != 1) return WM_EDOMAIN;
     if (r->s0 < WM_R(0.0) || r->s0_vas < WM_R(0.0) || r->s0_bal < WM_R(0.0) ||
         r->delay_long < WM_R(0.0) || r->delay_mid < WM_R(0.0) || r->delay_short < WM_R(0.0))
         return WM_EDOMAIN;
     return WM_OK;
 }
 
-WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_reflex_in *in,
+WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_reflex_in *initial,
                                 wm_reflex_state *s)
 {
+    wm_reflex_in zero; /* TransportDelay's start: every sensor 0 until t = its delay */
+    const wm_reflex_in *in = initial;
     wm_status st;
-    if (!r || !in || !s) return WM_EINVAL;
+    int k;
+    if (!r || !s) return WM_EINVAL;
+    if (!in) {
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k) zero.force[k] = zero.length[k] = WM_R(0.0);
+        zero.knee = zero.knee_rate = zero.trunk = zero.trunk_rate = zero.load = WM_R(0.0);
+        zero.contact = zero.contact_contra = 0;
+        in = &zero;
+    }
     if ((st = wm_reflex_check(r)) != WM_OK) return st;
     if ((st = wm_delay_init(&s->f_sol, r->delay_long, dt, in->force[WM_REFLEX_SOL])) != WM_OK ||
         (st = wm_delay_init(&s->f_gas, r->delay_long, dt, in->force[WM_REFLEX_GAS])) != WM_OK ||
@@ -921,6 +965,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
                                 wm_real *stim)
 {
     wm_real f_sol, f_gas, f_vas, f_ham, f_glu, l_ta, l_hfl, l_ham, kn, kn_rate, th, th_rate, load;
+    wm_real st[WM_REFLEX_MUSCLES], sw[WM_REFLEX_MUSCLES];
     int k, ds;
     if (!r || !s || !in || !stim) return WM_EINVAL;
     for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = r->s0;
@@ -941,34 +986,44 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
     l_ham = wm_delay_push(&s->l_ham, in->length[WM_REFLEX_HAM]);
     th = wm_delay_push(&s->trunk, in->trunk);
     th_rate = wm_delay_push(&s->trunk_rate, in->trunk_rate);
-    load = wm_clip01_(wm_delay_push(&s->load, in->load));
+    load = wm_pos_(wm_delay_push(&s->load, in->load)); /* >= 0; the products are clipped */
     /* double support: both down; this leg trails when the other touched down last */
     ds = in->contact && in->contact_contra;
     if (!ds) s->trailing = 0;
     else if (!s->contra_was_down && s->was_down) s->trailing = 1; /* feet landing together: neither */
     s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
-    stim[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta); /* both phases */
-    if (in->contact) { /* stance (Geyer & Herr 2010) */
+    { /* stance (Geyer & Herr 2010) */
         const wm_real pd = r->kp * (th - r->theta_ref) + r->kd * th_rate;
         const wm_real e = wm_clip01_((r->s0_bal + wm_pos_(pd)) * load);
         const wm_real fl = wm_clip01_((r->s0_bal + wm_pos_(-pd)) * load);
         const wm_real shift = s->trailing ? r->delta_s : WM_R(0.0);
-        stim[WM_REFLEX_SOL] = r->s0 + r->g_sol * f_sol;
-        stim[WM_REFLEX_TA] -= r->g_solta * f_sol;
-        stim[WM_REFLEX_GAS] = r->s0 + r->g_gas * f_gas;
-        stim[WM_REFLEX_VAS] = r->s0_vas + r->g_vas * f_vas;
+        st[WM_REFLEX_SOL] = r->s0 + r->g_sol * f_sol;
+        st[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta) - r->g_solta * f_sol;
+        st[WM_REFLEX_GAS] = r->s0 + r->g_gas * f_gas;
+        st[WM_REFLEX_VAS] = r->s0_vas + r->g_vas * f_vas;
         if (kn < r->phi_off && kn_rate < WM_R(0.0)) /* over-extension inhibition */
-            stim[WM_REFLEX_VAS] -= r->k_phi * (r->phi_off - kn);
-        stim[WM_REFLEX_HAM] = r->s0 + e;
-        stim[WM_REFLEX_GLU] = r->s0 + r->k_glu * e - shift;
-        stim[WM_REFLEX_HFL] = fl + shift;
-    } else { /* swing */
-        stim[WM_REFLEX_HFL] = r->s0 + r->g_hfl * wm_pos_(l_hfl - r->loff_hfl) -
-                              r->g_hamhfl * wm_pos_(l_ham - r->loff_ham) +
-                              r->k_lean * (th - r->theta_ref);
-        stim[WM_REFLEX_HAM] = r->s0 + r->g_ham * f_ham;
-        stim[WM_REFLEX_GLU] = r->s0 + r->g_glu * f_glu;
+            st[WM_REFLEX_VAS] -= r->k_phi * (r->phi_off - kn);
+        st[WM_REFLEX_HAM] = r->s0 + e;
+        st[WM_REFLEX_GLU] = r->s0 + r->k_glu * e - shift;
+        st[WM_REFLEX_HFL] = fl + shift;
+    }
+    { /* swing */
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k) sw[k] = r->s0;
+        sw[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta);
+        sw[WM_REFLEX_HFL] = r->s0 + r->g_hfl * wm_pos_(l_hfl - r->loff_hfl) -
+                            r->g_hamhfl * wm_pos_(l_ham - r->loff_ham) +
+                            r->k_lean * (th - r->theta_ref);
+        sw[WM_REFLEX_HAM] = r->s0 + r->g_ham * f_ham;
+        sw[WM_REFLEX_GLU] = r->s0 + r->g_glu * f_glu;
+    }
+    if (in->contact && s->trailing && r->trailing_mix) { /* the Geyer-lab library's mixing */
+        const wm_real lambda = wm_clip01_(load);
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k)
+            stim[k] = lambda * wm_clamp(st[k], WM_R(0.01), WM_R(1.0)) +
+                      (WM_R(1.0) - lambda) * wm_clamp(sw[k], WM_R(0.01), WM_R(1.0));
+    } else {
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = in->contact ? st[k] : sw[k];
     }
     for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = wm_clamp(stim[k], WM_R(0.01), WM_R(1.0));
     return WM_OK;

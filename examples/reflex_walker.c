@@ -453,7 +453,7 @@ int main(int argc, char **argv)
     static wm_walker_t w;
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
-    int i, published = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, strides, n_terrains = 1, terrain_k = 0;
+    int i, published = 0, table1 = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, strides, n_terrains = 1, terrain_k = 0;
     int trip_scan = 0;
     double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0;
     int y_right = 0;
@@ -463,6 +463,7 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--params") && i + 1 < argc) params = argv[++i];
         else if (!strcmp(argv[i], "--published")) published = 1;
+        else if (!strcmp(argv[i], "--published-table1")) table1 = 1;
         else if (!strcmp(argv[i], "--list")) list = 1;
         else if (!strcmp(argv[i], "--by-distance")) by_distance = 1;
         else if (!strcmp(argv[i], "--amputee")) amputee = 1;
@@ -485,20 +486,36 @@ int main(int argc, char **argv)
         if (cmg && trip_threshold > 0.0) w.cmg.trip.threshold = (wm_real)trip_threshold;
         w.cmg.y_right = y_right;
     }
-    if (!params)
+    if (table1) { /* the paper's Table 1 as SCONE quotes it, in place of Geyer's file */
+        w.reflex[0] = w.reflex[1] = wm_reflex_table1();
+        published = 1;
+    }
+    if (!params && !published)
         params = cmg ? "data/amputee_cmg_params.txt" : amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
-    if (!published) {
+    if (published && !list && cost_duration <= 0.0)
+        printf("parameters: Geyer & Herr 2010's published set (%s, nms_model_MechInit)\n",
+               table1 ? "the paper's Table 1 as SCONE's GH2010 controller quotes it: wm_reflex_table1"
+                      : "Geyer's nms_model_ControlInit: wm_reflex_default");
+    if (params) { /* a file over the published set: parameters and model options by name */
         const int n = walker_params_read(params, &w);
         if (n < 0) return 1;
-        if (cost_duration <= 0.0 && !list) printf("parameters: %s (%d of %d set)\n", params, n, wm_walker_params_count(&w));
-    } else if (!list && cost_duration <= 0.0) {
-        printf("parameters: Geyer's published set (wm_reflex_default, nms_model_MechInit)\n");
+        if (cost_duration <= 0.0 && !list)
+            printf("parameters: %s (%d names set; the walker has %d parameters)\n", params, n,
+                   wm_walker_params_count(&w));
+    }
+    if (cost_duration <= 0.0 && !list) {
+        printf("model options:");
+        for (i = 0; i < WM_WALKER_OPTIONS; ++i)
+            printf(" %s %g", wm_walker_option_name(i), (double)wm_walker_option_get(&w, i));
+        printf("\n");
     }
     if (cost_duration > 0.0) return serve_costs(&w, cost_duration, by_distance, n_terrains);
     if (list) {
         wm_real p[WM_WALKER_PARAMS_MAX];
         wm_walker_params_get(&w, p);
         for (i = 0; i < wm_walker_params_count(&w); ++i) printf("%s %.17g\n", wm_walker_param_name(i), (double)p[i]);
+        for (i = 0; i < WM_WALKER_OPTIONS; ++i)
+            printf("%s %.17g\n", wm_walker_option_name(i), (double)wm_walker_option_get(&w, i));
         return 0;
     }
     if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path);

@@ -255,8 +255,10 @@ static void test_checks_core(void)
         wm_reflex_t p = wm_reflex_default();
         const spoil_t sp[] = {R_(wm_reflex_t, s0, -0.1), R_(wm_reflex_t, s0_vas, -0.1),
                               R_(wm_reflex_t, s0_bal, -0.1), R_(wm_reflex_t, delay_long, -0.01),
-                              R_(wm_reflex_t, delay_mid, -0.01), R_(wm_reflex_t, delay_short, -0.01)};
-        nonfinite_every_field("reflex", &p, sizeof p, NULL, 0, ck_reflex);
+                              R_(wm_reflex_t, delay_mid, -0.01), R_(wm_reflex_t, delay_short, -0.01),
+                              I_(wm_reflex_t, trailing_mix, 2)};
+        const size_t ints[] = {OFF(wm_reflex_t, trailing_mix)};
+        nonfinite_every_field("reflex", &p, sizeof p, ints, 1, ck_reflex);
         spoil_fields("reflex", &p, sizeof p, sp, NINTS(sp), ck_reflex);
     }
     {

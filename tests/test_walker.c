@@ -126,6 +126,29 @@ static void test_cost_and_params(void)
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_lean", WM_R(2.5)), 1);
     CHECK_NEAR(v.reflex[1].k_lean, 2.5, 0.0);
     CHECK_NEAR(v.reflex[0].k_lean, 2.5, 0.0); /* able-bodied: both legs */
+    /* the model's options by name: Geyer's configuration, then set and read back */
+    CHECK_NEAR(w.h, 2e-5, TOL(1e-18, 1e-10));
+    CHECK_EQ_INT(w.load_grf, 0);
+    CHECK_EQ_INT(w.reflex[0].trailing_mix * w.reflex[1].trailing_mix, 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "h", WM_R(5e-5)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "load_grf", WM_R(1.0)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "trailing_mix", WM_R(0.0)), 1);
+    CHECK_NEAR(wm_walker_option_get(&v, 0), 5e-5, TOL(1e-18, 1e-10));
+    CHECK_NEAR(wm_walker_option_get(&v, 1), 1.0, 0.0);
+    CHECK_NEAR(wm_walker_option_get(&v, 2), 0.0, 0.0);
+    CHECK_EQ_INT(v.reflex[0].trailing_mix, 0);
+    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(5), "?"));
+    CHECK_NEAR(wm_walker_option_get(&v, 3), 0.0, 0.0); /* Geyer's TransportDelay start */
+    CHECK_NEAR(wm_walker_option_get(&v, 4), 0.0, 0.0); /* and his translating start */
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "seeded_delays", WM_R(1.0)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "rolling_start", WM_R(1.0)), 1);
+    CHECK_NEAR(wm_walker_option_get(&v, 3) + wm_walker_option_get(&v, 4), 2.0, 0.0);
+    CHECK_NEAR(wm_walker_option_get(&v, 5), 0.0, 0.0);
+    CHECK_NEAR(wm_walker_option_get(NULL, 0), 0.0, 0.0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "hh", WM_R(1.0)), 0);
+    v.load_grf = 2;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v.load_grf = 1;
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_lea", WM_R(2.5)), 0);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "k_leann", WM_R(2.5)), 0);
     /* checks: NaN in the pose, a step longer than the control period */
@@ -393,7 +416,10 @@ static void test_standing(void)
         printf("     data/walker_params.txt not readable here: the standing test runs on the host builds\n");
         return;
     }
-    CHECK_EQ_INT(n, WM_WALKER_PARAMS);
+    CHECK_EQ_INT(n, WM_WALKER_PARAMS + 5); /* its 31 parameters and the 5 options it was found with */
+    CHECK_NEAR(w.h, 1e-4, TOL(1e-18, 1e-10));
+    CHECK_EQ_INT(w.load_grf, 1);
+    CHECK_EQ_INT(w.reflex[0].trailing_mix + w.reflex[1].trailing_mix, 0);
     w.pose.speed = WM_R(0.0);
     w.pose.trunk = WM_R(0.0);
     for (i = 0; i < 3; ++i) w.pose.stance[i] = w.pose.swing[i] = WM_R(3.0) * WM_DEG;
