@@ -206,7 +206,11 @@ WM_API wm_status wm_platform_advance(wm_platform_sim *s, wm_real *t, wm_real t_g
    damper (k_tangent, c_tangent), its force limited to mu N; the anchor is a discrete state that
    wm_biped_update moves when the limit is reached (sliding) and sets at touchdown, so while a
    foot sticks it does not drift at all (between touchdown and the next update the point has
-   regularised Coulomb friction, mu N sgn_eps(v)). */
+   regularised Coulomb friction, mu N sgn_eps(v)). Or Geyer & Herr 2010's two-state law
+   (friction WM_BIPED_FRICTION_GEYER, his nms_model_MechInit): a point lands sliding,
+   F_t = -mu N sgn(v); it sticks when |v| < v_stick, its anchor x0 where it is, and then
+   F_t = -k_tangent dx (1 + sgn(dx) v / v_relax), dx = x - x0; it slides again when
+   |F_t| > mu_stick N. */
 #define WM_BIPED_CONTACTS 5
 #define WM_BIPED_DOF 9
 #define WM_BIPED_STATES 18
@@ -217,6 +221,15 @@ typedef enum wm_biped_generator {
     WM_BIPED_GENERATORS
 } wm_biped_generator;
 
+/* The anchored law's spring (N/m) and damper (N s/m) of wm_biped_default (our assumptions). */
+#define WM_BIPED_K_TANGENT WM_R(8e4)
+#define WM_BIPED_C_TANGENT WM_R(600.0)
+/* The tangential law at the feet's contact points. */
+typedef enum wm_biped_friction {
+    WM_BIPED_FRICTION_ANCHOR = 0, /* the anchored spring-damper limited to mu N (our law) */
+    WM_BIPED_FRICTION_GEYER       /* Geyer & Herr 2010's slide / stick states */
+} wm_biped_friction;
+
 typedef struct wm_biped_t {
     wm_segment_t hat;                   /* frame at the hips; com above (com.z > 0) */
     wm_segment_t thigh[2], shank[2], foot[2]; /* [0] right, [1] left */
@@ -226,6 +239,10 @@ typedef struct wm_biped_t {
     wm_real mu;                         /* friction limit, >= 0 */
     wm_real k_tangent, c_tangent;       /* the anchor's spring (N/m, > 0) and damper (N s/m, >= 0) */
     wm_real v_eps;                      /* the Coulomb width before an anchor is set, m/s, > 0 */
+    wm_biped_friction friction;         /* the tangential law (WM_BIPED_FRICTION_ANCHOR) */
+    wm_real mu_stick;                   /* Geyer's law: stick -> slide above mu_stick N, >= 0 */
+    wm_real v_stick;                    /* Geyer's law: slide -> stick below this |v|, m/s, > 0 */
+    wm_real v_relax;                    /* Geyer's law: the stick spring's relaxation speed, m/s, > 0 */
     wm_limit_t limit[WM_BIPED_GENERATORS - 1]; /* soft limits of the six joints (none by default) */
     wm_real gravity;                    /* m/s^2 */
     /* the ground: flat at z = 0 (terrain NULL), or Timmers's rough terrain (wm_terrain_rough's
@@ -297,6 +314,8 @@ typedef wm_status (*wm_biped_load_fn)(void *ctx, const wm_mb_t *mb, const wm_mb_
    (0.16 m); the library's Hunt-Crossley ground (wm_hunt_crossley_default); mu = 0.8,
    k_tangent = 8e4 N/m, c_tangent = 600 N s/m, v_eps = 0.01 m/s (our assumptions: Geyer &
    Herr 2010's sliding friction 0.8; a stiff, nearly critically damped anchor for a foot);
+   the anchored law, Geyer's law's own constants as his file has them (mu_stick 0.9, v_stick
+   0.01 m/s, v_relax 0.03 m/s);
    no joint limits; gravity 9.81 m/s^2; flat ground. */
 WM_API wm_biped_t wm_biped_default(void);
 WM_API wm_status wm_biped_check(const wm_biped_t *m);
@@ -330,6 +349,9 @@ WM_API wm_status wm_biped_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ct
    limit while sliding, cleared at lift-off) and the knee's state. Once per accepted step or
    control period. */
 WM_API void wm_biped_update(wm_biped_sim *s, wm_real t, const wm_real *y);
+/* wm_biped_update that also gives the outputs its evaluation at (t, y) made (out may be NULL;
+   all zero when the evaluation fails). */
+WM_API void wm_biped_update_out(wm_biped_sim *s, wm_real t, const wm_real *y, wm_biped_out *out);
 /* A tracking problem for an optimiser (Toronto MHSc sec 6: the generators' gains found by
    forward-dynamic optimisation of eq 5): the biped runs from y0 for `duration` (RK4 at h, the
    discrete state updated every 1 ms) and the cost is eq 5's sum averaged over n_samples
@@ -615,7 +637,15 @@ typedef struct wm_walker_result {
     wm_real speed;                 /* distance / t_end, m/s */
     wm_real metabolic;             /* J (Umberger, all 14 muscles) */
     wm_real stop_torque;           /* integral of |limit torques|, N m s */
-    wm_real peak_force_bw;         /* the largest vertical ground force of one foot, in BW */
+    wm_real peak_force_bw;         /* the largest vertical ground force of one foot, in BW, at
+                                      every RK4 step (the integrator's resolution) */
+    /* the gait's quality, over the strides after the first four touchdowns (the whole run
+       when there are fewer): means of each control sample, each lift-off, each swing */
+    wm_real trunk_lean_mean;       /* the HAT's forward lean, rad */
+    wm_real toe_off_ankle;         /* the ankle at lift-off (dorsiflexion, rad: < 0 plantarflexed) */
+    wm_real swing_knee_peak;       /* each swing's largest knee flexion, rad */
+    wm_real stance_ankle_work;     /* each stance's positive ankle work (push-off), J */
+    int quality_samples, quality_toe_offs, quality_swings; /* what the means are over */
     int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
     wm_real td[2][WM_WALKER_MAX_EVENTS], lo[2][WM_WALKER_MAX_EVENTS]; /* their times, s */
     wm_real td_heel[2][WM_WALKER_MAX_EVENTS];       /* the heel's x at touchdown, m */
@@ -672,6 +702,9 @@ typedef struct wm_walker_work {
     wm_real rk[WM_RK4_WORK_LEN(WM_WALKER_STATES)];
     wm_real y[WM_WALKER_STATES];       /* the state of the run */
     wm_biped_out out;                  /* the biped's outputs at the last control sample */
+    wm_biped_out step_out;             /* and at the last RK4 step */
+    wm_real grf_peak[2];               /* each foot's largest vertical force over the steps of
+                                          the control period before the last sample, BW */
     wm_reflex_in in[2];                /* each leg's sensors then */
     wm_knee_t knee;                    /* the knee the biped sees (the 3R60's switch wraps it) */
     wm_walker_3r60 r3r60;              /* the 3R60 switch's state */
@@ -722,11 +755,13 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p);
    (or not one of this walker's). The options are not in the vector (wm_walker_option_*). */
 WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v);
 /* The model's options that a parameter file may set by name beside the parameters: "h" (the
-   RK4 step, s), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
-   "seeded_delays", "rolling_start" (flags: 1 for any value but 0). Geyer's configuration
-   (wm_walker_default) is h 2e-5, load_grf 0, trailing_mix 1, seeded_delays 0, rolling_start 0;
+   RK4 step, s, in [1e-6, control_dt]: wm_walker_check), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
+   "seeded_delays", "rolling_start", "anchored_stick" (flags: 1 for any value but 0;
+   anchored_stick 1 puts the biped's anchored law with its default spring and damper in place
+   of Geyer's two-state law, 0 puts his back). Geyer's configuration (wm_walker_default) is
+   h 2e-5, load_grf 0, trailing_mix 1, seeded_delays 0, rolling_start 0, anchored_stick 0;
    the shipped optimised sets name the options they were found with. */
-#define WM_WALKER_OPTIONS 5
+#define WM_WALKER_OPTIONS 6
 WM_API const char *wm_walker_option_name(int i); /* "?" out of range */
 WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i); /* 0 for NULL or out of range */
 /* The body's mass, kg (0 for NULL). */
@@ -1182,9 +1217,13 @@ WM_API wm_biped_t wm_biped_default(void)
         m.contact[i] = wm_vec2_make(WM_R(-0.04) + WM_R(0.05) * WM_CAST(wm_real, i), WM_R(0.0));
     m.ground = wm_hunt_crossley_default();
     m.mu = WM_R(0.8);
-    m.k_tangent = WM_R(8e4);
-    m.c_tangent = WM_R(600.0);
+    m.k_tangent = WM_BIPED_K_TANGENT;
+    m.c_tangent = WM_BIPED_C_TANGENT;
     m.v_eps = WM_R(0.01);
+    m.friction = WM_BIPED_FRICTION_ANCHOR;
+    m.mu_stick = WM_R(0.9);  /* Geyer's nms_model_MechInit */
+    m.v_stick = WM_R(0.01);
+    m.v_relax = WM_R(0.03);
     for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) {
         m.limit[i] = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
         m.limit[i].has_lo = m.limit[i].has_hi = 0;
@@ -1217,8 +1256,12 @@ WM_API wm_status wm_biped_check(const wm_biped_t *m)
     for (i = 0; i < WM_BIPED_CONTACTS; ++i)
         if (!wm_isfinite(m->contact[i].x) || !wm_isfinite(m->contact[i].z)) return WM_ENONFINITE;
     if (!wm_isfinite(m->mu) || !wm_isfinite(m->k_tangent) || !wm_isfinite(m->c_tangent) ||
-        !wm_isfinite(m->v_eps))
+        !wm_isfinite(m->v_eps) || !wm_isfinite(m->mu_stick) || !wm_isfinite(m->v_stick) ||
+        !wm_isfinite(m->v_relax))
         return WM_ENONFINITE;
+    if (WM_CAST(unsigned, m->friction) > WM_CAST(unsigned, WM_BIPED_FRICTION_GEYER) || m->mu_stick < WM_R(0.0) ||
+        !(m->v_stick > WM_R(0.0)) || !(m->v_relax > WM_R(0.0)))
+        return WM_EDOMAIN;
     if (m->n_contacts < 1 || m->n_contacts > WM_BIPED_CONTACTS || m->mu < WM_R(0.0) ||
         !(m->k_tangent > WM_R(0.0)) || m->c_tangent < WM_R(0.0) || !(m->v_eps > WM_R(0.0)))
         return WM_EDOMAIN;
@@ -1386,12 +1429,24 @@ static inline wm_real wm_biped_point_(const wm_biped_t *m, const wm_biped_work *
     return wm_contact_hunt_crossley(&m->ground, ground - p->z, -v->z).f;
 }
 
+/* Geyer's stick force at a point dx from its anchor moving at v (his nms_model_MechInit). */
+static inline wm_real wm_biped_geyer_stick_(const wm_biped_t *m, wm_real dx, wm_real v)
+{
+    const wm_real sg = dx > WM_R(0.0) ? WM_R(1.0) : dx < WM_R(0.0) ? WM_R(-1.0) : WM_R(0.0);
+    return -m->k_tangent * dx * (WM_R(1.0) + sg * v / m->v_relax); /* Geyer & Herr 2010 */
+}
+
 /* The tangential force of point (leg, k) under normal force n: the anchor's spring and damper
-   limited to mu n, or regularised Coulomb before an anchor is set. */
+   limited to mu n, or regularised Coulomb before an anchor is set; Geyer's law: his stick
+   spring, or sliding friction mu n against the motion. */
 static inline wm_real wm_biped_tangent_(const wm_biped_t *m, const wm_biped_contact_state *c,
                                         int leg, int k, wm_real n, wm_vec2 p, wm_vec2 v)
 {
     const wm_real lim = m->mu * n;
+    if (m->friction == WM_BIPED_FRICTION_GEYER) {
+        if (c->anchored[leg][k]) return wm_biped_geyer_stick_(m, p.x - c->anchor[leg][k], v.x);
+        return v.x > WM_R(0.0) ? -lim : v.x < WM_R(0.0) ? lim : WM_R(0.0); /* -mu N sgn(v) */
+    }
     if (!c->anchored[leg][k]) return -lim * wm_sign_smooth(v.x, m->v_eps, NULL);
     return wm_clamp(-m->k_tangent * (p.x - c->anchor[leg][k]) - m->c_tangent * v.x, -lim, lim);
 }
@@ -1525,9 +1580,20 @@ WM_API wm_status wm_biped_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ct
 
 WM_API void wm_biped_update(wm_biped_sim *s, wm_real t, const wm_real *y)
 {
+    wm_biped_update_out(s, t, y, NULL);
+}
+
+WM_API void wm_biped_update_out(wm_biped_sim *s, wm_real t, const wm_real *y, wm_biped_out *out)
+{
     wm_biped_out o;
     int leg, k;
+    if (out) {
+        unsigned char *b = WM_CAST(unsigned char *, WM_CAST(void *, out));
+        size_t i;
+        for (i = 0; i < sizeof *out; ++i) b[i] = 0;
+    }
     if (!s || wm_biped_eval(s, t, y, NULL, &o) != WM_OK) return;
+    if (out) *out = o;
     for (leg = 0; leg < 2; ++leg)
         for (k = 0; k < s->model->n_contacts; ++k) {
             wm_vec2 p, v;
@@ -1535,6 +1601,18 @@ WM_API void wm_biped_update(wm_biped_sim *s, wm_real t, const wm_real *y)
             wm_real f, lim;
             if (!(n > WM_R(0.0))) { /* lifted off: free */
                 s->contact.anchored[leg][k] = 0;
+                continue;
+            }
+            if (s->model->friction == WM_BIPED_FRICTION_GEYER) { /* his two states */
+                if (!s->contact.anchored[leg][k]) {
+                    if (wm_fabs(v.x) < s->model->v_stick) { /* slide -> stick where it is */
+                        s->contact.anchor[leg][k] = p.x;
+                        s->contact.anchored[leg][k] = 1;
+                    }
+                } else if (wm_fabs(wm_biped_geyer_stick_(s->model, p.x - s->contact.anchor[leg][k], v.x)) >
+                           s->model->mu_stick * n) {
+                    s->contact.anchored[leg][k] = 0; /* stick -> slide */
+                }
                 continue;
             }
             if (!s->contact.anchored[leg][k]) { /* touched down: stick where it is */
@@ -2370,6 +2448,10 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
     w->body.ground.n = WM_R(1.0);
     w->body.ground.lambda = w->body.ground.k / WM_R(0.03); /* Geyer: (1 + d'/0.03 m/s) */
     w->body.mu = WM_R(0.8);
+    /* his two-state tangential law: slide at 0.8 N, stick below 0.01 m/s on a spring of BW per
+       10 cm relaxing at 0.03 m/s, slide again above 0.9 N (nms_model_MechInit) */
+    w->body.friction = WM_BIPED_FRICTION_GEYER;
+    w->body.k_tangent = bw / WM_R(0.1);
     /* Geyer's soft stops (his "overextension joint limit": tau = c dphi (1 + dphi'/w_max),
        c = 0.3 N m/deg, w_max = 1 deg/s) at his limits: knee 5 deg of flexion, ankle -40 .. 20
        deg of dorsiflexion (70 .. 130 deg), hip 50 deg of extension (230 deg). The law is
@@ -2638,7 +2720,7 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
     if (!wm_isfinite(w->stop_k) || !wm_isfinite(w->stop_lambda)) return WM_ENONFINITE;
     if (w->stop_k < WM_R(0.0) || w->stop_lambda < WM_R(0.0) || !(w->fly_height > w->fall_height))
         return WM_EDOMAIN;
-    if (!(w->h > WM_R(0.0)) || !(w->control_dt >= w->h) || w->control_dt > WM_R(0.002))
+    if (!(w->h >= WM_R(1e-6)) || !(w->control_dt >= w->h) || w->control_dt > WM_R(0.002))
         return WM_EDOMAIN;
     if (!wm_isfinite(w->stand.kp) || !wm_isfinite(w->stand.kd) || !wm_isfinite(w->stand.x0) ||
         !wm_isfinite(w->stand.delay))
@@ -2749,7 +2831,7 @@ static inline int wm_walker_same_(const char *a, const char *b)
 WM_API const char *wm_walker_option_name(int i)
 {
     static const char *const names[WM_WALKER_OPTIONS] = {"h", "load_grf", "trailing_mix", "seeded_delays",
-                                                         "rolling_start"};
+                                                         "rolling_start", "anchored_stick"};
     return i >= 0 && i < WM_WALKER_OPTIONS ? names[i] : "?";
 }
 
@@ -2762,6 +2844,7 @@ WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i)
     case 2: return WM_CAST(wm_real, w->reflex[1].trailing_mix);
     case 3: return WM_CAST(wm_real, w->seeded_delays);
     case 4: return WM_CAST(wm_real, w->rolling_start);
+    case 5: return w->body.friction == WM_BIPED_FRICTION_ANCHOR ? WM_R(1.0) : WM_R(0.0);
     default: return WM_R(0.0);
     }
 }
@@ -2786,6 +2869,12 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
         w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = !(v > WM_R(-0.5) && v < WM_R(0.5));
     else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = !(v > WM_R(-0.5) && v < WM_R(0.5));
     else if (wm_walker_same_("rolling_start", name)) w->rolling_start = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else if (wm_walker_same_("anchored_stick", name)) {
+        const int on = !(v > WM_R(-0.5) && v < WM_R(0.5));
+        w->body.friction = on ? WM_BIPED_FRICTION_ANCHOR : WM_BIPED_FRICTION_GEYER;
+        w->body.k_tangent = on ? WM_BIPED_K_TANGENT : wm_walker_mass(w) * w->body.gravity / WM_R(0.1);
+        w->body.c_tangent = WM_BIPED_C_TANGENT;
+    }
     else return 0;
     return 1;
 }
@@ -3243,6 +3332,9 @@ WM_API wm_status wm_walker_init(const wm_walker_t *w, wm_real *y)
 typedef struct wm_walker_books_ {
     int down[2], run[2];
     wm_real pa_max[2], imp[2][3];
+    wm_real ankle_at_change[2]; /* the ankle at the first sample of a contact change */
+    wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
+    wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
 } wm_walker_books_;
 
 static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work *k, wm_real t,
@@ -3254,13 +3346,25 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
     for (leg = 0; leg < 2; ++leg) {
         const int raw = k->in[leg].contact;
         const wm_real pa = k->tau[3 * leg + 2] * o->joint_rate[3 * leg + 2] / mass;
-        if (o->grf[leg].z / (mass * w->body.gravity) > res->peak_force_bw)
-            res->peak_force_bw = o->grf[leg].z / (mass * w->body.gravity);
+        const int measured = res->n_td[0] + res->n_td[1] >= 4; /* the gait's quality from the 4th step */
         b->run[leg] = raw != b->down[leg] ? b->run[leg] + 1 : 0;
+        if (b->run[leg] == 1) b->ankle_at_change[leg] = o->joint[3 * leg + 2];
+        if (!b->down[leg] && o->joint[3 * leg + 1] > b->knee_peak[leg]) b->knee_peak[leg] = o->joint[3 * leg + 1];
+        if (raw && pa > WM_R(0.0)) b->ankle_work[leg] += pa * mass * dtc;
         if (b->run[leg] >= WM_WALKER_DEBOUNCE) {
             const wm_real t_event = t - WM_CAST(wm_real, b->run[leg] - 1) * dtc;
             b->down[leg] = raw;
             b->run[leg] = 0;
+            if (b->down[leg] && measured && res->n_lo[leg] > 0) { /* a swing ended */
+                res->swing_knee_peak += b->knee_peak[leg];
+                ++res->quality_swings;
+            } else if (!b->down[leg] && measured) { /* a stance ended */
+                res->toe_off_ankle += b->ankle_at_change[leg];
+                res->stance_ankle_work += b->ankle_work[leg];
+                ++res->quality_toe_offs;
+            }
+            if (b->down[leg]) b->ankle_work[leg] = WM_R(0.0);
+            else b->knee_peak[leg] = WM_R(-1e30);
             if (b->down[leg] && res->n_td[leg] < WM_WALKER_MAX_EVENTS) {
                 const int n = res->n_td[leg]++;
                 res->td[leg][n] = t_event;
@@ -3313,6 +3417,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     k->gimbal.gamma = k->gimbal.gamma_detect = w->cmg.cmg.gamma0;
     k->gimbal.fall_until = WM_R(-1.0);
     k->obstacle_force = WM_R(0.0);
+    k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0);
     if (w->cmg.on && (st = wm_trip_init(&w->cmg.trip, &k->gimbal.filters, &k->gimbal.trip)) != WM_OK)
         return st;
     if ((st = wm_walker_eval_(k, WM_R(0.0), k->y, k->rk, &k->out)) != WM_OK) return st;
@@ -3328,6 +3433,8 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
         b->run[leg] = 0;
         b->pa_max[leg] = WM_R(0.0);
         b->imp[leg][0] = b->imp[leg][1] = b->imp[leg][2] = WM_R(0.0);
+        b->ankle_at_change[leg] = b->ankle_work[leg] = WM_R(0.0);
+        b->knee_peak[leg] = WM_R(-1e30);
     }
     return WM_OK;
 }
@@ -3383,6 +3490,11 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
         res->metabolic += p_met * dtc;
         for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) res->stop_torque += wm_fabs(k->stop[i]) * dtc;
         wm_walker_events_(w, k, t, dtc, mass, &b, res);
+        if (res->n_td[0] + res->n_td[1] >= 4) {
+            res->trunk_lean_mean += k->in[0].trunk;
+            ++res->quality_samples;
+        }
+        k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0); /* the next control period's */
         if (w->knee_kind == WM_WALKER_KNEE_3R60) { /* the stance element engages at a touchdown near extension */
             if (!k->in[0].contact) k->r3r60.loaded = 0;
             else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
@@ -3393,7 +3505,14 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
             st = wm_rk4_step(&rk, t, w->h, k->y, k->y);
             ++taken;
             t = WM_CAST(wm_real, taken) * w->h; /* by count: no drift in float */
-            if (st == WM_OK) wm_biped_update(&k->sim, t, k->y);
+            if (st == WM_OK) { /* the discrete state, and the feet's force at every step */
+                wm_biped_update_out(&k->sim, t, k->y, &k->step_out);
+                for (leg = 0; leg < 2; ++leg) {
+                    const wm_real f = k->step_out.grf[leg].z / (mass * w->body.gravity);
+                    if (f > k->grf_peak[leg]) k->grf_peak[leg] = f;
+                    if (f > res->peak_force_bw) res->peak_force_bw = f;
+                }
+            }
         }
         if (st != WM_OK) break;
         if (k->y[1] < w->fall_height || k->y[1] > w->fly_height || wm_fabs(k->y[2]) > WM_R(1.0)) {
@@ -3402,6 +3521,12 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
         }
     }
     res->status = st;
+    if (res->quality_samples) res->trunk_lean_mean /= WM_CAST(wm_real, res->quality_samples);
+    if (res->quality_toe_offs) {
+        res->toe_off_ankle /= WM_CAST(wm_real, res->quality_toe_offs);
+        res->stance_ankle_work /= WM_CAST(wm_real, res->quality_toe_offs);
+    }
+    if (res->quality_swings) res->swing_knee_peak /= WM_CAST(wm_real, res->quality_swings);
     res->t_end = t;
     res->distance = k->y[0] - x0;
     res->speed = t > WM_R(0.0) ? res->distance / t : WM_R(0.0);

@@ -97,6 +97,7 @@ static int serve_costs(const wm_walker_t *base, double duration, int by_distance
 typedef struct log_ctx {
     FILE *csv;
     int n;
+    double peak[2]; /* each foot's largest vertical force since the last CSV row, BW */
 } log_ctx;
 
 /* Every control sample of each leg, for the stride averages: hip, knee, ankle (deg), the ground
@@ -111,6 +112,8 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
 {
     log_ctx *c = (log_ctx *)ctx;
     int i;
+    for (i = 0; i < 2; ++i) /* the RK4 steps' peak (wm_walker_work.grf_peak) */
+        if ((double)work.grf_peak[i] > c->peak[i]) c->peak[i] = (double)work.grf_peak[i];
     if (c->n % 1000 == 0 && c->n > 0)
         printf("t %5.1f s  hips x %6.2f m  z %.3f m  trunk %5.1f deg\n", (double)t, (double)y[0],
                (double)y[1], (double)(-y[2] / WM_DEG));
@@ -146,7 +149,8 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
                     (double)knee.z, (double)ankle.x, (double)ankle.z, (double)heel.x,
                     (double)heel.z, (double)ball.x, (double)ball.z);
         }
-        fprintf(c->csv, "\n");
+        fprintf(c->csv, ",%.4f,%.4f\n", c->peak[0], c->peak[1]);
+        c->peak[0] = c->peak[1] = 0.0;
     }
     ++c->n;
 }
@@ -193,6 +197,23 @@ static int stride_average(const wm_walker_result *r, const char *out)
         fprintf(f, "\n");
     }
     fclose(f);
+    { /* each leg's stride-averaged hip, knee and ankle against Winter's natural cadence (one
+         convention: flexion and dorsiflexion positive in both) */
+        static winter_table wt;
+        static const int col[3] = {W91_HIP, W91_KNEE, W91_ANKLE};
+        static const char *const joint[3] = {"hip", "knee", "ankle"};
+        if (winter_load("data/winter1991_natural_2pct.csv", &wt) == 0 && wt.rows >= 51)
+            for (leg = 0; leg < 2; ++leg)
+                for (c = 0; c < 3; ++c) {
+                    double e2 = 0.0;
+                    for (k = 0; k < 51; ++k) {
+                        const double d = mean[leg][c][k] / n[leg] - wt.v[k][col[c]];
+                        e2 += d * d;
+                    }
+                    printf("rms_vs_winter_natural_%s_deg_%s = %.2f deg\n", joint[c], leg ? "L" : "R",
+                           sqrt(e2 / 51.0));
+                }
+    }
     return n[0];
 }
 
@@ -457,7 +478,7 @@ int main(int argc, char **argv)
     int trip_scan = 0;
     double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0;
     int y_right = 0;
-    log_ctx lc = {NULL, 0};
+    log_ctx lc = {NULL, 0, {0.0, 0.0}};
     clock_t c0;
     (void)wm_walker_default(&w);
     for (i = 1; i < argc; ++i) {
@@ -529,7 +550,7 @@ int main(int argc, char **argv)
                         wm_walker_muscle_name(i % WM_WALKER_MUSCLES));
             fprintf(lc.csv, ",top_x,top_z,knee_R_x,knee_R_z,ankle_R_x,ankle_R_z,heel_R_x,heel_R_z,"
                             "ball_R_x,ball_R_z,knee_L_x,knee_L_z,ankle_L_x,ankle_L_z,heel_L_x,"
-                            "heel_L_z,ball_L_x,ball_L_z\n");
+                            "heel_L_z,ball_L_x,ball_L_z,fz_peak_R_bw,fz_peak_L_bw\n");
         }
     }
     if (terrain_k < 0 || terrain_k > 3 || n_terrains < 1 || n_terrains > 4) {
@@ -560,7 +581,14 @@ int main(int argc, char **argv)
         printf("cost_of_transport = %.4f J/(kg m)\n",
                (double)result.metabolic / (mass * (double)result.distance));
     printf("cost_eq3 = %.6g\n", (double)wm_walker_cost(&w, &result, (wm_real)duration, 0));
-    printf("peak_grf_bw = %.3f BW\n", (double)result.peak_force_bw);
+    printf("peak_grf_bw = %.3f BW (at every RK4 step; the CSV's fz_peak columns)\n", (double)result.peak_force_bw);
+    printf("trunk_lean_mean_deg = %.2f deg (forward, from the 4th step on)\n",
+           (double)(result.trunk_lean_mean / WM_DEG));
+    printf("toe_off_plantarflexion_deg = %.2f deg (mean of %d lift-offs)\n",
+           (double)(-result.toe_off_ankle / WM_DEG), result.quality_toe_offs);
+    printf("swing_knee_peak_flexion_deg = %.2f deg (mean of %d swings)\n",
+           (double)(result.swing_knee_peak / WM_DEG), result.quality_swings);
+    printf("stance_ankle_work_J = %.2f J (positive ankle work a stance)\n", (double)result.stance_ankle_work);
     if (w.cmg.on) { /* the walk controller alone (no obstacle): its parasitic torque */
         printf("cmg_tau_ap_walk_peak = %.4f N m (planar: D-8's -w_z is 0 and D-7 cancels the rest)\n",
                (double)result.ap_walk_peak);

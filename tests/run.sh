@@ -225,7 +225,7 @@ if want mujoco; then
     fi
 fi
 
-# The reflex walker's gait is bitwise the same at -O0 and -O2 and on a rerun (issue 15 item 5).
+# The reflex walker's gait is bitwise the same at -O0 and -O2 and on a rerun.
 if want reproducible; then
     if ${GCC:-gcc} -std=c99 -O0 -Wall -Wextra -Werror tests/walker_digest.c -o build/walker_digest_O0 -lm &&
         ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror tests/walker_digest.c -o build/walker_digest_O2 -lm &&
@@ -249,6 +249,34 @@ if want reproducible; then
             total_pass=$((total_pass + 1))
         else
             echo "reproducible: FAILED: $f records cost ${want:-?}, the run gives ${got:-?}"
+            total_fail=$((total_fail + 1))
+        fi
+    done
+fi
+
+# Geyer & Herr 2010's published set walks 20 s in Geyer's configuration, and its gait is what
+# the README's table says (the measured values of 2026-12-19 within the tolerances here); the
+# paper's Table 1 set too.
+if want reproducible; then
+    for set in published published-table1; do
+        out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
+            ./build/examples/reflex_walker --$set --duration 20 build/walker_$set.csv)
+        if echo "$out" | awk -v set="$set" '
+            function near(x, want, tol) { return x >= want - tol && x <= want + tol }
+            $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
+            $1 == "speed" { n++; if (!near($3, set == "published" ? 1.002 : 0.972, 0.02)) bad = 1 }
+            $1 == "peak_grf_bw" { n++; if (!near($3, set == "published" ? 4.63 : 4.46, 0.4)) bad = 1 }
+            $1 == "trunk_lean_mean_deg" { n++; if (!near($3, 8.1, 1.0) || $3 < 0 || $3 > 10) bad = 1 }
+            $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, 5.6, 1.0)) bad = 1 }
+            $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, set == "published" ? 62.4 : 60.7, 2.0) || $3 < 50 || $3 > 75) bad = 1 }
+            $1 ~ /^rms_vs_winter_natural_/ && set == "published" { n++; j = $1; sub(/^rms_vs_winter_natural_/, "", j)
+                want = j ~ /^hip/ ? 9.2 : j ~ /^knee/ ? 11.4 : 6.85; if (!near($3, want, 1.0)) bad = 1 }
+            END { exit !(n == (set == "published" ? 12 : 6) && !bad) }'; then
+            echo "walker --$set: walks 20 s, its speed and gait as measured"
+            total_pass=$((total_pass + 1))
+        else
+            echo "walker --$set: FAILED"
+            echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg|rms_vs_winter_natural_[a-z]*_deg_[RL]) '
             total_fail=$((total_fail + 1))
         fi
     done

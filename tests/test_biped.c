@@ -1,11 +1,11 @@
-/* Tests of the seven-segment biped (prosthesis.h, wm_biped_*): a standing biped on flat ground
+/* Tests of the seven-segment biped (bodies.h, wm_biped_*): a standing biped on flat ground
    settles and then stays put (no creep of its sticking feet), the ground carries exactly its
    weight, shared equally by symmetry; in flight (no contact) the centre of mass falls at g and
    keeps its horizontal speed, and the energy books close (the change of kinetic plus
    gravitational energy is the generators' and the ground's work); with contact and a knee of
    the interface the books close too; external loads (a push and a couple) move the centre of
    mass by the momentum theorem and their power closes the books; eq 5's tracking cost by hand;
-   the statuses. */
+   the statuses; Geyer & Herr 2010's two-state friction law by hand. */
 #include "../bodies.h"
 #include "check.h"
 
@@ -366,6 +366,79 @@ static void test_cost_and_statuses(void)
     CHECK_EQ_INT(wm_biped_tracking_check(&tracking), WM_EDOMAIN);
 }
 
+/* Geyer & Herr 2010's two-state tangential law (WM_BIPED_FRICTION_GEYER) by hand: the body
+   standing 2 mm into the ground, every point loaded; a point sticking 1 mm ahead of its anchor
+   pulls back with k dx (1 + sgn(dx) v / 0.03 m/s); a sliding point with mu N against its
+   motion; the update's transitions at v_stick and at mu_stick N. */
+static void test_geyer_friction(void)
+{
+    wm_biped_t m = wm_biped_default();
+    wm_biped_sim s;
+    wm_biped_out o;
+    wm_real y[WM_BIPED_STATES];
+    const double k = 80.0 * 9.81 / 0.1; /* Geyer's stick spring: BW per 10 cm */
+    int leg, c;
+    SECTION("biped Geyer's friction law");
+    m.friction = WM_BIPED_FRICTION_GEYER;
+    m.k_tangent = WM_R(80.0 * 9.81 / 0.1);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_OK);
+    s = make_sim(&m, NULL);
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[1] -= WM_R(0.002);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_OK);
+    CHECK(o.contacts[0] == 5 && o.contacts[1] == 5);
+    /* landed: sliding, and still: sgn(0) = 0, no tangential force */
+    CHECK_NEAR(o.grf[0].x, 0.0, 0.0);
+    /* moving forward at 0.05 m/s (every point): -0.8 N each, -0.8 of the foot's load */
+    y[WM_BIPED_DOF] = WM_R(0.05);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_OK);
+    CHECK_NEAR(o.grf[0].x, -0.8 * (double)o.grf[0].z, TOL(1e-9, 1e-3));
+    /* faster than v_stick: the update leaves the points sliding */
+    wm_biped_update(&s, WM_R(0.0), y);
+    CHECK_EQ_INT(s.contact.anchored[0][0] + s.contact.anchored[1][4], 0);
+    /* at 0.005 m/s (under v_stick) they stick where they are */
+    y[WM_BIPED_DOF] = WM_R(0.005);
+    wm_biped_update(&s, WM_R(0.0), y);
+    CHECK_EQ_INT(s.contact.anchored[0][0] + s.contact.anchored[1][4], 2);
+    /* 1 mm ahead of the anchors, moving on at 0.003 m/s: k 0.001 (1 + 0.003 / 0.03) each */
+    for (leg = 0; leg < 2; ++leg)
+        for (c = 0; c < 5; ++c) s.contact.anchor[leg][c] -= WM_R(0.001);
+    y[WM_BIPED_DOF] = WM_R(0.003);
+    {
+        wm_biped_contact_state held = s.contact;
+        CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_OK);
+        CHECK_NEAR(o.grf[0].x, -5.0 * k * 0.001 * 1.1, TOL(1e-6, 2e-3));
+        /* 1 mm behind them, moving forward: the relaxation term opposes, 1 - 0.1 */
+        for (leg = 0; leg < 2; ++leg)
+            for (c = 0; c < 5; ++c) s.contact.anchor[leg][c] = held.anchor[leg][c] + WM_R(0.002);
+        CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_OK);
+        CHECK_NEAR(o.grf[0].x, 5.0 * k * 0.001 * 0.9, TOL(1e-6, 2e-3));
+        /* 1 m from the anchor: k > mu_stick N, the update lets it slide */
+        s.contact.anchor[0][2] = held.anchor[0][2] - WM_R(1.0);
+        wm_biped_update(&s, WM_R(0.0), y);
+        CHECK_EQ_INT(s.contact.anchored[0][2], 0);
+        CHECK_EQ_INT(s.contact.anchored[0][1], 1);
+    }
+    /* lifted: free */
+    y[1] += WM_R(0.01);
+    wm_biped_update(&s, WM_R(0.0), y);
+    CHECK_EQ_INT(s.contact.anchored[0][1] + s.contact.anchored[1][1], 0);
+    /* the checks of the law's fields */
+    m.mu_stick = WM_R(NAN);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_ENONFINITE);
+    m.mu_stick = WM_R(-0.1);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_EDOMAIN);
+    m.mu_stick = WM_R(0.9);
+    m.v_relax = WM_R(0.0);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_EDOMAIN);
+    m.v_relax = WM_R(0.03);
+    m.v_stick = WM_R(INFINITY);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_ENONFINITE);
+    m.v_stick = WM_R(0.01);
+    m.friction = WM_CAST(wm_biped_friction, 2);
+    CHECK_EQ_INT(wm_biped_check(&m), WM_EDOMAIN);
+}
+
 int main(void)
 {
     test_standing();
@@ -375,5 +448,6 @@ int main(void)
     test_books_with_ground_and_knee();
     test_pose();
     test_cost_and_statuses();
+    test_geyer_friction();
     return CHECK_DONE();
 }

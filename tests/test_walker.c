@@ -137,13 +137,23 @@ static void test_cost_and_params(void)
     CHECK_NEAR(wm_walker_option_get(&v, 1), 1.0, 0.0);
     CHECK_NEAR(wm_walker_option_get(&v, 2), 0.0, 0.0);
     CHECK_EQ_INT(v.reflex[0].trailing_mix, 0);
-    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(5), "?"));
+    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(6), "?"));
     CHECK_NEAR(wm_walker_option_get(&v, 3), 0.0, 0.0); /* Geyer's TransportDelay start */
     CHECK_NEAR(wm_walker_option_get(&v, 4), 0.0, 0.0); /* and his translating start */
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "seeded_delays", WM_R(1.0)), 1);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "rolling_start", WM_R(1.0)), 1);
     CHECK_NEAR(wm_walker_option_get(&v, 3) + wm_walker_option_get(&v, 4), 2.0, 0.0);
+    /* Geyer's two-state friction on a spring of BW per 10 cm; the anchored stick and back */
     CHECK_NEAR(wm_walker_option_get(&v, 5), 0.0, 0.0);
+    CHECK_EQ_INT(v.body.friction, WM_BIPED_FRICTION_GEYER);
+    CHECK_NEAR(v.body.k_tangent, 80.0 * 9.81 / 0.1, TOL(1e-9, 1e-2));
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "anchored_stick", WM_R(1.0)), 1);
+    CHECK_EQ_INT(v.body.friction, WM_BIPED_FRICTION_ANCHOR);
+    CHECK_NEAR(v.body.k_tangent, 8e4, 0.0);
+    CHECK_NEAR(wm_walker_option_get(&v, 5), 1.0, 0.0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "anchored_stick", WM_R(0.0)), 1);
+    CHECK_NEAR(v.body.k_tangent, 80.0 * 9.81 / 0.1, TOL(1e-9, 1e-2));
+    CHECK_NEAR(wm_walker_option_get(&v, 6), 0.0, 0.0);
     CHECK_NEAR(wm_walker_option_get(NULL, 0), 0.0, 0.0);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "hh", WM_R(1.0)), 0);
     v.load_grf = 2;
@@ -416,7 +426,7 @@ static void test_standing(void)
         printf("     data/walker_params.txt not readable here: the standing test runs on the host builds\n");
         return;
     }
-    CHECK_EQ_INT(n, WM_WALKER_PARAMS + 5); /* its 31 parameters and the 5 options it was found with */
+    CHECK_EQ_INT(n, WM_WALKER_PARAMS + 6); /* its 31 parameters and the 6 options it was found with */
     CHECK_NEAR(w.h, 1e-4, TOL(1e-18, 1e-10));
     CHECK_EQ_INT(w.load_grf, 1);
     CHECK_EQ_INT(w.reflex[0].trailing_mix + w.reflex[1].trailing_mix, 0);

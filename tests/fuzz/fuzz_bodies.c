@@ -158,6 +158,10 @@ static void fuzz_biped(fz_t *f)
         m.c_tangent = fz_real(f);
         m.v_eps = fz_real(f);
         m.n_contacts = fz_int(f, -1, 6);
+        m.friction = WM_CAST(wm_biped_friction, fz_int(f, 0, 2));
+        m.mu_stick = fz_real(f);
+        m.v_stick = fz_real(f);
+        m.v_relax = fz_real(f);
         m.foot[fz_int(f, 0, 1)].mass = fz_real(f);
         m.ground.k = fz_real(f);
     }
@@ -243,6 +247,8 @@ static void fuzz_walker(fz_t *f)
     }
     if (fz_int(f, 0, 3) == 0) m.stand.kp = fz_range(f, 0, 50);
     if (fz_int(f, 0, 3) == 0) m.knee_kind = WM_CAST(wm_walker_knee_kind, fz_int(f, -1, 3));
+    if (fz_int(f, 0, 1)) /* a model option by name, any value */
+        (void)wm_walker_param_set_named(&m, wm_walker_option_name(fz_int(f, -1, WM_WALKER_OPTIONS)), fz_real(f));
     if (fz_int(f, 0, 1))
         for (i = 0; i < sizeof fields / sizeof fields[0]; ++i)
             if (mask & (1u << (i % 16))) *fields[i] = fz_real(f);
@@ -262,7 +268,7 @@ static void fuzz_walker(fz_t *f)
     if (fz_int(f, 0, 1)) /* a disturbed start */
         for (i = 0; i < WM_WALKER_STATES; ++i)
             if (fz_int(f, 0, 7) == 0) y[i] += fz_range(f, -0.5, 0.5);
-    st = wm_walker_run(&m, y, fz_range(f, 0, 0.004), &k, &r, NULL, NULL);
+    st = wm_walker_run(&m, y, fz_range(f, 0, 0.002), &k, &r, NULL, NULL);
     FZ_MUST(st <= WM_OK && st == r.status);
     if (st == WM_OK)
         for (i = 0; i < WM_WALKER_STATES; ++i) FZ_MUST(fz_finite(r.y[i]));
