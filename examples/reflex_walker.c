@@ -8,8 +8,13 @@
    Prints a line per simulated second, then the gait beside Timmers's healthy model M_H at
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
-   Usage: reflex_walker [out.csv] [--amputee | --cmg] [--params FILE | --published] [--duration S]
-                        [--terrain K]   (K: 0 flat, 1-3 Timmers's rough terrains)
+   Usage: reflex_walker [out.csv] [--amputee | --cmg] [--published | --published-table1]
+                        [--params FILE] [--duration S] [--terrain K]
+                        (K: 0 flat, 1-3 Timmers's rough terrains; --published: Geyer & Herr
+                        2010's model and gains as Geyer's files have them, --published-table1 the
+                        paper's Table 1 gains as SCONE quotes them; --params FILE: parameters and
+                        model options by name over the published set, by default the shipped
+                        the shipped data/ file of the walker when no --published flag is given)
           reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]
                         [--trip-threshold A] [--y-right] [out.csv]
                         the CMG case study (Timmers sec II-E): an obstacle trips the intact
