@@ -76,7 +76,8 @@ class ScaledCost(object):
     def __init__(self, p0, scale, duration, a, terrains=1):
         self.p0, self.scale = p0, scale
         self.walker = optimize.WalkerCost(None, amputee=a.amputee, cmg=a.cmg, duration=duration,
-                                          by_distance=a.by_distance, terrains=terrains)
+                                          by_distance=a.by_distance, terrains=terrains,
+                                          quality=a.quality)
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
@@ -103,6 +104,9 @@ def main():
                     help="the mean cost over Timmers's first N terrains (flat, then rough)")
     ap.add_argument("--by-distance", action="store_true",
                     help="the search's cost measures the run not walked by distance")
+    ap.add_argument("--quality", type=float, default=0.0,
+                    help="weight of the gait-quality term (walkmech.optimize.gait_penalty) in the "
+                         "search's cost (0: Timmers eq 3 alone)")
     a = ap.parse_args()
     if not 1 <= a.terrains <= 4:
         ap.error("--terrains takes 1..4")
@@ -141,7 +145,7 @@ def main():
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
     # the record: a 20 s run on flat ground (what reflex_walker runs), eq 3 as printed
-    flat = argparse.Namespace(**dict(vars(a), by_distance=False))
+    flat = argparse.Namespace(**dict(vars(a), by_distance=False, quality=0.0))
     last = ScaledCost(p0, scale, 20.0, flat)
     final = last.walker.answer(last.params(x))
     p = p0 + x * scale
@@ -149,13 +153,17 @@ def main():
     header = ("written by examples/python/reflex_optimize.py %s%s(CMA-ES, python3-cmaes, seed %d, "
               "stages %s, sigma %.3g) on %s from %s;\n"
               "read by examples/reflex_walker.c. %d evaluations in %.0f s; a 20 s run: cost "
-              "%.6g, walked %.2f s" % (" ".join(flags + (["--by-distance"] if a.by_distance else [])) + " ",
+              "%.6g, walked %.2f s" % (" ".join(flags + (["--by-distance"] if a.by_distance else []) +
+                                                 (["--quality", "%g" % a.quality] if a.quality > 0 else [])) + " ",
                                        "--free " if a.free else "",
                                        a.seed, a.stages, a.sigma, datetime.date.today(),
                                        os.path.relpath(a.start, ROOT) if a.start else "Geyer's published set",
                                        evaluations, wall, final[0], final[1]))
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
-    optimize.write_parameters(a.out, names, p, comment=header)
+    # the model options the set was found with (Geyer's configuration: wm_walker_default's)
+    opts = last.walker.options()
+    optimize.write_parameters(a.out, names + [n for n, _ in opts], list(p) + [v for _, v in opts],
+                              comment=header)
     conv = os.path.splitext(a.out)[0] + "_convergence.csv"
     with open(conv, "w") as f:
         f.write("run_s,generation,best,median,sigma,evaluations_per_s\n")

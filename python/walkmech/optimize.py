@@ -252,16 +252,18 @@ class WalkerCost(object):
       terrains:    the mean over Timmers's terrains 0 .. terrains - 1 (0 flat; 1-3 rough,
                    wm_terrain_rough seed k: 1 cm, a height a metre after the first 10 m flat)
       real:        "double" or "float"
+      quality:     the weight of the gait-quality term added to eq 3 (0: eq 3 alone): see
+                   gait_penalty
     A vector is wm_walker_params_count numbers (wm_walker_params_set's order). Picklable: each
     process loads the library and builds its walker on first use."""
 
     def __init__(self, base=None, amputee=False, cmg=False, duration=20.0, by_distance=False,
-                 terrains=1, real="double"):
+                 terrains=1, real="double", quality=0.0):
         if not 1 <= terrains <= 4:
             raise ValueError("terrains takes 1..4")
         self.spec = {"base": list(base or []), "amputee": bool(amputee or cmg), "cmg": bool(cmg),
                      "duration": float(duration), "by_distance": bool(by_distance),
-                     "terrains": int(terrains), "real": real}
+                     "terrains": int(terrains), "real": real, "quality": float(quality)}
         self._built = None
 
     def __getstate__(self):
@@ -298,6 +300,12 @@ class WalkerCost(object):
         wm = (self._built or self._build())[0]
         return [wm.wm_walker_param_name(i).decode() for i in range(self.n_parameters())]
 
+    def options(self):
+        """The base walker's model options, [(name, value)] (wm_walker_option_name)."""
+        wm, w = (self._built or self._build())[:2]
+        return [(wm.wm_walker_option_name(i).decode(), wm.wm_walker_option_get(walkmech.ctypes.byref(w), i))
+                for i in range(wm.WM_WALKER_OPTIONS)]
+
     def start(self):
         """The base walker's parameter vector."""
         wm, w = (self._built or self._build())[:2]
@@ -328,11 +336,33 @@ class WalkerCost(object):
                 w.body.terrain = None
             wm.wm_walker_run(ct.byref(w), None, s["duration"], ct.byref(work), ct.byref(res), None, None)
             cost += wm.wm_walker_cost(ct.byref(w), ct.byref(res), s["duration"], int(s["by_distance"])) / s["terrains"]
+            if s.get("quality", 0.0) > 0.0:
+                cost += s["quality"] * gait_penalty(res) / s["terrains"]
             walked, dist = min(walked, res.t_end), min(dist, res.distance)
         return [cost, walked, dist]
 
     def __call__(self, x):
         return self.answer(x)[0]
+
+
+def gait_penalty(res):
+    """The gait-quality term of a walker run (wm_walker_result), our choice for the searches
+    that ask for a human gait (docs/readings.md): the squared excess of each measure over its
+    band, each in its own scale,
+      ((peak vertical GRF - 1.5 BW)+ / 0.5 BW)^2 + ((lean - 10 deg)+ / 5)^2 + ((-lean)+ / 5)^2
+      + ((10 deg - toe-off plantarflexion)+ / 5)^2 + ((knee - 75 deg)+ / 10)^2
+      + ((50 deg - knee)+ / 10)^2,
+    lean the mean trunk lean, knee the mean swing knee peak; a run with no measured stride
+    (fewer than four steps) gets the lean, toe-off and knee terms at their worst (1 each) plus
+    its GRF term. 0 inside every band."""
+    deg = 180.0 / math.pi
+    pos = lambda x: x if x > 0.0 else 0.0
+    p = (pos(res.peak_force_bw - 1.5) / 0.5) ** 2
+    if res.quality_samples == 0 or res.quality_toe_offs == 0 or res.quality_swings == 0:
+        return p + 3.0
+    lean, toe, knee = res.trunk_lean_mean * deg, -res.toe_off_ankle * deg, res.swing_knee_peak * deg
+    return (p + (pos(lean - 10.0) / 5.0) ** 2 + (pos(-lean) / 5.0) ** 2 + (pos(10.0 - toe) / 5.0) ** 2
+            + (pos(knee - 75.0) / 10.0) ** 2 + (pos(50.0 - knee) / 10.0) ** 2)
 
 
 class ProgramCost(object):
