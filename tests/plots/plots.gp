@@ -179,40 +179,13 @@ set key top left
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/reflex_walker.png"
-# The reflex walker (bodies.h wm_walker_*, data/walker_params.txt): a stride as a stick figure
-# (every 40 ms from the 10th second), the right leg's joints and ground force averaged over its
-# strides against Winter 1991's natural cadence, and the right leg's stimulations over the
-# stride (the counterparts of Geyer & Herr 2010 Figs 5-6 and Timmers Figs 5, F-5, F-7)
-set terminal pngcairo size 1300,1000 noenhanced font ",9"
-set multiplot layout 3, 2 title "Reflex walker (Geyer & Herr 2010 on the library's biped): a stride, joints and ground force against Winter 1991, stimulations"
-set title "one stride from t = 10 s, every 40 ms (right leg purple, left red)"
-set xlabel "x (m)"; set ylabel "z (m)"
-set size ratio -1
-unset key
-stick(leg) = sprintf("< awk -F, 'NR > 1 && $1 >= 10 && $1 < 11.2 && (NR %% 8) == 0 { if (%d == 0) printf \"%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n\\n\", $29, $30, $2, $3, $31, $32, $33, $34, $35, $36, $37, $38, $33, $34; else printf \"%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n%%s,%%s\\n\\n\", $2, $3, $39, $40, $41, $42, $43, $44, $45, $46, $41, $42 }' build/examples/reflex_walker.csv", leg)
-plot stick(0) using 1:2 with lines lw 1 lc 1, stick(1) using 1:2 with lines lw 1 lc 7
-set size noratio
-set key top right
-w91 = "data/winter1991_natural_2pct.csv"
-rs = "build/examples/reflex_walker_stride.csv"
-set xlabel "% stride (right heel strike to heel strike)"
-set title "hip flexion"; set ylabel "deg"
-plot w91 using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:2 with lines lw 2 lc 1 title "walker, right"
-set title "knee flexion"
-plot w91 using 1:4 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:3 with lines lw 2 lc 1 title "walker, right"
-set title "ankle dorsiflexion"
-plot w91 using 1:6 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:4 with lines lw 2 lc 1 title "walker, right"
-set title "ground force on the right foot"; set ylabel "N/kg"
-plot w91 using 1:20 with points pt 7 ps 0.6 lc rgb "black" title "Winter, vertical", rs using 1:6 with lines lw 2 lc 1 title "walker, vertical", \
-     w91 using 1:22 with points pt 6 ps 0.6 lc rgb "gray40" title "Winter, forward", rs using 1:5 with lines lw 2 lc 2 title "walker, forward"
-set title "right leg's stimulations"; set ylabel "stimulation"
-set yrange [0:1.05]
-plot for [m = 8:14] rs using 1:m with lines lw 2 lc (m - 7) title columnheader(m)
-set autoscale y
-unset multiplot
-set key top left
-set terminal pngcairo size 900,560 noenhanced font ",10"
-
+wcsv = "build/examples/reflex_walker.csv"; wstride = "build/examples/reflex_walker_stride.csv"
+wname = "Reflex walker, the shipped set (data/walker_params.txt, found on the 0.1 ms model): a stride, joints and ground force against Winter 1991, stimulations"
+load "tests/plots/walker_run.gp"
+set output "build/plots/reflex_walker_published.png"
+wcsv = "build/examples/reflex_walker_published.csv"; wstride = "build/examples/reflex_walker_published_stride.csv"
+wname = "Reflex walker, Geyer & Herr 2010's published set on Geyer's model (reflex_walker --published): a stride, joints and ground force against Winter 1991, stimulations"
+load "tests/plots/walker_run.gp"
 set output "build/plots/reflex_walker_amputee.png"
 # The transfemoral amputee walker (bodies.h wm_walker_amputee: the 3R60 on the right
 # knee, a passive foot, the residual hip's three muscles; data/amputee_params.txt): a stride as a
