@@ -282,6 +282,21 @@ if want reproducible; then
     done
 fi
 
+# ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
+if want reproducible; then
+    if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror -DWM_FLOAT tests/walker_digest.c -o build/walker_published_float -lm &&
+        out=$(./build/walker_published_float 20 --published) &&
+        echo "$out" | awk '$1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
+                           $1 == "speed" { n++; if ($3 < 0.98 || $3 > 1.02) bad = 1 }
+                           END { exit !(n == 2 && !bad) }'; then
+        echo "walker --published in float: walks 20 s ($(echo "$out" | tr '\n' ' '))"
+        total_pass=$((total_pass + 1))
+    else
+        echo "walker --published in float: FAILED (${out:-no output})"
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # The CMG case study's trip: the obstacle is hit, the detector fires within 10 ms (the
 # collision's impulse reaches the intact shank at once; the band-pass delays a sample or two)
 # and the fall controller turns the gimbal (a nonzero exchange, at most 2 H = 5.04 N m s).

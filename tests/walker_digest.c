@@ -2,7 +2,8 @@
    reproducibility check of tests/run.sh: the same source built at -O0 and at -O2 (and rerun)
    must print the same digits (Timmers found his gait numerically sensitive across computers;
    ours is bitwise the same across optimisation levels and reruns). Runs the parameters of
-   data/walker_params.txt for argv[1] s. */
+   data/walker_params.txt for argv[1] s; with --published after it, Geyer's model, printing the
+   walked time and speed (tests/run.sh runs that in the float build). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,11 @@ int main(int argc, char **argv)
     unsigned long long h = 1469598103934665603ull; /* FNV-1a over the state's bytes */
     size_t i;
     (void)wm_walker_default(&w);
+    if (argc > 2 && !strcmp(argv[2], "--published")) { /* Geyer's model: the walk in this build */
+        (void)wm_walker_run(&w, NULL, (wm_real)seconds, &work, &result, NULL, NULL);
+        printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
+        return result.status != WM_OK;
+    }
     if (walker_params_read("data/walker_params.txt", &w) < 0) return 1;
     (void)wm_walker_run(&w, NULL, seconds, &work, &result, NULL, NULL);
     for (i = 0; i < sizeof result.y; ++i) {
