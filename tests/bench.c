@@ -429,16 +429,16 @@ static double b_reflex_step(long n)
     return (double)sum;
 }
 
-/* n RK4 steps of 0.1 ms of the reflex walker (bodies.h: the biped, 14 muscles, Geyer's
-   contact and stops) from Geyer's initial pose, its reflex controller every 10 steps (1 kHz):
-   wm_walker_run for n / 10 control periods */
+/* n RK4 steps of 20 us of the reflex walker (bodies.h wm_walker_default: Geyer's model, the
+   biped, 14 muscles, his contact and stops) from his initial pose, its reflex controller every
+   50 steps (1 kHz): wm_walker_run for n / 50 control periods */
 static double b_walker_step(long n)
 {
     static wm_walker_work w;
     static wm_walker_result r;
     static wm_walker_t m;
     (void)wm_walker_default(&m);
-    (void)wm_walker_run(&m, NULL, WM_R(1e-4) * (wm_real)n, &w, &r, NULL, NULL);
+    (void)wm_walker_run(&m, NULL, m.h * (wm_real)n, &w, &r, NULL, NULL);
     return (double)r.y[0];
 }
 

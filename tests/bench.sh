@@ -143,8 +143,8 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
         printf "platform_rk4_step_instructions = %s\n", psi
         printf "platform_realtime_factor = %.1f (RK4 at 50 us, FORCE: servos, motors, transmissions)\n", 1e9 / (20000 * ps)
         printf "reflex_step_instructions = %s (double; float %s): one leg'"'"'s Geyer-Herr controller at 1 kHz, %d ns a sample here\n", rsi, rsf, rs
-        printf "walker_rk4_step_instructions = %s (the reflex walker: biped, 14 muscles, both legs'"'"' reflexes every 10 steps)\n", ksi
-        printf "walker_realtime_factor = %.1f (RK4 at 0.1 ms; goal 300; Hyfydy publishes about 150 for its reflex gait models)\n", 1e9 / (10000 * ks)
+        printf "walker_rk4_step_instructions = %s (the reflex walker: biped, 14 muscles, both legs'"'"' reflexes every 50 steps)\n", ksi
+        printf "walker_realtime_factor = %.1f (RK4 at 20 us, the step Geyer'"'"'s ground law needs; goal 300; Hyfydy publishes about 150 for its reflex gait models)\n", 1e9 / (50000 * ks)
     }'
 rm -f $d/rows.txt $d/peers.txt
 

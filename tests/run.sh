@@ -238,7 +238,7 @@ if want reproducible; then
         total_fail=$((total_fail + 1))
     fi
     # the shipped parameter files reproduce the 20 s run their header records (cost to %.6g)
-    for f in data/walker_params.txt data/amputee_params.txt data/amputee_cmg_params.txt; do
+    for f in data/walker_params.txt data/walker_geyer_params.txt data/amputee_params.txt data/amputee_cmg_params.txt; do
         [ -f "$f" ] || continue
         want=$(sed -n 's/.*a 20 s run: cost \([^,]*\),.*/\1/p' "$f")
         flag=""; case $f in *cmg*) flag=--cmg ;; *amputee*) flag=--amputee ;; esac
@@ -280,6 +280,27 @@ if want reproducible; then
             total_fail=$((total_fail + 1))
         fi
     done
+fi
+
+# The set optimised on Geyer's model with the gait-quality term: its gait as the README says.
+if want reproducible; then
+    out=$(./build/examples/reflex_walker --params data/walker_geyer_params.txt --duration 20)
+    if echo "$out" | awk '
+        function near(x, want, tol) { return x >= want - tol && x <= want + tol }
+        $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
+        $1 == "speed" { n++; if (!near($3, 1.165, 0.02)) bad = 1 }
+        $1 == "peak_grf_bw" { n++; if (!near($3, 3.70, 0.3)) bad = 1 }
+        $1 == "trunk_lean_mean_deg" { n++; if (!near($3, 9.36, 1.0)) bad = 1 }
+        $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, 6.88, 1.0)) bad = 1 }
+        $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, 71.6, 2.0)) bad = 1 }
+        END { exit !(n == 6 && !bad) }'; then
+        echo "walker data/walker_geyer_params.txt: walks 20 s, its speed and gait as measured"
+        total_pass=$((total_pass + 1))
+    else
+        echo "walker data/walker_geyer_params.txt: FAILED"
+        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg) '
+        total_fail=$((total_fail + 1))
+    fi
 fi
 
 # ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
