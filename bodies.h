@@ -794,6 +794,14 @@ WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, w
 /* =============================================================================================
    Implementation
    =========================================================================================== */
+/* n bytes at p set to 0 (a result or scratch struct cleared without <string.h>). */
+static inline void wm_bodies_zero_(void *p, size_t n)
+{
+    unsigned char *b = WM_CAST(unsigned char *, p);
+    size_t i;
+    for (i = 0; i < n; ++i) b[i] = 0;
+}
+
 /* ---- the actuated test platform ---- */
 /* Fills *m with the defaults (in place: the struct is large, and this keeps the frames of
    wm_platform_default under 1 KiB even at -O0). */
@@ -1587,11 +1595,7 @@ WM_API void wm_biped_update_out(wm_biped_sim *s, wm_real t, const wm_real *y, wm
 {
     wm_biped_out o;
     int leg, k;
-    if (out) {
-        unsigned char *b = WM_CAST(unsigned char *, WM_CAST(void *, out));
-        size_t i;
-        for (i = 0; i < sizeof *out; ++i) b[i] = 0;
-    }
+    if (out) wm_bodies_zero_(out, sizeof *out);
     if (!s || wm_biped_eval(s, t, y, NULL, &o) != WM_OK) return;
     if (out) *out = o;
     for (leg = 0; leg < 2; ++leg)
@@ -2821,6 +2825,9 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p)
     return n;
 }
 
+/* An option's flag from a file's number: 1 for any value but 0 (NaN included). */
+static inline int wm_walker_flag_(wm_real v) { return !(v > WM_R(-0.5) && v < WM_R(0.5)); }
+
 static inline int wm_walker_same_(const char *a, const char *b)
 {
     int k;
@@ -2864,13 +2871,13 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
     }
     /* the options: a flag is 1 for any v other than 0 (NaN included: the check sees it in h) */
     if (wm_walker_same_("h", name)) w->h = v;
-    else if (wm_walker_same_("load_grf", name)) w->load_grf = !(v > WM_R(-0.5) && v < WM_R(0.5));
+    else if (wm_walker_same_("load_grf", name)) w->load_grf = wm_walker_flag_(v);
     else if (wm_walker_same_("trailing_mix", name))
-        w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = !(v > WM_R(-0.5) && v < WM_R(0.5));
-    else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = !(v > WM_R(-0.5) && v < WM_R(0.5));
-    else if (wm_walker_same_("rolling_start", name)) w->rolling_start = !(v > WM_R(-0.5) && v < WM_R(0.5));
+        w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = wm_walker_flag_(v);
+    else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = wm_walker_flag_(v);
+    else if (wm_walker_same_("rolling_start", name)) w->rolling_start = wm_walker_flag_(v);
     else if (wm_walker_same_("anchored_stick", name)) {
-        const int on = !(v > WM_R(-0.5) && v < WM_R(0.5));
+        const int on = wm_walker_flag_(v);
         w->body.friction = on ? WM_BIPED_FRICTION_ANCHOR : WM_BIPED_FRICTION_GEYER;
         w->body.k_tangent = on ? WM_BIPED_K_TANGENT : wm_walker_mass(w) * w->body.gravity / WM_R(0.1);
         w->body.c_tangent = WM_BIPED_C_TANGENT;
@@ -2892,12 +2899,6 @@ WM_API wm_real wm_walker_mass(const wm_walker_t *w)
 }
 
 /* ---- the dynamics ---- */
-static inline void wm_walker_zero_(void *p, size_t n)
-{
-    unsigned char *b = WM_CAST(unsigned char *, p);
-    size_t i;
-    for (i = 0; i < n; ++i) b[i] = 0;
-}
 
 /* The leg's joint angles (the library's: hip flexion, knee flexion, ankle dorsiflexion, the
    biped's generator coordinates) and their rates. */
@@ -2925,7 +2926,7 @@ static inline wm_status wm_walker_muscle_(const wm_walker_t *w, int leg, int i, 
     wm_status st;
     int j;
     if (!w->present[leg][i]) { /* an amputated muscle: no force, a still state */
-        wm_walker_zero_(r, sizeof *r);
+        wm_bodies_zero_(r, sizeof *r);
         tau[0] = tau[1] = tau[2] = WM_R(0.0);
         return WM_OK;
     }
@@ -3413,7 +3414,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     k->sim.work = &k->eval;
     for (i = 0; i < WM_BIPED_GENERATORS; ++i) k->tau[i] = WM_R(0.0);
     res->t_collision = res->t_detect = WM_R(-1.0);
-    wm_walker_zero_(&k->gimbal, sizeof k->gimbal);
+    wm_bodies_zero_(&k->gimbal, sizeof k->gimbal);
     k->gimbal.gamma = k->gimbal.gamma_detect = w->cmg.cmg.gamma0;
     k->gimbal.fall_until = WM_R(-1.0);
     k->obstacle_force = WM_R(0.0);
@@ -3453,7 +3454,7 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
     int leg, i, steps_per_control, n_steps, step;
     long taken = 0;
     if (!w || !k || !res) return WM_EINVAL;
-    wm_walker_zero_(res, sizeof *res);
+    wm_bodies_zero_(res, sizeof *res);
     if ((st = wm_walker_check(w)) != WM_OK) return res->status = st;
     if (!wm_isfinite(duration) || duration < WM_R(0.0)) return res->status = WM_EDOMAIN;
     mass = wm_walker_mass(w);

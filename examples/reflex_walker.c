@@ -474,6 +474,33 @@ static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, con
     return 0;
 }
 
+static const char usage[] =
+    "usage: reflex_walker [out.csv] [--amputee | --cmg] [--published | --published-table1]\n"
+    "                     [--params FILE] [--duration S] [--terrain K]\n"
+    "       reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]\n"
+    "                     [--trip-threshold A] [--y-right] [out.csv]\n"
+    "       reflex_walker --list [--published]\n"
+    "       reflex_walker --cost S [--amputee] [--by-distance] [--terrains N] [--params FILE]\n"
+    "(the header of examples/reflex_walker.c says what each does)\n";
+
+/* The number after option argv[i]: exits with the usage (status 2) when it is missing or not
+   a whole finite number. */
+static double number_arg(int argc, char **argv, int i)
+{
+    char *end;
+    double v;
+    if (i + 1 >= argc) {
+        fprintf(stderr, "reflex_walker: %s needs a number\n%s", argv[i], usage);
+        exit(2);
+    }
+    v = strtod(argv[i + 1], &end);
+    if (end == argv[i + 1] || *end || !isfinite(v)) {
+        fprintf(stderr, "reflex_walker: %s takes a number, not '%s'\n%s", argv[i], argv[i + 1], usage);
+        exit(2);
+    }
+    return v;
+}
+
 int main(int argc, char **argv)
 {
     static wm_walker_t w;
@@ -487,24 +514,34 @@ int main(int argc, char **argv)
     clock_t c0;
     (void)wm_walker_default(&w);
     for (i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--params") && i + 1 < argc) params = argv[++i];
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            printf("%s", usage);
+            return 0;
+        } else if (!strcmp(argv[i], "--params") && i + 1 < argc) params = argv[++i];
         else if (!strcmp(argv[i], "--published")) published = 1;
         else if (!strcmp(argv[i], "--published-table1")) table1 = 1;
         else if (!strcmp(argv[i], "--list")) list = 1;
         else if (!strcmp(argv[i], "--by-distance")) by_distance = 1;
         else if (!strcmp(argv[i], "--amputee")) amputee = 1;
         else if (!strcmp(argv[i], "--cmg")) amputee = cmg = 1;
-        else if (!strcmp(argv[i], "--trip") && i + 1 < argc) t_trip = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--trip-phase") && i + 1 < argc) trip_phase = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--trip")) t_trip = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--trip-phase")) trip_phase = number_arg(argc, argv, i++);
         else if (!strcmp(argv[i], "--trip-scan")) trip_scan = 1;
-        else if (!strcmp(argv[i], "--trip-threshold") && i + 1 < argc) trip_threshold = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--trip-clear") && i + 1 < argc) trip_clear = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--trip-threshold")) trip_threshold = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--trip-clear")) trip_clear = number_arg(argc, argv, i++);
         else if (!strcmp(argv[i], "--y-right")) y_right = 1;
-        else if (!strcmp(argv[i], "--terrains") && i + 1 < argc) n_terrains = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--terrain") && i + 1 < argc) terrain_k = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--duration") && i + 1 < argc) duration = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--cost") && i + 1 < argc) cost_duration = atof(argv[++i]);
-        else csv_path = argv[i];
+        else if (!strcmp(argv[i], "--terrains")) n_terrains = (int)number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--terrain")) terrain_k = (int)number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--duration")) duration = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--cost")) cost_duration = number_arg(argc, argv, i++);
+        else if (argv[i][0] == '-' || csv_path) { /* an unknown option, or a second file name */
+            fprintf(stderr, "reflex_walker: unknown argument '%s'\n%s", argv[i], usage);
+            return 2;
+        } else csv_path = argv[i];
+    }
+    if (!(duration > 0.0) || duration > 1e6 || cost_duration < 0.0 || cost_duration > 1e6) {
+        fprintf(stderr, "reflex_walker: --duration and --cost take seconds in (0, 1e6]\n%s", usage);
+        return 2;
     }
     if (amputee) {
         (void)wm_walker_amputee(&w);
@@ -547,7 +584,11 @@ int main(int argc, char **argv)
     if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path);
     if (csv_path) {
         lc.csv = fopen(csv_path, "w");
-        if (lc.csv) {
+        if (!lc.csv) {
+            fprintf(stderr, "reflex_walker: cannot write %s\n", csv_path);
+            return 1;
+        }
+        {
             fprintf(lc.csv, "t,x,z,trunk_deg,hip_R,knee_R,ankle_R,hip_L,knee_L,ankle_L,"
                             "fx_R,fz_R,fx_L,fz_L");
             for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i)

@@ -256,51 +256,36 @@ fi
 
 # Geyer & Herr 2010's published set walks 20 s in Geyer's configuration, and its gait is what
 # the README's table says (the measured values of 2026-12-19 within the tolerances here); the
-# paper's Table 1 set too.
-if want reproducible; then
-    for set in published published-table1; do
-        out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
-            ./build/examples/reflex_walker --$set --duration 20 build/walker_$set.csv)
-        if echo "$out" | awk -v set="$set" '
-            function near(x, want, tol) { return x >= want - tol && x <= want + tol }
-            $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
-            $1 == "speed" { n++; if (!near($3, set == "published" ? 1.002 : 0.972, 0.02)) bad = 1 }
-            $1 == "peak_grf_bw" { n++; if (!near($3, set == "published" ? 4.63 : 4.46, 0.4)) bad = 1 }
-            $1 == "trunk_lean_mean_deg" { n++; if (!near($3, 8.1, 1.0) || $3 < 0 || $3 > 10) bad = 1 }
-            $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, 5.6, 1.0)) bad = 1 }
-            $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, set == "published" ? 62.4 : 60.7, 2.0) || $3 < 50 || $3 > 75) bad = 1 }
-            $1 ~ /^rms_vs_winter_natural_/ && set == "published" { n++; j = $1; sub(/^rms_vs_winter_natural_/, "", j)
-                want = j ~ /^hip/ ? 9.2 : j ~ /^knee/ ? 11.4 : 6.85; if (!near($3, want, 1.0)) bad = 1 }
-            END { exit !(n == (set == "published" ? 12 : 6) && !bad) }'; then
-            echo "walker --$set: walks 20 s, its speed and gait as measured"
-            total_pass=$((total_pass + 1))
-        else
-            echo "walker --$set: FAILED"
-            echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg|rms_vs_winter_natural_[a-z]*_deg_[RL]) '
-            total_fail=$((total_fail + 1))
-        fi
-    done
-fi
-
-# The set optimised on Geyer's model with the gait-quality term: its gait as the README says.
-if want reproducible; then
-    out=$(./build/examples/reflex_walker --params data/walker_geyer_params.txt --duration 20)
-    if echo "$out" | awk '
+# paper's Table 1 set too, and the set optimised on Geyer's model with the gait-quality term.
+# walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS KNEE_RMS ANKLE_RMS]: a 20 s run
+# of reflex_walker ARGS against those numbers (m/s, BW within GRF_TOL (0.4), deg; the RMS against
+# Winter when given). The tolerances keep the published sets inside the gait's bands.
+walker_gait() {
+    out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
+        ./build/examples/reflex_walker $2 --duration 20 build/walker_gait.csv)
+    if echo "$out" | awk -v v="$3" -v g="$4" -v gt="${GRF_TOL:-0.4}" -v l="$5" -v to="$6" -v k="$7" -v rh="${8:-}" -v rk="${9:-}" -v ra="${10:-}" '
         function near(x, want, tol) { return x >= want - tol && x <= want + tol }
         $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
-        $1 == "speed" { n++; if (!near($3, 1.165, 0.02)) bad = 1 }
-        $1 == "peak_grf_bw" { n++; if (!near($3, 3.70, 0.3)) bad = 1 }
-        $1 == "trunk_lean_mean_deg" { n++; if (!near($3, 9.36, 1.0)) bad = 1 }
-        $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, 6.88, 1.0)) bad = 1 }
-        $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, 71.6, 2.0)) bad = 1 }
-        END { exit !(n == 6 && !bad) }'; then
-        echo "walker data/walker_geyer_params.txt: walks 20 s, its speed and gait as measured"
+        $1 == "speed" { n++; if (!near($3, v, 0.02)) bad = 1 }
+        $1 == "peak_grf_bw" { n++; if (!near($3, g, gt)) bad = 1 }
+        $1 == "trunk_lean_mean_deg" { n++; if (!near($3, l, 1.0)) bad = 1 }
+        $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, to, 1.0)) bad = 1 }
+        $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, k, 2.0)) bad = 1 }
+        $1 ~ /^rms_vs_winter_natural_/ && rh != "" { n++; want = $1 ~ /_hip_/ ? rh : $1 ~ /_knee_/ ? rk : ra
+            if (!near($3, want, 1.0)) bad = 1 }
+        END { exit !(n == (rh != "" ? 12 : 6) && !bad) }'; then
+        echo "walker $1: walks 20 s, its speed and gait as measured"
         total_pass=$((total_pass + 1))
     else
-        echo "walker data/walker_geyer_params.txt: FAILED"
-        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg) '
+        echo "walker $1: FAILED"
+        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg|rms_vs_winter_natural_[a-z]*_deg_[RL]) '
         total_fail=$((total_fail + 1))
     fi
+}
+if want reproducible; then
+    walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
+    walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
+    GRF_TOL=0.3 walker_gait data/walker_geyer_params.txt "--params data/walker_geyer_params.txt" 1.165 3.70 9.36 6.88 71.6
 fi
 
 # ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
