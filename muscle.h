@@ -966,7 +966,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
 {
     wm_real f_sol, f_gas, f_vas, f_ham, f_glu, l_ta, l_hfl, l_ham, kn, kn_rate, th, th_rate, load;
     wm_real st[WM_REFLEX_MUSCLES], sw[WM_REFLEX_MUSCLES];
-    int k, ds;
+    int k, ds, mix;
     if (!r || !s || !in || !stim) return WM_EINVAL;
     for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = r->s0;
     for (k = 0; k < WM_REFLEX_MUSCLES; ++k)
@@ -993,7 +993,8 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
     else if (!s->contra_was_down && s->was_down) s->trailing = 1; /* feet landing together: neither */
     s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
-    { /* stance (Geyer & Herr 2010) */
+    mix = in->contact && s->trailing && r->trailing_mix; /* both laws only for the mixing */
+    if (in->contact) { /* stance (Geyer & Herr 2010) */
         const wm_real pd = r->kp * (th - r->theta_ref) + r->kd * th_rate;
         const wm_real e = wm_clip01_((r->s0_bal + wm_pos_(pd)) * load);
         const wm_real fl = wm_clip01_((r->s0_bal + wm_pos_(-pd)) * load);
@@ -1008,7 +1009,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
         st[WM_REFLEX_GLU] = r->s0 + r->k_glu * e - shift;
         st[WM_REFLEX_HFL] = fl + shift;
     }
-    { /* swing */
+    if (!in->contact || mix) { /* swing */
         for (k = 0; k < WM_REFLEX_MUSCLES; ++k) sw[k] = r->s0;
         sw[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta);
         sw[WM_REFLEX_HFL] = r->s0 + r->g_hfl * wm_pos_(l_hfl - r->loff_hfl) -
@@ -1017,7 +1018,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
         sw[WM_REFLEX_HAM] = r->s0 + r->g_ham * f_ham;
         sw[WM_REFLEX_GLU] = r->s0 + r->g_glu * f_glu;
     }
-    if (in->contact && s->trailing && r->trailing_mix) { /* the Geyer-lab library's mixing */
+    if (mix) { /* the Geyer-lab library's mixing */
         const wm_real lambda = wm_clip01_(load);
         for (k = 0; k < WM_REFLEX_MUSCLES; ++k)
             stim[k] = lambda * wm_clamp(st[k], WM_R(0.01), WM_R(1.0)) +
