@@ -645,6 +645,8 @@ typedef struct wm_walker_result {
     wm_real toe_off_ankle;         /* the ankle at lift-off (dorsiflexion, rad: < 0 plantarflexed) */
     wm_real swing_knee_peak;       /* each swing's largest knee flexion, rad */
     wm_real stance_ankle_work;     /* each stance's positive ankle work (push-off), J */
+    wm_real stance_peak_force_mean; /* each stance's largest vertical force of its foot, in BW
+                                      (at every RK4 step), averaged over the stances */
     int quality_samples, quality_toe_offs, quality_swings; /* what the means are over */
     int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
     wm_real td[2][WM_WALKER_MAX_EVENTS], lo[2][WM_WALKER_MAX_EVENTS]; /* their times, s */
@@ -3336,6 +3338,7 @@ typedef struct wm_walker_books_ {
     wm_real ankle_at_change[2]; /* the ankle at the first sample of a contact change */
     wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
     wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
+    wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
 } wm_walker_books_;
 
 static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work *k, wm_real t,
@@ -3352,6 +3355,7 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
         if (b->run[leg] == 1) b->ankle_at_change[leg] = o->joint[3 * leg + 2];
         if (!b->down[leg] && o->joint[3 * leg + 1] > b->knee_peak[leg]) b->knee_peak[leg] = o->joint[3 * leg + 1];
         if (raw && pa > WM_R(0.0)) b->ankle_work[leg] += pa * mass * dtc;
+        if (k->grf_peak[leg] > b->force_peak[leg]) b->force_peak[leg] = k->grf_peak[leg];
         if (b->run[leg] >= WM_WALKER_DEBOUNCE) {
             const wm_real t_event = t - WM_CAST(wm_real, b->run[leg] - 1) * dtc;
             b->down[leg] = raw;
@@ -3362,10 +3366,15 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
             } else if (!b->down[leg] && measured) { /* a stance ended */
                 res->toe_off_ankle += b->ankle_at_change[leg];
                 res->stance_ankle_work += b->ankle_work[leg];
+                res->stance_peak_force_mean += b->force_peak[leg];
                 ++res->quality_toe_offs;
             }
             if (b->down[leg]) b->ankle_work[leg] = WM_R(0.0);
-            else b->knee_peak[leg] = WM_R(-1e30);
+            else { /* a swing starts: the next stance's peak counts from here (its impact
+                      comes before its debounced touchdown) */
+                b->knee_peak[leg] = WM_R(-1e30);
+                b->force_peak[leg] = WM_R(0.0);
+            }
             if (b->down[leg] && res->n_td[leg] < WM_WALKER_MAX_EVENTS) {
                 const int n = res->n_td[leg]++;
                 res->td[leg][n] = t_event;
@@ -3434,7 +3443,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
         b->run[leg] = 0;
         b->pa_max[leg] = WM_R(0.0);
         b->imp[leg][0] = b->imp[leg][1] = b->imp[leg][2] = WM_R(0.0);
-        b->ankle_at_change[leg] = b->ankle_work[leg] = WM_R(0.0);
+        b->ankle_at_change[leg] = b->ankle_work[leg] = b->force_peak[leg] = WM_R(0.0);
         b->knee_peak[leg] = WM_R(-1e30);
     }
     return WM_OK;
@@ -3526,6 +3535,7 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
     if (res->quality_toe_offs) {
         res->toe_off_ankle /= WM_CAST(wm_real, res->quality_toe_offs);
         res->stance_ankle_work /= WM_CAST(wm_real, res->quality_toe_offs);
+        res->stance_peak_force_mean /= WM_CAST(wm_real, res->quality_toe_offs);
     }
     if (res->quality_swings) res->swing_knee_peak /= WM_CAST(wm_real, res->quality_swings);
     res->t_end = t;

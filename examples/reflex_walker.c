@@ -628,6 +628,8 @@ int main(int argc, char **argv)
                (double)result.metabolic / (mass * (double)result.distance));
     printf("cost_eq3 = %.6g\n", (double)wm_walker_cost(&w, &result, (wm_real)duration, 0));
     printf("peak_grf_bw = %.3f BW (at every RK4 step; the CSV's fz_peak columns)\n", (double)result.peak_force_bw);
+    printf("stance_peak_grf_bw = %.3f BW (each stance's peak, mean of %d stances)\n",
+           (double)result.stance_peak_force_mean, result.quality_toe_offs);
     printf("trunk_lean_mean_deg = %.2f deg (forward, from the 4th step on)\n",
            (double)(result.trunk_lean_mean / WM_DEG));
     printf("toe_off_plantarflexion_deg = %.2f deg (mean of %d lift-offs)\n",
