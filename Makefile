@@ -141,10 +141,15 @@ python-test:
 
 # One compiled copy of the library as a static archive, for programs whose translation units
 # include the headers with WM_DECLARATIONS_ONLY (no inline copies, one definition).
-static: build/libwalkmech.a
+# build/libwalkmech_float.a is the same in float (for programs built with WM_FLOAT): a program
+# linked against the other precision's archive fails to link (walkmech.h's precision guard).
+static: build/libwalkmech.a build/libwalkmech_float.a
 build/libwalkmech.a: build/walkmech_so.c
 	$(GCC) $(STD) -O2 $(WARN) -I. -c build/walkmech_so.c -o build/walkmech_lib.o
 	rm -f $@ && ar rcs $@ build/walkmech_lib.o
+build/libwalkmech_float.a: build/walkmech_so.c
+	$(GCC) $(STD) -O2 $(WARN) $(FLOATW) -I. -c build/walkmech_so.c -o build/walkmech_lib_float.o
+	rm -f $@ && ar rcs $@ build/walkmech_lib_float.o
 build/libwalkmech.so: build/walkmech_ffi.c
 	$(GCC) $(STD) -O2 $(WARN) -fPIC -shared -fvisibility=hidden -I. build/walkmech_ffi.c -o $@ -lm
 build/libwalkmech_float.so: build/walkmech_ffi.c
@@ -153,10 +158,13 @@ build/libwalkmech_float.so: build/walkmech_ffi.c
 # libFuzzer with ASan and UBSan (needs clang and libclang-rt-14-dev): one harness per header
 # (tests/fuzz/fuzz_<header>.c), each run for FUZZ_SECONDS from its seed corpus
 # (tests/fuzz/corpus/<header>, copied into build/fuzz/<header>/corpus so the repository stays
-# clean). An input that runs longer than 10 s counts as a hang. A finding is written to
-# build/fuzz/<header>/ and `make fuzz` fails.
+# clean). An input that runs longer than FUZZ_TIMEOUT s counts as a hang. A finding is written
+# to build/fuzz/<header>/ and `make fuzz` fails.
 FUZZ_SECONDS ?= 60
-# extra libFuzzer flags: make test passes a fixed seed and run count so that CI is repeatable
+FUZZ_TIMEOUT ?= 10
+# extra libFuzzer flags: make test passes a fixed seed and run count, no time limit and a hang
+# limit far above any input's cost, so that the same tree fuzzes the same inputs on any machine
+# at any load
 FUZZ_FLAGS ?=
 FUZZERS := $(basename $(HEADERS))
 fuzz:
@@ -164,7 +172,7 @@ fuzz:
 	  mkdir -p build/fuzz/$$h/corpus && cp tests/fuzz/corpus/$$h/* build/fuzz/$$h/corpus/ && \
 	  $(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
 	      tests/fuzz/fuzz_$$h.c -o build/fuzz/fuzz_$$h -lm || exit 1; \
-	  if ./build/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1 $(FUZZ_FLAGS) \
+	  if ./build/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_TIMEOUT) -print_final_stats=1 $(FUZZ_FLAGS) \
 	      -artifact_prefix=build/fuzz/$$h/ build/fuzz/$$h/corpus > build/fuzz/$$h.log 2>&1; then \
 	    echo "fuzz $$h: $$(grep -m1 stat::number_of_executed_units build/fuzz/$$h.log | awk '{print $$2}') inputs , no finding"; \
 	  else \

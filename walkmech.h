@@ -19,6 +19,8 @@
                          the translation units of a program that links one compiled copy of
                          the library (a static or shared library built with WM_API defined
                          empty, e.g. `make shared`). Define it the same way for every header.
+                         A program and a library of different precisions do not link (the
+                         precision guard below names the missing precision).
      WM_RK4_LOCATE_MAX_ITER   bound on the iterations of event location (200)
      wm_sin, wm_cos, wm_tan, wm_asin, wm_acos, wm_atan2, wm_sqrt, wm_exp, wm_log, wm_pow,
      wm_fabs, wm_floor, wm_fmod, wm_tanh, wm_isfinite
@@ -144,6 +146,7 @@
 #define WM_API extern
 #else
 #define WM_API static inline
+#define WM_API_DEFAULT_ 1 /* the header-only use: no library symbols */
 #endif
 #endif
 
@@ -153,6 +156,37 @@ typedef float wm_real;
 #else
 typedef double wm_real;
 #define WM_REAL_EPSILON 2.220446049250313e-16
+#endif
+
+/* The precision guard. A compiled copy of the library (WM_API defined) defines a symbol that
+   names its precision, and a program built with WM_DECLARATIONS_ONLY refers to the symbol of
+   its own: linking a float program against a double library, or the reverse, fails at link
+   time with "undefined reference to wm_library_precision_is_float" (or _double) instead of
+   running with every wm_real argument misread. The reference needs GCC's or Clang's `used`;
+   the definition is weak there, so any number of translation units may carry it. */
+#ifdef WM_FLOAT
+#define WM_PRECISION_GUARD_ wm_library_precision_is_float
+#else
+#define WM_PRECISION_GUARD_ wm_library_precision_is_double
+#endif
+#if !defined(WM_API_DEFAULT_)
+extern const int WM_PRECISION_GUARD_;
+#endif
+#if defined(WM_DECLARATIONS_ONLY)
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((used)) static const int *const wm_precision_guard_ref_ = &WM_PRECISION_GUARD_;
+#endif
+#elif !defined(WM_API_DEFAULT_)
+#ifdef __cplusplus
+#define WM_GUARD_LINKAGE_ extern /* a const is internal in C++ without it */
+#else
+#define WM_GUARD_LINKAGE_
+#endif
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((weak, visibility("default"))) WM_GUARD_LINKAGE_ const int WM_PRECISION_GUARD_ = 1;
+#else
+WM_GUARD_LINKAGE_ const int WM_PRECISION_GUARD_ = 1;
+#endif
 #endif
 
 /* Casts. In C++ they are static_cast (clean under -Wold-style-cast), and a literal goes

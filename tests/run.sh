@@ -102,8 +102,11 @@ fi
 # and finite results or an error status wherever the inputs pass their checks.
 if want fuzz; then
     if have "${CLANG:-clang}"; then
-        # a fixed seed and run count: the same inputs on every machine (make fuzz explores freely)
-        $MAKE -s fuzz FUZZ_SECONDS=${WM_FUZZ_SECONDS:-60} FUZZ_FLAGS="-seed=1 -runs=${WM_FUZZ_RUNS:-30000}" \
+        # a fixed seed and run count, no time limit and a hang limit of 600 s (the slowest input
+        # takes about 6 s under ASan): the same inputs and the same verdict on every machine at
+        # any load (make fuzz explores freely, by time)
+        runs=${WM_FUZZ_RUNS:-30000}
+        $MAKE -s fuzz FUZZ_SECONDS=0 FUZZ_TIMEOUT=600 FUZZ_FLAGS="-seed=1 -runs=$runs" \
             >build/fuzz.log 2>&1
         rc=$?
         p=$(grep -c ', no finding$' build/fuzz.log)
@@ -147,6 +150,30 @@ if want declarations; then
                 total_fail=$((total_fail + 1))
             fi
         done
+        # the precision guard: a float program against the double archive and a double program
+        # against the float archive do not link, and the linker names the precision missing;
+        # the float program against the float archive runs
+        for pair in "-DWM_FLOAT libwalkmech.a float" "-UWM_FLOAT libwalkmech_float.a double"; do
+            set -- $pair
+            if ${GCC:-gcc} -std=c99 -O2 $1 -DWM_DECLARATIONS_ONLY tests/test_status.c "build/$2" \
+                -o build/decl-mixed -lm >build/decl-mixed.log 2>&1; then
+                echo "declarations-only: $1 against $2 linked: FAILED"; total_fail=$((total_fail + 1))
+            elif grep -q "undefined reference to .wm_library_precision_is_$3" build/decl-mixed.log; then
+                echo "declarations-only: $1 against $2 refused at link time, naming the precision"
+                total_pass=$((total_pass + 1))
+            else
+                echo "declarations-only: $1 against $2: FAILED (no precision in the message)"
+                cat build/decl-mixed.log; total_fail=$((total_fail + 1))
+            fi
+        done
+        if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -DWM_FLOAT -DWM_DECLARATIONS_ONLY \
+            tests/test_status.c build/libwalkmech_float.a -o build/decl-float -lm >build/decl-float.build.log 2>&1; then
+            ./build/decl-float >build/decl-float.log 2>&1
+            tally "declarations-only/test_status (float archive)" build/decl-float.log $?
+        else
+            echo "declarations-only float: build failed"; tail -n 20 build/decl-float.build.log
+            total_fail=$((total_fail + 1))
+        fi
     else
         echo "declarations-only: library build failed"
         cat build/static.build.log
@@ -259,7 +286,9 @@ fi
 # paper's Table 1 set too, and the set optimised on Geyer's model with the gait-quality term.
 # walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS KNEE_RMS ANKLE_RMS]: a 20 s run
 # of reflex_walker ARGS against those numbers (m/s, BW within GRF_TOL (0.4), deg; the RMS against
-# Winter when given). The tolerances keep the published sets inside the gait's bands.
+# Winter when given). The tolerances keep the published sets inside the gait's bands. The
+# stances' mean peak lies between the run's peak and 0.8 BW: over a periodic stride each foot
+# carries m g T / 2 in a stance of about 0.6 T, a mean force of 0.83 BW, which its peak exceeds.
 walker_gait() {
     out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
         ./build/examples/reflex_walker $2 --duration 20 build/walker_gait.csv)
@@ -267,18 +296,20 @@ walker_gait() {
         function near(x, want, tol) { return x >= want - tol && x <= want + tol }
         $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
         $1 == "speed" { n++; if (!near($3, v, 0.02)) bad = 1 }
-        $1 == "peak_grf_bw" { n++; if (!near($3, g, gt)) bad = 1 }
+        $1 == "peak_grf_bw" { n++; peak = $3; if (!near($3, g, gt)) bad = 1 }
+        $1 == "stance_peak_grf_bw" { n++; stance = $3 }
         $1 == "trunk_lean_mean_deg" { n++; if (!near($3, l, 1.0)) bad = 1 }
         $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, to, 1.0)) bad = 1 }
         $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, k, 2.0)) bad = 1 }
         $1 ~ /^rms_vs_winter_natural_/ && rh != "" { n++; want = $1 ~ /_hip_/ ? rh : $1 ~ /_knee_/ ? rk : ra
             if (!near($3, want, 1.0)) bad = 1 }
-        END { exit !(n == (rh != "" ? 12 : 6) && !bad) }'; then
+        END { if (stance < 0.8 || stance > peak) bad = 1
+              exit !(n == (rh != "" ? 13 : 7) && !bad) }'; then
         echo "walker $1: walks 20 s, its speed and gait as measured"
         total_pass=$((total_pass + 1))
     else
         echo "walker $1: FAILED"
-        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg|rms_vs_winter_natural_[a-z]*_deg_[RL]) '
+        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw|stance_peak_grf_bw|trunk_lean_mean_deg|toe_off_plantarflexion_deg|swing_knee_peak_flexion_deg|rms_vs_winter_natural_[a-z]*_deg_[RL]) '
         total_fail=$((total_fail + 1))
     fi
 }

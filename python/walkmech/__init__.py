@@ -283,6 +283,9 @@ def load(path=None, real="double"):
     """The library (loaded once per path): real is "double" or "float"."""
     if real not in ("double", "float"):
         raise ValueError("real is 'double' or 'float'")
+    env = os.environ.get("WALKMECH_LIBRARY")
+    if path is None and env and not os.path.exists(env):  # a named library is no fallback
+        raise OSError("$WALKMECH_LIBRARY names %s, which does not exist" % env)
     paths = [path] if path else list(_candidates(real))
     for p in paths:
         if p and os.path.exists(p):
