@@ -23,6 +23,7 @@
 
 #include "prosthesis.h"
 #include "winter.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -48,7 +49,7 @@ static swing_result run_cadence(const char *name, const char *path, double caden
     res.ok = 0;
     res.peak = -1e9;
     res.peak_ref = -1e9;
-    if (winter_load(path, &w) != 0 || w.rows < 51) return res;
+    if (winter_load_rows(path, &w, 51, W91_COLS) != 0) return res;
     for (i = 0; i < 51; ++i) {
         if (i < 50) {
             hip[i] = (wm_real)(w.v[i][W91_HIP] * 0.017453292519943295);
@@ -127,6 +128,9 @@ static swing_result run_cadence(const char *name, const char *path, double caden
     return res;
 }
 
+static const char usage[] =
+    "usage: atknee_swing [out.csv]\n  the All-Terrain knee's swing at Winter's three cadences; out.csv: the knee over each swing\n";
+
 int main(int argc, char **argv)
 {
     static const char *names[3] = {"slow", "natural", "fast"};
@@ -134,7 +138,7 @@ int main(int argc, char **argv)
                                    "data/winter1991_fast_2pct.csv"};
     static const double cadence[3] = {87.0, 105.0, 123.0};
     swing_result r[3];
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     int i;
     if (csv) fprintf(csv, "cadence,pct_stride,t_s,knee_deg,winter_knee_deg\n");
     for (i = 0; i < 3; ++i) {
@@ -144,7 +148,7 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     printf("%8s %10s %12s %14s %10s\n", "cadence", "toe-off %", "peak (deg)", "Winter (deg)",
            "RMSE (deg)");
     for (i = 0; i < 3; ++i)

@@ -22,6 +22,7 @@
 
 #include "bodies.h"
 #include "winter.h"
+#include "cli.h"
 
 #define N_SAMPLES 40
 static const char *names[3] = {"slow", "natural", "fast"};
@@ -32,34 +33,75 @@ typedef struct params {
     double kp[3][7], kd[3][7], friction[3], assist[3], friction_all, assist_all;
 } params;
 
-/* "name value" lines (walkmech.optimize.write_parameters); 0 on success */
+/* A parameter's slot by name (NULL for an unknown name). */
+static double *param_slot(params *p, const char *name)
+{
+    char want[64];
+    int c, g;
+    if (!strcmp(name, "all_atk_friction_scale")) return &p->friction_all;
+    if (!strcmp(name, "all_atk_assist_N_per_m")) return &p->assist_all;
+    for (c = 0; c < 3; ++c) {
+        for (g = 0; g < 7; ++g) {
+            sprintf(want, "%s_kp_%d", names[c], g);
+            if (!strcmp(name, want)) return &p->kp[c][g];
+            sprintf(want, "%s_kd_%d", names[c], g);
+            if (!strcmp(name, want)) return &p->kd[c][g];
+        }
+        sprintf(want, "%s_atk_friction_scale", names[c]);
+        if (!strcmp(name, want)) return &p->friction[c];
+        sprintf(want, "%s_atk_assist_N_per_m", names[c]);
+        if (!strcmp(name, want)) return &p->assist[c];
+    }
+    return NULL;
+}
+
+/* "name value" lines (walkmech.optimize.write_parameters) and '#' comments; every one of the
+   3 x 16 + 2 parameters exactly once. 0 on success; otherwise 1 after a message naming the file and,
+   for a bad line, the line. */
 static int read_params(const char *path, params *p)
 {
-    char line[256], name[64];
-    double v;
-    int found = 0, c, g;
+    char line[256], name[64], rest[2];
+    double v, *slot;
+    int found = 0, n_line = 0;
     FILE *f = fopen(path, "r");
-    if (!f) return 1;
+    if (!f) {
+        fprintf(stderr, "cannot open %s (run examples/python/biped_experiment.py)\n", path);
+        return 1;
+    }
+    { /* every slot NaN: a second line of one name is found as a duplicate */
+        double *d = (double *)p;
+        size_t i;
+        for (i = 0; i < sizeof *p / sizeof *d; ++i) d[i] = NAN;
+    }
     while (fgets(line, sizeof line, f)) {
-        if (line[0] == '#' || sscanf(line, "%63s %lf", name, &v) != 2) continue; /* a comment */
-        for (c = 0; c < 3; ++c) {
-            const size_t l = strlen(names[c]);
-            if (strncmp(name, names[c], l) || name[l] != '_') continue;
-            for (g = 0; g < 7; ++g) {
-                char want[64];
-                sprintf(want, "%s_kp_%d", names[c], g);
-                if (!strcmp(name, want)) p->kp[c][g] = v, ++found;
-                sprintf(want, "%s_kd_%d", names[c], g);
-                if (!strcmp(name, want)) p->kd[c][g] = v, ++found;
-            }
-            if (!strcmp(name + l, "_atk_friction_scale")) p->friction[c] = v, ++found;
-            if (!strcmp(name + l, "_atk_assist_N_per_m")) p->assist[c] = v, ++found;
+        int fields;
+        ++n_line;
+        if (line[0] == '#' || strspn(line, " \t\r\n") == strlen(line)) continue;
+        fields = sscanf(line, "%63s %lf %1s", name, &v, rest);
+        if (fields != 2 || !isfinite(v)) {
+            fprintf(stderr, "%s:%d: not a 'name value' line\n", path, n_line);
+            fclose(f);
+            return 1;
         }
-        if (!strcmp(name, "all_atk_friction_scale")) p->friction_all = v, ++found;
-        if (!strcmp(name, "all_atk_assist_N_per_m")) p->assist_all = v, ++found;
+        if (!(slot = param_slot(p, name))) {
+            fprintf(stderr, "%s:%d: unknown parameter '%s'\n", path, n_line, name);
+            fclose(f);
+            return 1;
+        }
+        if (!isnan(*slot)) {
+            fprintf(stderr, "%s:%d: '%s' given twice\n", path, n_line, name);
+            fclose(f);
+            return 1;
+        }
+        *slot = v;
+        ++found;
     }
     fclose(f);
-    return found == 3 * 16 + 2 ? 0 : 2;
+    if (found != 3 * 16 + 2) {
+        fprintf(stderr, "%s: %d parameter lines, %d needed (each once)\n", path, found, 3 * 16 + 2);
+        return 1;
+    }
+    return 0;
 }
 
 /* One cadence's problem: references in the problem's time (0 at the right toe-off), the
@@ -73,7 +115,7 @@ static int setup(int c, const wm_biped_t *m, wm_biped_problem *p)
     const wm_real period = (wm_real)(120.0 / cadences[c]);
     wm_real fz[51], coord[7], rate[7], t0;
     int idx[4], leg, j, i, g;
-    if (winter_load(paths[c], &w) != 0 || w.rows < 51) return 1;
+    if (winter_load_rows(paths[c], &w, 51, W91_COLS) != 0) return 1;
     for (i = 0; i < 51; ++i) fz[i] = (wm_real)w.v[i][W91_GRF_Z];
     if (wm_gait_toe_offs(fz, 51, WM_R(0.5), idx, 4) < 1) return 1;
     t0 = period * (wm_real)idx[0] / WM_R(50.0);
@@ -170,17 +212,22 @@ static double run(wm_biped_problem *p, wm_biped_run_work *w, wm_real *record)
     return c;
 }
 
+static const char usage[] =
+    "usage: biped_swing [out.csv [gains.txt]]\n"
+    "  the biped swinging the All-Terrain knee at Winter's three cadences; gains.txt: the servo\n"
+    "  gains and knee settings (default data/biped_gains.txt); beside out.csv: out_joints.csv,\n"
+    "  out_stick.csv\n";
+
 int main(int argc, char **argv)
 {
     static wm_biped_problem p;
     static wm_biped_run_work w;
     static wm_real record[N_SAMPLES * WM_BIPED_GENERATORS];
-    const char *path = argc > 2 ? argv[2] : "data/biped_gains.txt";
+    const char *pos[2];
     static wm_real knee_rec[4][N_SAMPLES];
     /* beside the output: <out>_joints.csv (every joint against its reference), <out>_stick.csv */
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
-    FILE *joints_csv = sibling_csv(argc > 1 ? argv[1] : NULL, "_joints");
-    FILE *stick = sibling_csv(argc > 1 ? argv[1] : NULL, "_stick");
+    FILE *csv, *joints_csv, *stick;
+    const char *path;
     int i, r;
     clock_t wall = clock();
     const wm_biped_t m = wm_biped_default();
@@ -189,12 +236,14 @@ int main(int argc, char **argv)
     static params prm;
     double joints[3], k_default[3], k_tuned[3], k_one[3];
     int c, g;
+    cli_args(argc, argv, usage, 2, pos);
+    path = pos[1] ? pos[1] : "data/biped_gains.txt";
+    csv = cli_open_out(pos[0]);
+    joints_csv = sibling_out(pos[0], "_joints");
+    stick = sibling_out(pos[0], "_stick");
     if (joints_csv) fprintf(joints_csv, "cadence,t_s,joint,ref_deg,sim_deg\n");
     if (csv) fprintf(csv, "cadence,t_s,knee_ref_deg,knee_driven_deg,knee_atk_deg,knee_atk_tuned_deg,knee_atk_one_setting_deg\n");
-    if (read_params(path, &prm) != 0) {
-        printf("%s: no complete parameter file (run examples/python/biped_experiment.py)\n", path);
-        return 1;
-    }
+    if (read_params(path, &prm) != 0) return 1;
     for (c = 0; c < 3; ++c) {
         if (setup(c, &m, &p) != 0) return 1;
         for (g = 0; g < 7; ++g) {
@@ -238,9 +287,9 @@ int main(int argc, char **argv)
             fprintf(csv, "\n");
         }
     }
-    if (csv) fclose(csv);
-    if (joints_csv) fclose(joints_csv);
-    if (stick) fclose(stick);
+    cli_close_out(csv, pos[0]);
+    cli_close_out(joints_csv, "the _joints.csv beside it");
+    cli_close_out(stick, "the _stick.csv beside it");
     printf("%8s %16s %14s %12s %14s\n", "cadence", "joints RMSE max", "ATK 11 kN/m", "ATK tuned",
            "one setting");
     for (c = 0; c < 3; ++c)

@@ -23,6 +23,7 @@
 
 #include "cmg.h"
 #include "prosthesis.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -68,9 +69,12 @@ static wm_status shank_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
     return WM_OK;
 }
 
+static const char usage[] =
+    "usage: cmg_shank [out.csv]\n  the CMG on the prosthetic shank (Timmers Fig 6); out.csv: t, gamma, gamma', tau_GM, tau_AP, |dH|\n";
+
 int main(int argc, char **argv)
 {
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     shank p;
     wm_trip_t trip = wm_trip_default();
     wm_trip_filters filt;
@@ -153,7 +157,7 @@ int main(int argc, char **argv)
         }
         if (k < steps) simulated_s += (double)h;
     }
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     printf("natural_frequency_rad_s = %.3f rad/s\n", sqrt((double)(p.mgd / p.inertia)));
     printf("swing_parasitic_tau_ap_max_Nm = %.5f N m\n", swing_ap_max);
     printf("trip_detected_at_s = %.3f s\n", t_detect);

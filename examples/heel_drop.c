@@ -15,6 +15,7 @@
 #include <stdio.h>
 
 #include "walkmech.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -78,6 +79,9 @@ static double energy(const foot_model *m, const wm_real *y)
            (double)m->mass * (double)m->g * (double)y[1];
 }
 
+static const char usage[] =
+    "usage: heel_drop [out.csv]\n  a foot dropped on the ground; out.csv: t, x, z, theta, penetrations, normal and friction forces\n";
+
 int main(int argc, char **argv)
 {
     foot_model m;
@@ -88,7 +92,7 @@ int main(int argc, char **argv)
     double t_down = -1.0, t_up = -1.0, vz_down = 0.0, peak_fn = 0.0, max_d = 0.0;
     double e0, e1, next_print = 0.0, d_heel = 0.0, f_heel_static, d_heel_static;
     int events = 0;
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     wm_status st = WM_OK;
 
     m.mass = WM_R(1.0);
@@ -155,7 +159,7 @@ int main(int argc, char **argv)
             if ((double)t >= next_print) next_print += 0.05;
         }
     }
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     if (st < 0) {
         printf("integration failed: %s\n", wm_status_str(st));
         return 1;

@@ -15,6 +15,7 @@
 #include <stdio.h>
 
 #include "muscle.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -41,9 +42,12 @@ static wm_status isometric_rhs(wm_real t, const wm_real *y, wm_real *dy, void *c
     return WM_OK;
 }
 
+static const char usage[] =
+    "usage: muscle_curves [out.csv]\n  the Hill muscle's curves; out.csv: long format (series, x, y)\n";
+
 int main(int argc, char **argv)
 {
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     isometric p;
     wm_real y[2], work[WM_RK4_WORK_LEN(2)];
     wm_rk4 solver;
@@ -105,7 +109,7 @@ int main(int argc, char **argv)
         if (t >= (double)p.t_off && t10 < 0.0 && force[i] <= f_rest + 0.1 * (peak - f_rest))
             t10 = t - (double)p.t_off;
     }
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     printf("sol_rest_force_N = %.2f N\n", f_rest);
     printf("sol_peak_force_N = %.1f N\n", peak);
     printf("sol_f_max_N = %.1f N\n", (double)p.m->f_max);

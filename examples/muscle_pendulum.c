@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "muscle.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -87,9 +88,12 @@ static wm_status pendulum_rhs(wm_real t, const wm_real *y, wm_real *dy, void *ct
     return pendulum_eval((const pendulum *)ctx, t, y, dy, &o);
 }
 
+static const char usage[] =
+    "usage: muscle_pendulum [out.csv]\n  a knee pendulum driven by VAS and BFSH; out.csv: the swing over time\n";
+
 int main(int argc, char **argv)
 {
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     pendulum p;
     wm_real y[7], dy[7], work[WM_RK4_WORK_LEN(7)];
     wm_rk4 solver;
@@ -154,7 +158,7 @@ int main(int argc, char **argv)
             printf("%6.2f %9.2f %10.2f %9.1f %9.1f\n", (double)(t + h), (double)(y[0] / WM_DEG),
                    (double)o.tau_muscle, (double)o.r[0].f_mtu, (double)o.r[1].f_mtu);
     }
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     printf("knee_min_deg = %.2f deg\n", phi_min / (double)WM_DEG);
     printf("knee_max_deg = %.2f deg\n", phi_max / (double)WM_DEG);
     printf("peak_flexion_torque_Nm = %.2f N m\n", tau_max);

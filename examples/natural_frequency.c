@@ -13,6 +13,7 @@
 
 #include "cmg.h"
 #include "prosthesis.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -27,8 +28,12 @@ static double report(const char *name, const wm_body_t *parts, int n)
     return (double)w;
 }
 
-int main(void)
+static const char usage[] =
+    "usage: natural_frequency\n  the prosthetic shank-foot's natural frequency with and without the CMG (Timmers)\n";
+
+int main(int argc, char **argv)
 {
+    cli_args(argc, argv, usage, 0, NULL);
     wm_cmg_t cmg = wm_cmg_default();
     wm_real I[9];
     /* Table A-1: mass (kg), inertia about y (kg m^2), distance from the knee (m) */

@@ -22,6 +22,7 @@
 #include <stdio.h>
 
 #include "prosthesis.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -94,9 +95,12 @@ static release_result release(bench *b, int passive_clamp, FILE *csv)
     return r;
 }
 
+static const char usage[] =
+    "usage: r3r60_bench [out.csv]\n  the 3R60's release on the bench; out.csv: the knee over time\n";
+
 int main(int argc, char **argv)
 {
-    FILE *csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    FILE *csv = cli_open_out(cli_output_arg(argc, argv, usage));
     bench b;
     static double rk4_ms[3001]; /* the RK4 stance angle at every millisecond, deg */
     wm_real y[2], work[WM_ROS2_WORK_LEN(2)];
@@ -142,7 +146,7 @@ int main(int argc, char **argv)
         }
     }
     stance_final = (double)(y[0] / WM_DEG);
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     {
         /* (b) again with the linearly implicit ROS2 at 1 ms (100 times the RK4 step; Jacobian by
            differences), against the RK4 run at every millisecond */

@@ -38,6 +38,7 @@
 
 #include "walker_params.h"
 #include "winter.h"
+#include "cli.h"
 
 static wm_walker_work work;
 static wm_walker_result result;
@@ -185,7 +186,7 @@ static int stride_average(const wm_walker_result *r, const char *out)
             if (c < LOG_COLS) break;
             ++n[leg];
         }
-    if (!n[0] || !n[1] || !(f = sibling_csv(out, "_stride"))) return n[0];
+    if (!n[0] || !n[1] || !(f = sibling_out(out, "_stride"))) return n[0];
     fprintf(f, "# each leg's strides from its third touchdown, averaged (%d right, %d left)\n", n[0], n[1]);
     fprintf(f, "pct");
     for (leg = 0; leg < 2; ++leg) {
@@ -201,13 +202,13 @@ static int stride_average(const wm_walker_result *r, const char *out)
             for (c = 0; c < LOG_COLS; ++c) fprintf(f, ",%.5f", mean[leg][c][k] / n[leg]);
         fprintf(f, "\n");
     }
-    fclose(f);
+    cli_close_out(f, "the _stride.csv beside the output");
     { /* each leg's stride-averaged hip, knee and ankle against Winter's natural cadence (one
          convention: flexion and dorsiflexion positive in both) */
         static winter_table wt;
         static const int col[3] = {W91_HIP, W91_KNEE, W91_ANKLE};
         static const char *const joint[3] = {"hip", "knee", "ankle"};
-        if (winter_load("data/winter1991_natural_2pct.csv", &wt) == 0 && wt.rows >= 51)
+        if (winter_load_rows("data/winter1991_natural_2pct.csv", &wt, 51, W91_COLS) == 0)
             for (leg = 0; leg < 2; ++leg)
                 for (c = 0; c < 3; ++c) {
                     double e2 = 0.0;
@@ -375,12 +376,12 @@ static int trip_run(const wm_walker_t *base, double duration, int fall_control, 
     wm_walker_t w = *base;
     trip_ctx c = {NULL};
     w.cmg.fall_control = fall_control;
-    if (csv_path && (c.csv = fopen(csv_path, "w")))
+    if ((c.csv = cli_open_out(csv_path)) != NULL)
         fprintf(c.csv, "t,x,z,trunk_deg,gamma_deg,gamma_dot,tau_gm,tau_ap,mode,fz_R,fz_L,fx_R,fx_L,"
                        "trip_mag,dH,obstacle_N\n");
     trip_n = 0;
     (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, trip_observe, &c);
-    if (c.csv) fclose(c.csv);
+    cli_close_out(c.csv, csv_path);
     trip_simulated += (double)result.t_end;
     printf("  %-22s collision %6.3f s  detected %6.3f s  %s at %6.3f s (hips at %.3f m, trunk %.0f deg)  "
            "|tau_AP| %5.2f N m  |dH| %5.3f N m s  |tau_GM| %5.2f N m\n",
@@ -535,7 +536,8 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--duration")) duration = number_arg(argc, argv, i++);
         else if (!strcmp(argv[i], "--cost")) cost_duration = number_arg(argc, argv, i++);
         else if (argv[i][0] == '-' || csv_path) { /* an unknown option, or a second file name */
-            fprintf(stderr, "reflex_walker: unknown argument '%s'\n%s", argv[i], usage);
+            fprintf(stderr, "reflex_walker: %s '%s'\n%s", argv[i][0] == '-' ? "unknown option" : "unexpected argument",
+                    argv[i], usage);
             return 2;
         } else csv_path = argv[i];
     }
@@ -583,11 +585,7 @@ int main(int argc, char **argv)
     }
     if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path);
     if (csv_path) {
-        lc.csv = fopen(csv_path, "w");
-        if (!lc.csv) {
-            fprintf(stderr, "reflex_walker: cannot write %s\n", csv_path);
-            return 1;
-        }
+        lc.csv = cli_open_out(csv_path);
         {
             fprintf(lc.csv, "t,x,z,trunk_deg,hip_R,knee_R,ankle_R,hip_L,knee_L,ankle_L,"
                             "fx_R,fz_R,fx_L,fz_L");
@@ -608,7 +606,7 @@ int main(int argc, char **argv)
     c0 = clock();
     (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, observe, &lc);
     wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
-    if (lc.csv) fclose(lc.csv);
+    cli_close_out(lc.csv, csv_path);
     gait_summary(&result, gait);
     strides = csv_path ? stride_average(&result, csv_path) : 0;
     mass = (double)wm_walker_mass(&w);

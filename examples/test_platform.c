@@ -41,6 +41,7 @@
 
 #include "bodies.h"
 #include "winter.h"
+#include "cli.h"
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
 
@@ -253,12 +254,12 @@ static int run_actuated(const wm_swing_leg_t *p, const wm_knee_t *knee, knee_mod
         return 1;
     for (c = 0; c < 3; ++c) {
         pm.condition = (wm_platform_condition)c;
-        if (c == 0 && (csv = sibling_csv(out, "_actuated")) != NULL)
+        if (c == 0 && (csv = sibling_out(out, "_actuated")) != NULL)
             fprintf(csv, "t_s,thigh_deg,thigh_ref_deg,hip_z_m,hip_z_ref_m,knee_flexion_deg,"
                          "i_thigh_A,i_hip_A,v_thigh_V,v_hip_V\n");
         r[c] = simulate_platform(&pm, knee, 3, csv);
         if (csv) {
-            fclose(csv);
+            cli_close_out(csv, "the _actuated.csv beside the output");
             csv = NULL;
         }
         if (!r[c].ok) {
@@ -313,9 +314,14 @@ static int run_actuated(const wm_swing_leg_t *p, const wm_knee_t *knee, knee_mod
     return 0;
 }
 
+static const char usage[] =
+    "usage: test_platform [out.csv [frames.csv]]\n"
+    "  Haider's virtual test platform on Winter's stride; frames.csv: Winter 2009 App. A's frames\n"
+    "  (default data/winter2009_appA_frames.csv); beside out.csv: out_winter.csv, out_actuated.csv\n";
+
 int main(int argc, char **argv)
 {
-    const char *data = argc > 2 ? argv[2] : "data/winter2009_appA_frames.csv";
+    const char *pos[2], *data;
     const char *grf_data = "data/winter1991_natural_2pct.csv";
     static winter_table w, w91;
     double grf[51];
@@ -335,7 +341,11 @@ int main(int argc, char **argv)
     FILE *csv;
     int i, it;
 
-    if (winter_load(data, &w) != 0 || winter_load(grf_data, &w91) != 0) return 1;
+    cli_args(argc, argv, usage, 2, pos);
+    data = pos[1] ? pos[1] : "data/winter2009_appA_frames.csv";
+    if (winter_load_rows(data, &w, STRIDE_LAST, W09_COLS) != 0 ||
+        winter_load_rows(grf_data, &w91, 51, W91_COLS) != 0)
+        return 1;
     for (i = 0; i < 51; ++i) grf[i] = w91.v[i][W91_GRF_Z] * 56.7; /* Winter 2009's subject */
     km.grf = grf;
     km.period = period;
@@ -402,19 +412,19 @@ int main(int argc, char **argv)
     }
     sk_->spring.k = (wm_real)(0.5 * (lo + hi));
     if (wm_swing_leg_check(&p) != WM_OK || wm_knee_check(&knee) != WM_OK) return 1;
-    csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    csv = cli_open_out(pos[0]);
     if (csv) fprintf(csv, "t_s,thigh_deg,knee_flexion_deg,hip_z_m,knee_torque_Nm\n");
     r = simulate(&p, &knee, 3, csv);
     if (csv) {
         /* Winter's reference on the 2 % grid beside it, for the plot: <out>_winter.csv */
-        FILE *ref = sibling_csv(argv[1], "_winter");
-        fclose(csv);
+        FILE *ref = sibling_out(pos[0], "_winter");
+        cli_close_out(csv, pos[0]);
         if (ref) {
             fprintf(ref, "t_s,pct_stride,winter_thigh_deg,winter_knee_deg,winter_hip_z_m\n");
             for (i = 0; i < N_GRID; ++i)
                 fprintf(ref, "%.5f,%d,%.4f,%.4f,%.5f\n", (double)period * (double)i / (N_GRID - 1),
                         2 * i, ref_thigh[i], ref_knee[i], (double)eh[i]);
-            fclose(ref);
+            cli_close_out(ref, "the _winter.csv beside the output");
         }
     }
     if (!r.ok) return 1;
@@ -448,7 +458,7 @@ int main(int argc, char **argv)
            fabs((double)ek_stats.mae - 8.338) < 0.5, (double)ek_stats.mae, (double)ek_stats.mae - 8.338);
     printf("knee_max_flexion_chosen = 1 (the spring is set by bisection so that it is the paper's "
            "46 deg: an input here, not a prediction)\n");
-    if (run_actuated(&p, &knee, &km, ref_thigh, ref_knee, eh, argc > 1 ? argv[1] : NULL) != 0) return 1;
+    if (run_actuated(&p, &knee, &km, ref_thigh, ref_knee, eh, pos[0]) != 0) return 1;
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

@@ -38,6 +38,7 @@
 
 #include "bodies.h"
 #include "winter.h"
+#include "cli.h"
 
 #define ERR_ATOL 1e-4 /* the error-controlled run's tolerances: m, rad, m/s, rad/s, J */
 #define ERR_RTOL 1e-3
@@ -231,6 +232,9 @@ static void compare(const char *prefix, const run_stats *q, const run_stats *qc,
     printf("%s_energy_balance_error_J = %.3e J (goal 0.05)\n", prefix, qc->balance_error);
 }
 
+static const char usage[] =
+    "usage: walkmech_stride [out.csv]\n  one WalkMECH stride on Winter's hip motion; out.csv: angles, torques, powers, stored energies\n";
+
 int main(int argc, char **argv)
 {
     static winter_table w;
@@ -241,7 +245,7 @@ int main(int argc, char **argv)
     double ros2_cpu_s, ros2_fd_cpu_s, ros2_air_cpu_s, ros2_err_cpu_s;
     FILE *csv;
     int i;
-    if (winter_load("data/winter1991_natural_2pct.csv", &w) != 0 || w.rows < 51) return 1;
+    if (winter_load_rows("data/winter1991_natural_2pct.csv", &w, 51, W91_COLS) != 0) return 1;
     in.mass = 75.0;
     in.period = (double)m.stride_period;
     for (i = 0; i < 51; ++i) {
@@ -258,13 +262,13 @@ int main(int argc, char **argv)
     in.fz.periodic = in.fx.periodic = 1;
     if (wm_fourier_fit(hip, 50, m.stride_period, 8, &in.thigh) != WM_OK) return 1;
     if (wm_walkmech_leg_check(&m) != WM_OK) return 1;
-    csv = argc > 1 ? fopen(argv[1], "w") : NULL;
+    csv = cli_open_out(cli_output_arg(argc, argv, usage));
     if (csv)
         fprintf(csv, "t_s,pct_stride,thigh_deg,knee_deg,ankle_deg,winter_hip_deg,winter_knee_deg,"
                      "winter_ankle_deg,tau_knee_Nm,tau_ankle_Nm,p_knee_W,p_ankle_W,E_C2_J,E_C3_J,E_CL_J,"
                      "slider_m,heel_N,toe_N\n");
     r = run(&m, &in, 1, csv, &w, 0, WM_R(2e-5), WM_R(0.0));
-    if (csv) fclose(csv);
+    cli_close_out(csv, argv[1]);
     check = m;
     check.dev.ground_hc.lambda = WM_R(0.0); /* the check run: no contact damping */
     rc = run(&check, &in, 1, NULL, &w, 0, WM_R(2e-5), WM_R(0.0));

@@ -378,8 +378,11 @@ if want examples; then
     ex_fail=0
     for src in examples/*.c; do
         e=$(basename "$src" .c)
+        out="build/examples/$e.csv" # an example that takes no output gets none
+        $MAKE -s "build/examples/$e" >"build/example-$e.build.log" 2>&1 &&
+            { "./build/examples/$e" --help | grep -q '\[out.csv' || out=; }
         if $MAKE -s "build/examples/$e" >"build/example-$e.build.log" 2>&1 &&
-            timeout 120 "./build/examples/$e" "build/examples/$e.csv" >"build/example-$e.log" 2>&1 &&
+            timeout 120 "./build/examples/$e" $out >"build/example-$e.log" 2>&1 &&
             tail -n 1 "build/example-$e.log" | grep -Eq '^[A-Za-z0-9_]+ = ' &&
             ! grep -Eqi '(^|[^a-z])(nan|inf)([^a-z]|$)' "build/example-$e.log"; then
             ex_pass=$((ex_pass + 1))
@@ -392,6 +395,45 @@ if want examples; then
     echo "examples: $ex_pass passed, $ex_fail failed"
     total_pass=$((total_pass + ex_pass))
     total_fail=$((total_fail + ex_fail))
+    # each example as a program: --help prints the usage (exit 0); an unknown option and an
+    # extra argument are errors with the usage (exit 2); an output it cannot write is an error
+    # naming it (exit 1)
+    cli_pass=0
+    cli_fail=0
+    for src in examples/*.c; do
+        e=./build/examples/$(basename "$src" .c)
+        ok=1
+        "$e" --help >build/cli.out 2>&1 && grep -q '^usage: ' build/cli.out || ok=0
+        "$e" --no-such-option >build/cli.out 2>&1
+        [ $? -eq 2 ] && grep -q "unknown option '--no-such-option'" build/cli.out && grep -q '^usage: ' build/cli.out || ok=0
+        "$e" a.csv b.txt c.txt d.txt >build/cli.out 2>&1
+        [ $? -eq 2 ] && grep -q '^usage: ' build/cli.out || ok=0
+        if "$e" --help | grep -q '\[out.csv'; then
+            timeout 120 "$e" build/no-such-dir/out.csv >build/cli.out 2>&1
+            [ $? -eq 1 ] && grep -q 'build/no-such-dir/out.csv' build/cli.out || ok=0
+        fi
+        if [ $ok = 1 ]; then cli_pass=$((cli_pass + 1)); else echo "example $e as a program: FAILED"; cat build/cli.out; cli_fail=$((cli_fail + 1)); fi
+    done
+    # a malformed input file is an error naming the file and its line (exit 1), never a silent
+    # default: a text field in Winter's frames, an unknown parameter name, a partial gains file
+    # and a walker parameter file with a malformed line
+    grep -v '^#' data/winter2009_appA_frames.csv | sed '3s/^2,0.014,/2,zero,/' >build/bad_frames.csv
+    printf 'slow_kp_0 1\nno_such_gain 3\n' >build/bad_gains.txt
+    head -n 11 data/biped_gains.txt >build/partial_gains.txt
+    printf 's0 0.01\ng_sol 1.2 extra\n' >build/bad_walker.txt
+    for c in "test_platform build/examples/test_platform.csv build/bad_frames.csv|build/bad_frames.csv:3: field 2 is not a number" \
+             "biped_swing build/examples/biped_swing.csv build/bad_gains.txt|build/bad_gains.txt:2: unknown parameter 'no_such_gain'" \
+             "biped_swing build/examples/biped_swing.csv build/partial_gains.txt|build/partial_gains.txt: 10 parameter lines, 50 needed" \
+             "reflex_walker --duration 0.1 --params build/bad_walker.txt|build/bad_walker.txt:2:"; do
+        args=${c%%|*}
+        want=${c#*|}
+        timeout 120 ./build/examples/$args >build/cli.out 2>&1
+        if [ $? -eq 1 ] && grep -qF "$want" build/cli.out; then cli_pass=$((cli_pass + 1))
+        else echo "example $args: FAILED (want exit 1 and '$want')"; cat build/cli.out; cli_fail=$((cli_fail + 1)); fi
+    done
+    echo "examples as programs: $cli_pass passed, $cli_fail failed"
+    total_pass=$((total_pass + cli_pass))
+    total_fail=$((total_fail + cli_fail))
 fi
 
 if [ "${WM_REQUIRE_ALL:-0}" = 1 ] && [ "$skips" -ne 0 ]; then
