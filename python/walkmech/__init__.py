@@ -126,6 +126,8 @@ class Library(object):
             fn = getattr(self._dll, name)
             fn.restype = self._ctype(r.ret.decode(), where=name)
             fn.argtypes = [self._ctype(p, where=name) for p in _split(r.params)]
+            if fn.restype is ctypes.c_char_p:  # text comes back as str, not bytes
+                fn.errcheck = _text
             self.functions[name] = fn
             if name.startswith("wm_ffi_"):  # a workspace macro: wm.WM_RK4_WORK_LEN(n)
                 self.functions[name[len("wm_ffi_"):]] = fn
@@ -218,11 +220,46 @@ class Library(object):
                 return d[name]
         raise AttributeError("walkmech has no %r" % name)
 
-    def check(self, status):
-        """Raises Error unless status is WM_OK; returns it."""
+    def check(self, status, params=None):
+        """Raises Error unless status is WM_OK; returns it. With params, the parameter struct
+        that status is the check of (wm.check(wm.wm_knee_check(k), k)), the message names the
+        field that fails: a non-finite one, else the first whose default value
+        (<name>_default(), where one takes no argument) makes the check pass."""
         if status != self.constants["WM_OK"]:
-            raise Error(status, self.functions["wm_status_str"](status).decode())
+            text = self.functions["wm_status_str"](status)
+            if params is not None:
+                field = self.failing_field(params)
+                if field:
+                    text += " (%s)" % field
+            raise Error(status, text)
         return status
+
+    def failing_field(self, params):
+        """The field of a parameter struct that its check (<name>_check, the struct's type
+        named wm_<name>_t or wm_<name>) refuses, as 'wm_knee_t.spring.k = nan'; None when no
+        single field can be named."""
+        tname = type(params).__name__
+        base = tname[:-2] if tname.endswith("_t") else tname
+        check = self.functions.get(base + "_check")
+        if check is None:
+            return None
+        for path, value in _leaves(params, tname):
+            if isinstance(value, float) and (value != value or value in (float("inf"), float("-inf"))):
+                return "%s = %r" % (path, value)
+        default = self.functions.get(base + "_default")
+        if default is None or default.argtypes:
+            return None
+        good = default()
+        if check(good) != self.constants["WM_OK"]:
+            return None
+        for name, _ in type(params)._fields_:  # the first field whose default repairs the check
+            trial = type(params).from_buffer_copy(params)
+            setattr(trial, name, getattr(good, name))
+            if check(trial) == self.constants["WM_OK"]:
+                value = getattr(params, name)
+                shown = list(value) if isinstance(value, ctypes.Array) else value
+                return "%s.%s = %r (default %r)" % (tname, name, shown, _shown(getattr(good, name)))
+        return None
 
     def reals(self, n_or_values):
         """A ctypes array of wm_real: n zeros, or a copy of a sequence."""
@@ -258,6 +295,28 @@ def _nullable(name, prototype):
                                      "_flags_": prototype._flags_,
                                      "_argtypes_": prototype._argtypes_,
                                      "_restype_": prototype._restype_})
+
+
+def _text(result, func, args):
+    return result.decode() if result is not None else None
+
+
+def _shown(v):
+    return list(v) if isinstance(v, ctypes.Array) else v
+
+
+def _leaves(obj, path):
+    """(path, value) of every scalar inside a struct or array, depth first."""
+    if isinstance(obj, ctypes.Structure):
+        for name, _ in obj._fields_:
+            for leaf in _leaves(getattr(obj, name), path + "." + name):
+                yield leaf
+    elif isinstance(obj, ctypes.Array):
+        for i, v in enumerate(obj):
+            for leaf in _leaves(v, "%s[%d]" % (path, i)):
+                yield leaf
+    else:
+        yield path, obj
 
 
 def _split(params):

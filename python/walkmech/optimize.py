@@ -298,12 +298,12 @@ class WalkerCost(object):
 
     def names(self):
         wm = (self._built or self._build())[0]
-        return [wm.wm_walker_param_name(i).decode() for i in range(self.n_parameters())]
+        return [wm.wm_walker_param_name(i) for i in range(self.n_parameters())]
 
     def options(self):
         """The base walker's model options, [(name, value)] (wm_walker_option_name)."""
         wm, w = (self._built or self._build())[:2]
-        return [(wm.wm_walker_option_name(i).decode(), wm.wm_walker_option_get(walkmech.ctypes.byref(w), i))
+        return [(wm.wm_walker_option_name(i), wm.wm_walker_option_get(walkmech.ctypes.byref(w), i))
                 for i in range(wm.WM_WALKER_OPTIONS)]
 
     def start(self):

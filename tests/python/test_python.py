@@ -66,7 +66,7 @@ for real, tol in (("double", 1e-12), ("float", 2e-6)):
     check(close(shape.w, 0.56, tol) and close(shape.c, math.log(0.05), tol),
           real + ": wm_muscle_shape_default")
     check(close(wm.wm_muscle_fl(shape, 1.0 + shape.w, None), 0.05, tol), real + ": fl(1 + w) = 0.05")
-    check(wm.wm_status_str(wm.WM_OK) == b"ok", real + ": wm_status_str")
+    check(wm.wm_status_str(wm.WM_OK) == "ok", real + ": wm_status_str gives str")
     check(wm.WM_RK4_WORK_LEN(3) == 24 and wm.WM_ROS2_WORK_LEN(3) == 9 * 3 + 9 + 2,
           real + ": workspace lengths as the header's formulas (8n; 9n + n^2 + 2)")
     check(close(wm.WM_DEG, math.pi / 180.0, tol), real + ": WM_DEG")
@@ -77,6 +77,22 @@ for real, tol in (("double", 1e-12), ("float", 2e-6)):
         check(False, real + ": check(WM_EINVAL) raises")
     except walkmech.Error as e:
         check(e.status == wm.WM_EINVAL, real + ": Error.status")
+    # a failed check names the field: a NaN by its path, an out-of-domain value as the field
+    # whose default repairs it (Hunt-Crossley's exponent n must be >= 1: walkmech.h)
+    hc = wm.wm_hunt_crossley_default()
+    hc.k = float("nan")
+    try:
+        wm.check(wm.wm_hunt_crossley_check(hc), hc)
+        check(False, real + ": a NaN stiffness fails its check")
+    except walkmech.Error as e:
+        check("wm_hunt_crossley_t.k = nan" in str(e), real + ": the NaN field named: %s" % e)
+    hc = wm.wm_hunt_crossley_default()
+    hc.n = 0.5
+    try:
+        wm.check(wm.wm_hunt_crossley_check(hc), hc)
+        check(False, real + ": n = 0.5 fails its check")
+    except walkmech.Error as e:
+        check("wm_hunt_crossley_t.n = 0.5" in str(e), real + ": the out-of-domain field named: %s" % e)
 
     # a Python right-hand side through the C stepper: y'' = -y from (1, 0), RK4 h = 0.01 to
     # t = 1; the global error is about 1e-10 (h^4 / 120 per unit time), far above float's
@@ -159,5 +175,14 @@ for kind in (d.WM_KNEE_ATK, d.WM_KNEE_3R60, d.WM_KNEE_SPRING):
     td = d.wm_knee_torque(kd, d.wm_knee_state_init(), 0.5, 1.0, 0.0)
     tf = f.wm_knee_torque(kf, f.wm_knee_state_init(), 0.5, 1.0, 0.0)
     check(close(tf.f, td.f, 1e-4), "knee %d torque in both precisions: %r %r" % (kind, td.f, tf.f))
+
+# a $WALKMECH_LIBRARY that names a missing file is an error, not a silent fallback to build/
+os.environ["WALKMECH_LIBRARY"] = os.path.join(build, "no-such-libwalkmech.so")
+try:
+    walkmech.load()
+    check(False, "load() with a missing $WALKMECH_LIBRARY raises")
+except OSError as e:
+    check("no-such-libwalkmech.so" in str(e), "load() names the missing $WALKMECH_LIBRARY: %s" % e)
+del os.environ["WALKMECH_LIBRARY"]
 
 done()
