@@ -211,13 +211,15 @@ install:
 	install -d $(DESTDIR)$(PREFIX)/include/walkmech $(SHARE)/walkmech/cmake $(SHARE)/pkgconfig $(SHARE)/doc/walkmech
 	install -m 644 $(HEADERS) $(DESTDIR)$(PREFIX)/include/walkmech/
 	install -m 644 cmake/walkmechConfig-make.cmake $(SHARE)/walkmech/cmake/walkmechConfig.cmake
+	install -m 644 cmake/walkmechTargets-make.cmake $(SHARE)/walkmech/cmake/walkmechTargets.cmake
 	sed 's/@VERSION@/$(VERSION)/' cmake/walkmechConfigVersion-make.cmake > $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake
 	sed 's|@WALKMECH_PC_PREFIX@|$(PREFIX)|; s|@PROJECT_VERSION@|$(VERSION)|' cmake/walkmech.pc.in > $(SHARE)/pkgconfig/walkmech.pc
 	install -m 644 LICENSE $(SHARE)/doc/walkmech/LICENSE
 
 uninstall:
 	rm -f $(addprefix $(DESTDIR)$(PREFIX)/include/walkmech/,$(HEADERS))
-	rm -f $(SHARE)/walkmech/cmake/walkmechConfig.cmake $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake
+	rm -f $(SHARE)/walkmech/cmake/walkmechConfig.cmake $(SHARE)/walkmech/cmake/walkmechConfigVersion.cmake \
+	    $(SHARE)/walkmech/cmake/walkmechTargets.cmake
 	rm -f $(SHARE)/pkgconfig/walkmech.pc $(SHARE)/doc/walkmech/LICENSE
 	-rmdir $(DESTDIR)$(PREFIX)/include/walkmech $(SHARE)/walkmech/cmake $(SHARE)/walkmech $(SHARE)/doc/walkmech 2>/dev/null
 

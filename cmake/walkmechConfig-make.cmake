@@ -1,12 +1,4 @@
-# walkmechConfig.cmake as `make install` writes it (cmake --install generates its own): the
-# INTERFACE target walkmech::walkmech over the installed headers.
-get_filename_component(_walkmech_prefix "${CMAKE_CURRENT_LIST_DIR}/../../.." ABSOLUTE)
-if(NOT TARGET walkmech::walkmech)
-    add_library(walkmech::walkmech INTERFACE IMPORTED)
-    set_target_properties(walkmech::walkmech PROPERTIES
-        INTERFACE_INCLUDE_DIRECTORIES "${_walkmech_prefix}/include/walkmech")
-    if(UNIX)
-        set_property(TARGET walkmech::walkmech PROPERTY INTERFACE_LINK_LIBRARIES m)
-    endif()
-endif()
+# walkmechConfig.cmake as `make install` writes it (cmake --install generates its own from
+# walkmechConfig.cmake.in): find_package(walkmech) gives the INTERFACE target walkmech::walkmech.
+include("${CMAKE_CURRENT_LIST_DIR}/walkmechTargets.cmake")
 set(walkmech_FOUND TRUE)

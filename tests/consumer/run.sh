@@ -35,7 +35,7 @@ build_run "FetchContent" "$d/fetch" -DWALKMECH_HOW=fetch -DWALKMECH_GIT="$root"
 ok "pkg-config" "$d/pc.log"
 # both installs hold the same files; uninstall removes every one
 (cd "$stage/usr/local" && find . -type f | sort) >"$d/make_files.txt"
-(cd "$d/cmstage" && find . -type f | grep -v walkmechTargets | sort) >"$d/cmake_files.txt"
+(cd "$d/cmstage" && find . -type f | sort) >"$d/cmake_files.txt"
 if cmp -s "$d/make_files.txt" "$d/cmake_files.txt"; then pass=$((pass + 1)); echo "consumer install layouts: same files"
 else fail=$((fail + 1)); echo "consumer install layouts differ:"; diff "$d/make_files.txt" "$d/cmake_files.txt"; fi
 make -s -C "$root" uninstall DESTDIR="$stage" PREFIX=/usr/local >>"$d/install.log" 2>&1
