@@ -19,7 +19,14 @@ plot "build/examples/test_platform.csv" using 1:3 with lines lw 2 lc 1 title "kn
      "" using 1:3 with points pt 7 ps 0.8 lc 2 title "thigh (Winter 2009)"
 set title "knee spring torque"
 set xlabel "time in stride (s)"; set ylabel "knee torque, flexion sense (N m)"
+# the extension stop's impact before heel strike is a spike far above the swing's torques: the
+# axis shows the swing, the spike's peak is written beside it
+stats "build/examples/test_platform.csv" using 5 nooutput
+set yrange [-15:25]
+set label 1 sprintf("extension stop at 0.97 s:\npeak %.0f N m (off the axis)", STATS_max) at graph 0.45, graph 0.86
 plot "build/examples/test_platform.csv" using 1:5 with lines lw 2 lc 3 title "simulated"
+unset label 1
+set autoscale y
 set title "cyclogram"
 set xlabel "thigh angle (deg)"; set ylabel "knee flexion (deg)"
 plot "build/examples/test_platform.csv" using 2:3 with lines lw 2 lc 1 title "simulated", \
@@ -49,8 +56,10 @@ plot act using 1:6 with lines lw 2 lc 3 title "passive spring knee", \
      w09 using 1:4 with points pt 7 ps 0.8 lc 2 title "Winter 2009"
 set title "motor currents"
 set ylabel "current (A)"
+set offsets 0, 0, graph 0.1, graph 0.1 # the peaks inside the frame
 plot act using 1:7 with lines lw 2 lc 4 title "thigh motor", \
      act using 1:8 with lines lw 2 lc 6 title "hip (ballscrew) motor"
+set offsets 0, 0, 0, 0
 unset multiplot
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
@@ -79,16 +88,24 @@ plot "build/examples/cmg_shank.csv" using 1:8 with lines lw 2 lc 4 title "exchan
 unset multiplot
 
 set output "build/plots/walkmech_stride.png"
-set title "WalkMECH stride (Unal Fig 10): angles against Winter"
-set xlabel "% stride"; set ylabel "deg"
+# Unal Fig 10: a panel per joint, each against Winter 1991's natural cadence (points, its own 2 %
+# grid: data/winter1991_natural_2pct.csv)
 # the rows of one stride, in order: the last row (the next heel strike, pct_stride wrapped to 0)
 # would draw a line back to the start
 stride = "< awk -F, 'NR == 1 || $2 + 0 >= p { print; p = $2 + 0 }' build/examples/walkmech_stride.csv"
-plot stride using 2:3 with lines lw 2 lc 1 title "hip", \
-     "" using 2:4 with lines lw 2 lc 2 title "knee", "" using 2:5 with lines lw 2 lc 3 title "ankle", \
-     "" using 2:6 with lines dt 2 lc 1 title "hip (Winter 1991)", \
-     "" using 2:7 with lines dt 2 lc 2 title "knee (Winter 1991)", \
-     "" using 2:8 with lines dt 2 lc 3 title "ankle (Winter 1991)"
+w91n = "data/winter1991_natural_2pct.csv"
+set terminal pngcairo size 1300,460 noenhanced font ",10"
+set multiplot layout 1, 3 title "WalkMECH stride (Unal Fig 10): the prosthesis's joints against Winter 1991 (natural cadence)"
+set key top left
+set xlabel "% stride"; set ylabel "angle (deg)"
+set title "hip flexion"
+plot w91n using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", stride using 2:3 with lines lw 2 lc 1 title "WalkMECH"
+set title "knee flexion"
+plot w91n using 1:4 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", stride using 2:4 with lines lw 2 lc 2 title "WalkMECH"
+set title "ankle dorsiflexion"
+plot w91n using 1:6 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", stride using 2:5 with lines lw 2 lc 3 title "WalkMECH"
+unset multiplot
+set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/walkmech_kinetics.png"
 # Unal Figs 11-12: the prosthesis's joint torques and powers; then the energy its springs store
@@ -106,21 +123,36 @@ unset multiplot
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/muscle_curves.png"
-set title "Geyer muscle curves (Timmers Figs C-2..C-4)"
-set xlabel "l_CE/l_opt, strain or v/v_max"; set ylabel "F/F_max"
+# one x quantity per panel: the fibre's length curves, the tendon's strain curve, the velocity curve
+set terminal pngcairo size 1300,460 noenhanced font ",10"
+set multiplot layout 1, 3 title "Geyer muscle curves (Timmers Figs C-2..C-4)"
 # the CSV interleaves the series row by row: each is drawn from its own rows
 series(c) = sprintf("< awk -F, '$1 == \"%s\"' build/examples/muscle_curves.csv", c)
-plot for [c in "f_l f_pe f_be f_se f_v"] series(c) using 2:3 with lines lw 2 title c
+set title "fibre length: active f_l, parallel f_pe, buffer f_be"
+set xlabel "l_CE / l_opt"; set ylabel "F / F_max"
+plot series("f_l") using 2:3 with lines lw 2 lc 1 title "f_l", \
+     series("f_pe") using 2:3 with lines lw 2 lc 2 title "f_pe", series("f_be") using 2:3 with lines lw 2 lc 3 title "f_be"
+set title "series elastic element (tendon)"
+set xlabel "tendon strain (l_SE - l_slack) / l_slack"
+plot series("f_se") using 2:3 with lines lw 2 lc 4 title "f_se"
+set title "force-velocity (shortening < 0)"
+set xlabel "v_CE / v_max"
+plot series("f_v") using 2:3 with lines lw 2 lc 6 title "f_v"
+unset multiplot
+set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/r3r60_bench.png"
 # Timmers App. B-2: the release test (Fig B-3) and the stance-flexion test (Fig B-4)
 set multiplot layout 1, 2 title "3R60 reduced knee on the bench (Timmers App. B-2)"
 set key top right
-set title "release from 60 deg (cf. Fig B-3)"
+set title "release from 60 deg (cf. Fig B-3): the first 0.2 s"
 set xlabel "t (s)"; set ylabel "knee flexion (deg)"
 rel(c) = sprintf("< awk -F, '$1 == \"%s\"' build/examples/r3r60_bench.csv", c)
-plot rel("release_printed") using 2:3 with lines lw 2 lc 1 title "as printed (diverges)", \
+set xrange [0:0.2]
+set yrange [-10:65]
+plot rel("release_printed") using 2:3 with lines lw 2 lc 1 title "as printed (diverges at 0.03 s)", \
      rel("release_clamped") using 2:3 with lines lw 2 lc 2 title "passivity clamp"
+set autoscale x; set autoscale y
 set title "stance flexion under 700 N (cf. Fig B-4)"
 set ylabel "stance flexion (deg)"
 plot rel("stance") using 2:3 with lines lw 2 lc 3 title "RK4, 10 us"
@@ -139,41 +171,49 @@ do for [i = 1:3] {
     cad = word("slow natural fast", i)
     set title cad." cadence"
     set xlabel "time from toe-off (s)"; set ylabel "knee flexion (deg)"
+    set offsets 0, 0, graph 0.05, graph 0.05 # a curve that ends at 0 deg stays in the frame
     plot bs(cad) using 2:3 with points pt 7 ps 0.7 lc rgb "black" title "Winter 1991", \
          "" using 2:4 with lines lw 2 lc 1 title "generator (all driven)", \
          "" using 2:5 with lines lw 2 lc 2 title "All-Terrain, 11 kN/m", \
          "" using 2:6 with lines lw 2 lc 3 title "All-Terrain, tuned", \
          "" using 2:7 with lines lw 2 dt 2 lc 4 title "All-Terrain, one setting"
 }
+set offsets 0, 0, 0, 0
 unset multiplot
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/biped_joints.png"
 # every joint against its reference with all seven generators driven (Toronto MHSc Fig 6-3's
-# counterpart), a row per cadence; and the natural swing as a stick figure every 40 ms
-set terminal pngcairo size 1300,1100 noenhanced font ",9"
-set multiplot layout 4, 3 title "Biped, all generators driven by CMA-ES gains: joints against Winter 1991 (rows: slow, natural, fast), and the natural swing"
+# counterpart), a row per cadence; and the natural swing as a stick figure every 40 ms, large
+# enough to read. One key for all nine panels: it is said in the title.
+set terminal pngcairo size 1300,1500 noenhanced font ",10"
+set multiplot title "Biped, all generators driven by CMA-ES gains: joints against Winter 1991 (rows: slow, natural, fast)\nlines: the biped (purple right, green left); points: Winter 1991 (black right, gray left)"
 bj(c, g) = sprintf("< awk -F, '$1 == \"%s\" && $3 == %d' build/examples/biped_swing_joints.csv", c, g)
 jn = "hip knee ankle"
-set key top right
+unset key
+set size 0.333, 0.19
 do for [i = 1:3] {
     cad = word("slow natural fast", i)
     do for [j = 1:3] {
-        set title cad.": ".word(jn, j)
+        set origin (j - 1) * 0.333, 0.75 - (i - 1) * 0.19
+        set title cad.": ".word(jn, j)." (deg)"
         set xlabel "time from toe-off (s)"; set ylabel "deg"
-        plot bj(cad, j - 1) using 2:4 with points pt 7 ps 0.5 lc rgb "black" title "right, Winter", \
-             "" using 2:5 with lines lw 2 lc 1 title "right, biped", \
-             bj(cad, j + 2) using 2:4 with points pt 6 ps 0.5 lc rgb "gray40" title "left, Winter", \
-             "" using 2:5 with lines lw 2 lc 2 title "left, biped"
+        plot bj(cad, j - 1) using 2:4 with points pt 7 ps 0.5 lc rgb "black", \
+             "" using 2:5 with lines lw 2 lc 1, \
+             bj(cad, j + 2) using 2:4 with points pt 6 ps 0.5 lc rgb "gray40", \
+             "" using 2:5 with lines lw 2 lc 2
     }
 }
+set origin 0.2, 0.0
+set size 0.6, 0.37
 set title "natural cadence: the swing every 40 ms (right leg purple, left leg and HAT red)"
 set xlabel "x (m)"; set ylabel "z (m)"
 set size ratio -1
-unset key
 plot "< awk -F, 'NF == 0 || $2 == 0' build/examples/biped_swing_stick.csv" using 3:4 with lines lw 1.5 lc 1, \
      "< awk -F, 'NF == 0 || $2 == 1' build/examples/biped_swing_stick.csv" using 3:4 with lines lw 1.5 lc 7
 set size noratio
+set origin 0, 0
+set size 1, 1
 unset multiplot
 set key top left
 set terminal pngcairo size 900,560 noenhanced font ",10"
@@ -203,7 +243,8 @@ set size noratio
 set key top right
 ra = "build/examples/reflex_walker_amputee_stride.csv"
 set xlabel "% stride (each leg's heel strike to heel strike)"
-set title "hip flexion"; set ylabel "deg"
+stats "build/examples/reflex_walker_amputee.csv" using (($1 >= 2) ? $4 : 1/0) nooutput name "LEAN"
+set title sprintf("hip flexion (thigh against the trunk, which leans %.1f deg forward on average)", LEAN_mean); set ylabel "deg"
 plot w91 using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:2 with lines lw 2 lc 1 title "prosthetic", ra using 1:15 with lines lw 2 lc 7 title "intact"
 set title "knee flexion"
 plot w91 using 1:4 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", ra using 1:3 with lines lw 2 lc 1 title "prosthetic (3R60)", ra using 1:16 with lines lw 2 lc 7 title "intact"
@@ -238,7 +279,14 @@ set title ""; set xlabel ""
 set ylabel "gimbal angle (deg)"
 plot tr using 1:5 with lines lw 2 lc 1 title "gamma"
 set ylabel "torque (N m)"
-plot tr using 1:7 with lines lw 2 lc 2 title "tau_GM (gimbal motor)", tr using 1:8 with lines lw 2 lc 3 title "tau_AP (on the prosthetic shank)"
+# the gimbal motor chatters between its limits at every sample while the gimbal sits at its
+# stop: drawn as its range over each 10 ms (band) and the mean over them (line)
+bins(c) = sprintf("< awk -F, 'NR > 1 { b = int($1 / 0.01); if (b != cur) { if (n) print cur * 0.01 + 0.005 \",\" lo \",\" hi \",\" s / n; cur = b; n = 0; s = 0; lo = 1e30; hi = -1e30 } v = $%d; s += v; n++; if (v < lo) lo = v; if (v > hi) hi = v } END { if (n) print cur * 0.01 + 0.005 \",\" lo \",\" hi \",\" s / n }' %s", c, tr)
+set offsets 0, 0, graph 0.05, graph 0.05
+plot bins(7) using 1:2:3 with filledcurves fc rgb "#a0d8c0" fs transparent solid 0.6 title "tau_GM, range over 10 ms", \
+     bins(7) using 1:4 with lines lw 2 lc 2 title "tau_GM (gimbal motor), mean over 10 ms", \
+     tr using 1:8 with lines lw 2 lc 3 title "tau_AP (on the prosthetic shank)"
+set offsets 0, 0, 0, 0
 set ylabel "|dH| (N m s)"
 plot tr using 1:15 with lines lw 2 lc 4 title "exchanged angular momentum since the detection"
 set xlabel "t (s)"; set ylabel "force (N)"

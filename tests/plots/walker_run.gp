@@ -16,8 +16,12 @@ set key top right
 w91 = "data/winter1991_natural_2pct.csv"
 rs = wstride
 set xlabel "% stride (right heel strike to heel strike)"
-set title "hip flexion"; set ylabel "deg"
-plot w91 using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:2 with lines lw 2 lc 1 title "walker, right"
+# the walker's hip angle is the thigh against its trunk, which leans forward; Winter's is the
+# thigh against a nearly upright pelvis: the dashed curve takes the mean lean off
+stats wcsv using (($1 >= 2) ? $4 : 1/0) nooutput name "LEAN"
+set title sprintf("hip flexion (thigh against the trunk; the trunk leans %.1f deg forward on average)", LEAN_mean); set ylabel "deg"
+plot w91 using 1:2 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:2 with lines lw 2 lc 1 title "walker, right", \
+     rs using 1:($2 - LEAN_mean) with lines lw 1.5 dt 2 lc 1 title "walker, right, less the mean lean"
 set title "knee flexion"
 plot w91 using 1:4 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991, natural", rs using 1:3 with lines lw 2 lc 1 title "walker, right"
 set title "ankle dorsiflexion"
