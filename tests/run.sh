@@ -350,7 +350,7 @@ if want reproducible; then
     fi
 fi
 
-# The WalkMECH stride on ROS2 (issue 11's accuracy, against RK4 at 20 us): 1 ms in stance and
+# The WalkMECH stride on ROS2 (against RK4 at 20 us): 1 ms in stance and
 # 0.2 ms in swing, and error-controlled steps; the hip, knee and ankle within 0.5 deg RMS, the
 # push-off share and the peak stored energy within 1 %, the energy books within 0.05 J.
 if want reproducible; then
