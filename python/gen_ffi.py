@@ -120,6 +120,21 @@ def parse(paths):
     return structs, enums, callbacks, functions, constants, sizes
 
 
+def docs(paths):
+    """Each function's documentation: the comment that ends right before its first prototype
+    (the header's own words, whitespace folded), or the comment a group of prototypes shares."""
+    found = {}
+    for path in paths:
+        text = open(path).read()
+        for m in re.finditer(r"/\*((?:(?!\*/).)*)\*/((?:\s*WM_API\s+[^;{}()]+?\s*\bwm_\w+\s*\([^;{}()]*\)\s*;)+)",
+                             text, re.S):
+            doc = " ".join(m.group(1).split())
+            for fm in re.finditer(r"\b(wm_\w+)\s*\(", m.group(2)):
+                if public(fm.group(1)) and fm.group(1) not in found:
+                    found[fm.group(1)] = doc
+    return found
+
+
 def c_string(s):
     return '"%s"' % s.replace("\\", "\\\\").replace('"', '\\"')
 
@@ -185,6 +200,12 @@ typedef struct wm_ffi_function {
         for name, ret, params in rows:
             o.append("    {%s, %s, %s}," % (c_string(name), c_string(ret), c_string(",".join(params))))
         o.append("};")
+    notes = docs(headers)  # a table of its own: the five rows the package checks stay as they are
+    o.append("WM_FFI_EXPORT const char *const wm_ffi_docs[] = {")
+    for name, _, _ in functions:
+        if name in notes:
+            o.append("    %s, %s," % (c_string(name), c_string(notes[name])))
+    o.append("    0, 0};")
     o.append("""WM_FFI_EXPORT const unsigned long wm_ffi_counts[] = {
     sizeof(wm_ffi_structs) / sizeof(wm_ffi_structs[0]),
     sizeof(wm_ffi_fields) / sizeof(wm_ffi_fields[0]),

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Branch (and line) coverage of each header by the test programs: gcc --coverage at -O0, the
-# double build, then gcov -b. A branch counts as taken when any test program took it (the
+# Branch (and line) coverage of each header by the test programs (and by the Python attack on
+# every struct's check, through a shared object built the same way): gcc --coverage at -O0,
+# the double build, then gcov -b. A branch counts as taken when any test program took it (the
 # union over programs, keyed by header line and branch number). Prints a line per header and
 # the closing `branch_coverage_pct = X` over all headers. Used by `make coverage`.
 set -eu
@@ -14,6 +15,18 @@ for src in tests/test_*.c; do
         ./"$t" >"$t.log") || { echo "coverage: $t failed"; exit 1; }
     (cd "$dir" && gcov -b -c -l -o . "$t" >/dev/null 2>&1)
 done
+# the Python tests that attack every public struct (tests/python/test_fields.py) through a
+# shared object built with coverage: their branches count like a test program's
+py=python3
+for p in python3 /usr/bin/python3; do
+    if command -v $p >/dev/null 2>&1 && $p -c 'import ctypes' 2>/dev/null; then py=$p; break; fi
+done
+${MAKE:-make} -s build/walkmech_ffi.c >/dev/null
+# (their verdicts are make python-test's; here they only count what they reach)
+(cd "$dir" && $GCC -std=c99 -O0 --coverage -fPIC -shared -fvisibility=hidden -I../.. ../walkmech_ffi.c \
+    -o pyfields -lm && { $py ../../tests/python/test_fields.py ./pyfields >pyfields.log 2>&1;
+    $py ../../tests/python/test_calls.py ./pyfields >pycalls.log 2>&1; true; } &&
+    gcov -b -c -l pyfields-walkmech_ffi.gcda >/dev/null 2>&1) || { echo "coverage: the Python attack's library failed to build"; exit 1; }
 cd "$dir"
 for h in $HEADERS; do
     cat ./*"##$h.gcov" 2>/dev/null | awk -v h="$h" '

@@ -121,6 +121,7 @@ class Library(object):
                             _table(self._dll, "wm_ffi_fields", _FieldRow, n_fields),
                             _table(self._dll, "wm_ffi_callbacks", _FunctionRow, n_callbacks))
         self.functions = {}
+        notes = self._docs()
         for r in _table(self._dll, "wm_ffi_functions", _FunctionRow, n_functions):
             name = r.name.decode()
             fn = getattr(self._dll, name)
@@ -128,9 +129,25 @@ class Library(object):
             fn.argtypes = [self._ctype(p, where=name) for p in _split(r.params)]
             if fn.restype is ctypes.c_char_p:  # text comes back as str, not bytes
                 fn.errcheck = _text
+            # help(wm.wm_knee_torque): its prototype and the header's comment above it
+            fn.__doc__ = "%s %s(%s)\n\n%s" % (r.ret.decode(), name, ", ".join(_split(r.params)),
+                                              notes.get(name, ""))
             self.functions[name] = fn
             if name.startswith("wm_ffi_"):  # a workspace macro: wm.WM_RK4_WORK_LEN(n)
                 self.functions[name[len("wm_ffi_"):]] = fn
+
+    def _docs(self):
+        """name -> the header's comment on it (wm_ffi_docs: name, text pairs, NULL-ended)."""
+        notes, i = {}, 0
+        try:
+            table = ctypes.POINTER(ctypes.c_char_p).in_dll(self._dll, "wm_ffi_docs")
+        except ValueError:
+            return notes
+        arr = ctypes.cast(ctypes.addressof(table), ctypes.POINTER(ctypes.c_char_p))
+        while arr[i] is not None:
+            notes[arr[i].decode()] = arr[i + 1].decode()
+            i += 2
+        return notes
 
     # -- types ---------------------------------------------------------------------------------
     def _ctype(self, decl, where):

@@ -40,6 +40,44 @@ if ! ${MAKE:-make} -s shared >$b/python.build.log 2>&1 ||
 fi
 $py tests/python/test_python.py $b "$(./$b/swing_ref)" "$(./$b/swing_ref_float)" >$b/python-test.log 2>&1
 add_summary $b/python-test.log $?
+# every parameter struct's check against NaN and +-Inf in every field, and every public
+# function against hostile arguments (each in a child process: a crash is a finding with its
+# name), both precisions; the double build once more under ASan and UBSan (gcc's runtimes
+# preloaded into python3)
+for so in libwalkmech.so libwalkmech_float.so; do
+    $py tests/python/test_fields.py $b/$so >$b/python-fields-$so.log 2>&1
+    add_summary $b/python-fields-$so.log $?
+    timeout 900 $py tests/python/test_calls.py $b/$so $b/python-calls-$so.last >$b/python-calls-$so.log 2>&1
+    add_summary $b/python-calls-$so.log $?
+done
+asan=$($CC -print-file-name=libasan.so) ubsan=$($CC -print-file-name=libubsan.so)
+if [ -f "$asan" ] && [ -f "$ubsan" ] &&
+    $CC -std=c99 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fPIC -shared \
+        -fvisibility=hidden -I. $b/walkmech_ffi.c -o $b/libwalkmech_asan.so -lm >$b/python-asan.build.log 2>&1; then
+    LD_PRELOAD="$asan:$ubsan" ASAN_OPTIONS=detect_leaks=0 timeout 1800 $py tests/python/test_calls.py \
+        $b/libwalkmech_asan.so $b/python-calls-asan.last >$b/python-calls-asan.log 2>&1
+    add_summary $b/python-calls-asan.log $?
+else
+    echo "SKIP python calls under ASan: gcc's libasan or libubsan not found"
+fi
+# pip install . in a virtual environment (Debian's python3-venv, python3-wheel; no network: the
+# system's setuptools and wheel) gives a package that loads both precisions from anywhere
+if $py -c 'import venv, wheel, setuptools' 2>/dev/null; then
+    rm -rf $b/venv $b/pip-src && git ls-files -z | { mkdir -p $b/pip-src && xargs -0 cp --parents -t $b/pip-src; } &&
+        $py -m venv --system-site-packages $b/venv >$b/pip.log 2>&1 &&
+        (cd $b/pip-src && ../venv/bin/pip install --no-build-isolation --no-index . >>../pip.log 2>&1) &&
+        (cd / && "$OLDPWD/$b/venv/bin/python" -c '
+import walkmech
+d, f = walkmech.load(), walkmech.load(real="float")
+assert d.real == "double" and f.real == "float" and "site-packages" in d.path, d.path
+assert d.wm_status_str(d.WM_OK) == "ok"
+print("pip package:", d.path)' >>"$OLDPWD/$b/pip.log" 2>&1)
+    st=$?
+    [ $st = 0 ] || tail -n 20 $b/pip.log
+    res "pip install . in a virtual environment loads both precisions" $st
+else
+    echo "SKIP python pip install: python3-venv or python3-wheel not installed"
+fi
 awk '/^```python$/{f=1; next} /^```$/{f=0} f' README.md >$b/readme.py
 $py $b/readme.py >$b/readme.py.log 2>&1
 res "the README's Python example" $?

@@ -67,6 +67,9 @@ for real, tol in (("double", 1e-12), ("float", 2e-6)):
           real + ": wm_muscle_shape_default")
     check(close(wm.wm_muscle_fl(shape, 1.0 + shape.w, None), 0.05, tol), real + ": fl(1 + w) = 0.05")
     check(wm.wm_status_str(wm.WM_OK) == "ok", real + ": wm_status_str gives str")
+    # a function's docstring: its prototype and the header's comment above it (knee laws)
+    check(wm.wm_knee_torque.__doc__.startswith("wm_force wm_knee_torque(const wm_knee_t *")
+          and "The torque at flexion kappa" in wm.wm_knee_torque.__doc__, real + ": docstrings from the headers")
     check(wm.WM_RK4_WORK_LEN(3) == 24 and wm.WM_ROS2_WORK_LEN(3) == 9 * 3 + 9 + 2,
           real + ": workspace lengths as the header's formulas (8n; 9n + n^2 + 2)")
     check(close(wm.WM_DEG, math.pi / 180.0, tol), real + ": WM_DEG")
