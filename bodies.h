@@ -238,7 +238,8 @@ typedef struct wm_biped_t {
     wm_hunt_crossley_t ground;          /* the normal law of each point */
     wm_real mu;                         /* friction limit, >= 0 */
     wm_real k_tangent, c_tangent;       /* the anchor's spring (N/m, > 0) and damper (N s/m, >= 0) */
-    wm_real v_eps;                      /* the Coulomb width before an anchor is set, m/s, > 0 */
+    wm_real v_eps;                      /* the Coulomb width before an anchor is set, m/s,
+                                           >= WM_WIDTH_MIN */
     wm_biped_friction friction;         /* the tangential law (WM_BIPED_FRICTION_ANCHOR) */
     wm_real mu_stick;                   /* Geyer's law: stick -> slide above mu_stick N, >= 0 */
     wm_real v_stick;                    /* Geyer's law: slide -> stick below this |v|, m/s, > 0 */
@@ -1273,7 +1274,7 @@ WM_API wm_status wm_biped_check(const wm_biped_t *m)
         !(m->v_stick > WM_R(0.0)) || !(m->v_relax > WM_R(0.0)))
         return WM_EDOMAIN;
     if (m->n_contacts < 1 || m->n_contacts > WM_BIPED_CONTACTS || m->mu < WM_R(0.0) ||
-        !(m->k_tangent > WM_R(0.0)) || m->c_tangent < WM_R(0.0) || !(m->v_eps > WM_R(0.0)))
+        !(m->k_tangent > WM_R(0.0)) || m->c_tangent < WM_R(0.0) || !(m->v_eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
     if (m->terrain) {
         if (!wm_isfinite(m->terrain_flat) || !wm_isfinite(m->terrain_tile)) return WM_ENONFINITE;

@@ -295,7 +295,7 @@ WM_API wm_r3r60_out wm_r3r60_knee(const wm_r3r60_t *p, wm_real kappa, wm_real ka
    assist: a tension spring between a point on the knee top and one on the bottom (sec 5.1.1). */
 typedef struct wm_atk_t {
     wm_fourier_t profile;          /* friction magnitude over flexion (rad) -> N m */
-    wm_real profile_v_eps;         /* sign regularisation of the profile torque, rad/s */
+    wm_real profile_v_eps;         /* sign regularisation of the profile torque, rad/s, >= WM_WIDTH_MIN */
     wm_stiction_t uniform;         /* uniform Coulomb + stiction, N m */
     wm_spring_t assist;            /* extension assist (tension only), N/m */
     wm_vec2 assist_top, assist_bottom; /* attachments relative to the knee axis, m */
@@ -472,7 +472,10 @@ typedef enum wm_profile_mode {
 
 /* Keyframes t[0] < t[1] < ... with values y[i]; arrays stay owned by the caller. Before t[0]
    and after t[n-1] the profile holds the end values (or, when periodic, wraps with period
-   t[n-1] - t[0] and y[n-1] == y[0]). */
+   t[n-1] - t[0] and y[n-1] == y[0]). Neighbouring keyframes lie at least WM_PROFILE_MIN_GAP
+   apart: the second derivative divides by the gap squared, which two keyframes a denormal
+   apart underflow to 0 (0 / 0 = NaN). */
+#define WM_PROFILE_MIN_GAP WM_R(1e-15)
 typedef struct wm_profile_t {
     const wm_real *t, *y;
     int n;                  /* >= 2 */
@@ -503,7 +506,8 @@ WM_API wm_status wm_gait_error(const wm_real *reference, const wm_real *simulate
                                wm_error_stats *out);
 /* Toronto MHSc eq 5's tracking cost at one instant: sum over the n coordinates of
    ((reference - current) / range)^2, range the reference's max - min (each > 0). Returns -1 for
-   NULL arrays, n < 1 or a range that is not > 0. */
+   NULL arrays, n < 1, a range that is not > 0, or a cost that is not finite (NaN input, or a
+   range so small against its error that the square overflows). */
 WM_API wm_real wm_gait_tracking_cost(const wm_real *reference, const wm_real *current,
                                      const wm_real *range, int n);
 /* Symmetry index, Toronto MHSc eq 2: |L - R| / (0.5 (L + R)) * 100 (%, unsigned). */
@@ -1252,7 +1256,7 @@ WM_API wm_status wm_atk_check(const wm_atk_t *p)
         !wm_isfinite(p->assist_top.z) || !wm_isfinite(p->assist_bottom.x) ||
         !wm_isfinite(p->assist_bottom.z))
         return WM_ENONFINITE;
-    if (!(p->profile_v_eps > WM_R(0.0)) || !(p->assist.x0 > WM_R(0.0))) return WM_EDOMAIN;
+    if (!(p->profile_v_eps >= WM_WIDTH_MIN) || !(p->assist.x0 > WM_R(0.0))) return WM_EDOMAIN;
     return WM_OK;
 }
 
@@ -1617,7 +1621,7 @@ WM_API wm_status wm_profile_check(const wm_profile_t *p)
         return WM_EDOMAIN;
     for (i = 0; i < p->n; ++i) {
         if (!wm_isfinite(p->t[i]) || !wm_isfinite(p->y[i])) return WM_ENONFINITE;
-        if (i > 0 && !(p->t[i] > p->t[i - 1])) return WM_EDOMAIN;
+        if (i > 0 && !(p->t[i] - p->t[i - 1] >= WM_PROFILE_MIN_GAP)) return WM_EDOMAIN;
     }
     /* a periodic profile closes on itself: its last keyframe repeats the first */
     if (p->periodic && !wm_exactly_(p->y[p->n - 1], p->y[0])) return WM_EDOMAIN;
@@ -1729,7 +1733,7 @@ WM_API wm_real wm_gait_tracking_cost(const wm_real *reference, const wm_real *cu
         e = (reference[i] - current[i]) / range[i]; /* Toronto MHSc eq 5 */
         c += e * e;
     }
-    return c;
+    return wm_isfinite(c) ? c : WM_R(-1.0);
 }
 
 static inline wm_status wm_symmetry_(wm_real l, wm_real r, wm_real *out, int absolute)

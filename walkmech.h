@@ -689,6 +689,10 @@ WM_API wm_force wm_damper_asymmetric(wm_real c_comp, wm_real c_ext, wm_real v);
    |sgn_eps| < 1; it reaches 0.707 at |v| = v_eps and 0.995 at 10 v_eps; slope 1/v_eps at 0.
    A square root, no exponential: cheap on a Cortex-M4F (hardware VSQRT). v_eps > 0. */
 WM_API wm_real wm_sign_smooth(wm_real v, wm_real v_eps, wm_real *d_dv);
+/* The narrowest width a check admits for a parameter struct's regularisation (m/s, rad/s):
+   the slope 1/v_eps at 0 stays finite in float (1e12) times any force of physical size, and
+   a zero force times it stays 0 (a denormal width would give Inf, and 0 Inf = NaN). */
+#define WM_WIDTH_MIN WM_R(1e-12)
 
 /* Coulomb + viscous damping, Timmers Table B-1: c(v) = a / |v| + b, that is
    f = a sgn(v) + b v, with its own (a, b) for compression (v < 0) and extension (v > 0).
@@ -700,7 +704,7 @@ typedef struct wm_coulomb_viscous_t {
     wm_real b_comp;   /* viscous coefficient in compression, N s/m (may be negative) */
     wm_real a_ext;    /* Coulomb level in extension, N, >= 0 */
     wm_real b_ext;    /* viscous coefficient in extension, N s/m (may be negative) */
-    wm_real v_eps;    /* sign regularisation width, m/s, > 0 */
+    wm_real v_eps;    /* sign regularisation width, m/s, >= WM_WIDTH_MIN */
     int passive_clamp; /* 0: as printed; non-zero: never inject energy */
 } wm_coulomb_viscous_t;
 
@@ -725,7 +729,7 @@ typedef struct wm_stribeck_t {
     wm_real f_s;      /* static (breakaway) level, N, >= f_c */
     wm_real v_s;      /* Stribeck velocity, m/s, > 0 */
     wm_real c;        /* viscous coefficient, N s/m, >= 0 */
-    wm_real v_eps;    /* sign regularisation width, m/s, > 0 */
+    wm_real v_eps;    /* sign regularisation width, m/s, >= WM_WIDTH_MIN */
 } wm_stribeck_t;
 
 /* No force (f_c = f_s = c = 0, to fill in); v_s 0.01 m/s and v_eps 1e-4 m/s are OUR
@@ -907,13 +911,14 @@ WM_API wm_force wm_pd_torque(const wm_pd_t *p, wm_real q_ref, wm_real qd_ref, wm
    power) close exactly when they are equal. */
 typedef struct wm_dc_motor_t {
     wm_real resistance;     /* terminal resistance R, ohm, > 0 */
-    wm_real inductance;     /* terminal inductance L, H, > 0 */
+    wm_real inductance;     /* terminal inductance L, H, >= 1e-9 (1 nH, below any winding:
+                               di/dt = (v - R i - ke omega) / L stays finite in float) */
     wm_real ke;             /* back-EMF constant, V s/rad, > 0 */
     wm_real kt;             /* torque constant, N m/A, > 0 */
     wm_real rotor_inertia;  /* kg m^2, >= 0 (the caller adds it to the load, times ratio^2) */
     wm_real viscous;        /* bearing and brush viscous friction b, N m s/rad, >= 0 */
     wm_real coulomb;        /* brush friction tau_c, N m, >= 0 */
-    wm_real speed_eps;      /* regularisation width of the friction's sign, rad/s, > 0 */
+    wm_real speed_eps;      /* regularisation width of the friction's sign, rad/s, >= WM_WIDTH_MIN */
     wm_real v_supply;       /* the largest |terminal voltage|, V, > 0 */
 } wm_dc_motor_t;
 
@@ -947,12 +952,18 @@ WM_API wm_dc_motor_out wm_dc_motor_eval(const wm_dc_motor_t *m, wm_real v, wm_re
    |omega_out| < speed_eps (wm_sign_smooth) so the law has no jump where the load reverses.
    An optional backlash: a play of `backlash` rad at the output, outside which the gear's
    compliance (stiffness, damping) carries the torque; a model that keeps the motor-side angle
-   as its own coordinate uses wm_gear_backlash_torque between the two sides. */
+   as its own coordinate uses wm_gear_backlash_torque between the two sides.
+   The checks bound a transmission's ratio (the ballscrew's 2 pi / lead too) and efficiencies
+   so that the law and its inverse stay finite: ratio / eta_b and 1 / (ratio eta_f)^2 (the
+   inverse's speed partial) are representable in float, and no 0 / 0 or Inf - Inf arises. */
+#define WM_TRANSMISSION_RATIO_MIN WM_R(1e-6)
+#define WM_TRANSMISSION_RATIO_MAX WM_R(1e6)
+#define WM_EFFICIENCY_MIN WM_R(1e-3)
 typedef struct wm_gear_t {
-    wm_real ratio;          /* N, > 0 */
-    wm_real eff_forward;    /* eta_f, the motor driving, (0, 1] */
-    wm_real eff_backward;   /* eta_b, the load driving, (0, 1] */
-    wm_real speed_eps;      /* output speed width of the direction blend, rad/s, > 0 */
+    wm_real ratio;          /* N, 1e-6 .. 1e6 (WM_TRANSMISSION_RATIO_MIN, _MAX) */
+    wm_real eff_forward;    /* eta_f, the motor driving, [WM_EFFICIENCY_MIN, 1] */
+    wm_real eff_backward;   /* eta_b, the load driving, [WM_EFFICIENCY_MIN, 1] */
+    wm_real speed_eps;      /* output speed width of the direction blend, rad/s, >= WM_WIDTH_MIN */
     wm_real backlash;       /* total play at the output, rad, >= 0 (0: none) */
     wm_real stiffness;      /* torsional stiffness outside the play, N m/rad, >= 0 */
     wm_real damping;        /* torsional damping outside the play, N m s/rad, >= 0 */
@@ -981,10 +992,11 @@ WM_API wm_force wm_gear_backlash_torque(const wm_gear_t *g, wm_real twist, wm_re
    blended over |v| < speed_eps). The screw's inertia reflects to the carriage as
    screw_inertia (2 pi / p)^2 (with the motor's rotor inertia, if coupled directly). */
 typedef struct wm_ballscrew_t {
-    wm_real lead;           /* m per screw turn, > 0 */
-    wm_real eff_forward;    /* the screw driving, (0, 1] */
-    wm_real eff_backward;   /* the load back-driving, (0, 1] */
-    wm_real speed_eps;      /* carriage speed width of the direction blend, m/s, > 0 */
+    wm_real lead;           /* m per screw turn, with 2 pi / lead within the transmission
+                               ratio's bounds: 6.3e-6 .. 6.3e6 m */
+    wm_real eff_forward;    /* the screw driving, [WM_EFFICIENCY_MIN, 1] */
+    wm_real eff_backward;   /* the load back-driving, [WM_EFFICIENCY_MIN, 1] */
+    wm_real speed_eps;      /* carriage speed width of the direction blend, m/s, >= WM_WIDTH_MIN */
     wm_real screw_inertia;  /* kg m^2, >= 0 */
     wm_real carriage_mass;  /* kg, >= 0 */
 } wm_ballscrew_t;
@@ -1107,7 +1119,7 @@ typedef struct wm_walkmech_t {
     int contact_printed;         /* 1: eqs 11-12 as printed; 0: Hunt-Crossley + Coulomb */
     wm_real ground_k, ground_l, ground_mu;   /* eqs 11-12: N/m, N s/m, N s/m^2, all >= 0 */
     wm_hunt_crossley_t ground_hc;            /* the standard alternative */
-    wm_real ground_mu_coulomb, ground_v_eps; /* its regularised Coulomb friction */
+    wm_real ground_mu_coulomb, ground_v_eps; /* its regularised Coulomb friction (v_eps >= WM_WIDTH_MIN) */
 } wm_walkmech_t;
 
 WM_API wm_walkmech_t wm_walkmech_default(void);
@@ -2321,7 +2333,7 @@ WM_API wm_status wm_coulomb_viscous_check(const wm_coulomb_viscous_t *p)
     if (!wm_isfinite(p->a_comp) || !wm_isfinite(p->b_comp) || !wm_isfinite(p->a_ext) ||
         !wm_isfinite(p->b_ext) || !wm_isfinite(p->v_eps))
         return WM_ENONFINITE;
-    if (p->a_comp < WM_R(0.0) || p->a_ext < WM_R(0.0) || p->v_eps <= WM_R(0.0))
+    if (p->a_comp < WM_R(0.0) || p->a_ext < WM_R(0.0) || !(p->v_eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
     return WM_OK;
 }
@@ -2352,7 +2364,7 @@ WM_API wm_status wm_stribeck_check(const wm_stribeck_t *p)
         !wm_isfinite(p->c) || !wm_isfinite(p->v_eps))
         return WM_ENONFINITE;
     if (p->f_c < WM_R(0.0) || p->f_s < p->f_c || p->v_s <= WM_R(0.0) || p->c < WM_R(0.0) ||
-        p->v_eps <= WM_R(0.0))
+        !(p->v_eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
     return WM_OK;
 }
@@ -2601,9 +2613,9 @@ WM_API wm_status wm_dc_motor_check(const wm_dc_motor_t *m)
         !wm_isfinite(m->kt) || !wm_isfinite(m->rotor_inertia) || !wm_isfinite(m->viscous) ||
         !wm_isfinite(m->coulomb) || !wm_isfinite(m->speed_eps) || !wm_isfinite(m->v_supply))
         return WM_ENONFINITE;
-    if (!(m->resistance > WM_R(0.0)) || !(m->inductance > WM_R(0.0)) || !(m->ke > WM_R(0.0)) ||
+    if (!(m->resistance > WM_R(0.0)) || !(m->inductance >= WM_R(1e-9)) || !(m->ke > WM_R(0.0)) ||
         !(m->kt > WM_R(0.0)) || m->rotor_inertia < WM_R(0.0) || m->viscous < WM_R(0.0) ||
-        m->coulomb < WM_R(0.0) || !(m->speed_eps > WM_R(0.0)) || !(m->v_supply > WM_R(0.0)))
+        m->coulomb < WM_R(0.0) || !(m->speed_eps >= WM_WIDTH_MIN) || !(m->v_supply > WM_R(0.0)))
         return WM_EDOMAIN;
     return WM_OK;
 }
@@ -2658,13 +2670,13 @@ static wm_force wm_transmission_inverse_(wm_real ratio, wm_real eff_f, wm_real e
     return wm_force_make_(out / gain, WM_R(1.0) / gain, -wm_fabs(out) * unit.df_dv / (gain * gain));
 }
 
-/* The transmission's own parameters: a ratio > 0, efficiencies in (0, 1], a width > 0. */
+/* The transmission's own parameters, finite (the ballscrew's ratio is derived from its lead):
+   a ratio and efficiencies within the bounds the law computes in, a width >= WM_WIDTH_MIN. */
 static wm_status wm_transmission_check_(wm_real ratio, wm_real eff_f, wm_real eff_b, wm_real eps)
 {
-    if (!wm_isfinite(ratio) || !wm_isfinite(eff_f) || !wm_isfinite(eff_b) || !wm_isfinite(eps))
-        return WM_ENONFINITE;
-    if (!(ratio > WM_R(0.0)) || !(eff_f > WM_R(0.0)) || eff_f > WM_R(1.0) ||
-        !(eff_b > WM_R(0.0)) || eff_b > WM_R(1.0) || !(eps > WM_R(0.0)))
+    if (!(ratio >= WM_TRANSMISSION_RATIO_MIN) || ratio > WM_TRANSMISSION_RATIO_MAX ||
+        !(eff_f >= WM_EFFICIENCY_MIN) || eff_f > WM_R(1.0) || !(eff_b >= WM_EFFICIENCY_MIN) ||
+        eff_b > WM_R(1.0) || !(eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
     return WM_OK;
 }
@@ -2673,7 +2685,9 @@ WM_API wm_status wm_gear_check(const wm_gear_t *g)
 {
     wm_status st;
     if (!g) return WM_EINVAL;
-    if (!wm_isfinite(g->backlash) || !wm_isfinite(g->stiffness) || !wm_isfinite(g->damping))
+    if (!wm_isfinite(g->backlash) || !wm_isfinite(g->stiffness) || !wm_isfinite(g->damping) ||
+        !wm_isfinite(g->ratio) || !wm_isfinite(g->eff_forward) || !wm_isfinite(g->eff_backward) ||
+        !wm_isfinite(g->speed_eps))
         return WM_ENONFINITE;
     if ((st = wm_transmission_check_(g->ratio, g->eff_forward, g->eff_backward, g->speed_eps)) !=
         WM_OK)
@@ -2711,9 +2725,13 @@ WM_API wm_status wm_ballscrew_check(const wm_ballscrew_t *b)
 {
     wm_status st;
     if (!b) return WM_EINVAL;
-    if (!wm_isfinite(b->screw_inertia) || !wm_isfinite(b->carriage_mass)) return WM_ENONFINITE;
-    if ((st = wm_transmission_check_(b->lead, b->eff_forward, b->eff_backward, b->speed_eps)) !=
-        WM_OK)
+    if (!wm_isfinite(b->screw_inertia) || !wm_isfinite(b->carriage_mass) || !wm_isfinite(b->lead) ||
+        !wm_isfinite(b->eff_forward) || !wm_isfinite(b->eff_backward) || !wm_isfinite(b->speed_eps))
+        return WM_ENONFINITE;
+    if (!(b->lead > WM_R(0.0))) return WM_EDOMAIN;
+    /* the ratio the laws use, 2 pi / lead, is the one bounded */
+    if ((st = wm_transmission_check_(wm_ballscrew_ratio(b), b->eff_forward, b->eff_backward,
+                                     b->speed_eps)) != WM_OK)
         return st;
     if (b->screw_inertia < WM_R(0.0) || b->carriage_mass < WM_R(0.0)) return WM_EDOMAIN;
     return WM_OK;
@@ -3068,7 +3086,7 @@ WM_API wm_status wm_walkmech_check(const wm_walkmech_t *p)
         !(p->slider_back_outer <= p->slider_back_inner) ||
         !(p->slider_back_inner < p->slider_front_inner) ||
         !(p->slider_front_inner <= p->slider_front_outer) || p->ground_k < WM_R(0.0) || p->ground_l < WM_R(0.0) ||
-        p->ground_mu_coulomb < WM_R(0.0) || !(p->ground_v_eps > WM_R(0.0)))
+        p->ground_mu_coulomb < WM_R(0.0) || !(p->ground_v_eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
     return WM_OK;
 }

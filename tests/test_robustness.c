@@ -1006,6 +1006,86 @@ static void test_umberger_published(void)
     }
 }
 
+/* ---- promise breaks of the second adversarial run ---- */
+/* Family 1: tiny (and huge) positive parameters that pass a check must not give Inf or NaN
+   to a law, and where a law cannot be bounded the check refuses them. */
+static void test_tiny_parameters_2(void)
+{
+    const wm_real tiny = RTOL(4.9e-324, 1.4e-45);
+    wm_ballscrew_t b = wm_ballscrew_default();
+    wm_gear_t g = wm_gear_default();
+    wm_dc_motor_t m = wm_dc_motor_default();
+    wm_coulomb_viscous_t cv = wm_r3r60_swing_element(0).damp;
+    wm_stribeck_t sp = {WM_R(1.0), WM_R(1.5), WM_R(0.01), WM_R(0.1), WM_R(1e-3)};
+    wm_atk_t atk = wm_atk_default(WM_ATK_SPRING_8KN);
+    wm_walkmech_t wk = wm_walkmech_default();
+    wm_biped_t bp = wm_biped_default();
+    const wm_real tk[3] = {WM_R(0.0), tiny, WM_R(1.0)}, yk[3] = {WM_R(0.0), WM_R(1.0), WM_R(2.0)};
+    wm_profile_t prof = wm_profile_make(tk, yk, 3);
+    const wm_real ref[1] = {WM_R(1.0)}, cur[1] = {WM_R(0.0)}, rng[1] = {tiny};
+    wm_real yd, ydd;
+    SECTION("a transmission's lead, ratio and efficiencies within computable bounds");
+    b.lead = tiny; /* 2 pi / lead overflows */
+    CHECK_EQ_INT(wm_ballscrew_check(&b), WM_EDOMAIN);
+    b.lead = RTOL(1e300, 1e38); /* the ratio underflows */
+    CHECK_EQ_INT(wm_ballscrew_check(&b), WM_EDOMAIN);
+    b = wm_ballscrew_default();
+    b.eff_backward = tiny; /* 1 / eta_b overflows */
+    CHECK_EQ_INT(wm_ballscrew_check(&b), WM_EDOMAIN);
+    b.eff_backward = WM_R(1e-3); /* the smallest efficiency: every output finite */
+    CHECK_EQ_INT(wm_ballscrew_check(&b), WM_OK);
+    CHECK(wm_isfinite(wm_ballscrew_force(&b, WM_R(-1e3), WM_R(1.0)).f));
+    CHECK(wm_isfinite(wm_ballscrew_torque(&b, WM_R(1e6), WM_R(-1.0)).df_dv));
+    g.ratio = tiny; /* the inverse's gain squared underflows: 0 / 0 */
+    CHECK_EQ_INT(wm_gear_check(&g), WM_EDOMAIN);
+    g.ratio = RTOL(1e300, 1e38);
+    CHECK_EQ_INT(wm_gear_check(&g), WM_EDOMAIN);
+    g = wm_gear_default();
+    g.eff_forward = tiny;
+    CHECK_EQ_INT(wm_gear_check(&g), WM_EDOMAIN);
+    g.eff_forward = WM_R(1e-3);
+    g.ratio = WM_R(1e-6);
+    CHECK_EQ_INT(wm_gear_check(&g), WM_OK);
+    CHECK(!isnan((double)wm_gear_input_torque(&g, WM_R(1e6), WM_R(1e3)).df_dv));
+    SECTION("a motor's inductance and the regularisation widths within computable bounds");
+    m.inductance = tiny; /* 1 / L overflows */
+    CHECK_EQ_INT(wm_dc_motor_check(&m), WM_EDOMAIN);
+    m = wm_dc_motor_default();
+    m.speed_eps = tiny; /* the sign's slope 1 / eps overflows */
+    CHECK_EQ_INT(wm_dc_motor_check(&m), WM_EDOMAIN);
+    m = wm_dc_motor_default();
+    m.coulomb = WM_R(0.0);
+    m.speed_eps = WM_R(1e-12); /* the smallest width: the friction's slope 0, not 0 * Inf */
+    CHECK_EQ_INT(wm_dc_motor_check(&m), WM_OK);
+    CHECK_NEAR(wm_dc_motor_eval(&m, WM_R(1.0), WM_R(0.0), WM_R(0.0)).dtorque_domega, 0.0, 0.0);
+    cv.v_eps = tiny;
+    CHECK_EQ_INT(wm_coulomb_viscous_check(&cv), WM_EDOMAIN);
+    sp.v_eps = tiny;
+    CHECK_EQ_INT(wm_stribeck_check(&sp), WM_EDOMAIN);
+    atk.profile_v_eps = tiny; /* the friction profile's width */
+    CHECK_EQ_INT(wm_atk_check(&atk), WM_EDOMAIN);
+    wk.ground_v_eps = tiny;
+    CHECK_EQ_INT(wm_walkmech_check(&wk), WM_EDOMAIN);
+    bp.v_eps = tiny;
+    CHECK_EQ_INT(wm_biped_check(&bp), WM_EDOMAIN);
+    g = wm_gear_default();
+    g.speed_eps = tiny;
+    CHECK_EQ_INT(wm_gear_check(&g), WM_EDOMAIN);
+    SECTION("keyframes a denormal apart, a cost's tiny range");
+    CHECK_EQ_INT(wm_profile_check(&prof), WM_EDOMAIN);
+    prof.mode = WM_PROFILE_SMOOTHSTEP;
+    CHECK_EQ_INT(wm_profile_check(&prof), WM_EDOMAIN);
+    {
+        const wm_real t2[2] = {WM_R(0.0), WM_R(1e-12)}; /* a short gap that is fine */
+        wm_profile_t p2 = wm_profile_make(t2, yk, 2);
+        p2.mode = WM_PROFILE_SMOOTHSTEP;
+        CHECK_EQ_INT(wm_profile_check(&p2), WM_OK);
+        (void)wm_profile_eval(&p2, WM_R(0.5e-12), &yd, &ydd);
+        CHECK(!isnan((double)yd) && !isnan((double)ydd));
+    }
+    CHECK_NEAR(wm_gait_tracking_cost(ref, cur, rng, 1), -1.0, 0.0);
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1023,5 +1103,6 @@ int main(void)
     test_rng_top();
     test_step_in_place();
     test_umberger_published();
+    test_tiny_parameters_2();
     return CHECK_DONE();
 }
