@@ -1498,6 +1498,8 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     if (!s || !s->model || !s->work || !y) return WM_EINVAL;
     m = s->model;
     w = s->work;
+    /* the structure only (the numbers are wm_biped_check's): no index leaves the arrays */
+    if (m->n_contacts < 1 || m->n_contacts > WM_BIPED_CONTACTS) return WM_EDOMAIN;
     if (!wm_isfinite(t)) return WM_ENONFINITE;
     for (k = 0; k < WM_BIPED_STATES; ++k)
         if (!wm_isfinite(y[k])) return WM_ENONFINITE;

@@ -1803,10 +1803,19 @@ static inline wm_status wm_spd_solve_(wm_real *A, int n, wm_real *b)
 }
 
 static inline int wm_mb_off_(const wm_mb_t *m) { return m->base == WM_MB_FLOATING ? 3 : 0; }
-/* The body count allows indexing: 1 .. WM_MB_MAX_BODIES, or 0 under a floating base. */
-static inline int wm_mb_n_ok_(const wm_mb_t *m)
+/* The structure allows every walk the functions take (the model's numbers are wm_mb_check's):
+   1 .. WM_MB_MAX_BODIES bodies (0 under a floating base), a base of a known kind, and each
+   body's parent the base or an earlier body, so that a walk to the base ends and no index
+   leaves the arrays. */
+static inline int wm_mb_tree_ok_(const wm_mb_t *m)
 {
-    return m->n >= (m->base == WM_MB_FLOATING ? 0 : 1) && m->n <= WM_MB_MAX_BODIES;
+    int i;
+    if (m->n < (m->base == WM_MB_FLOATING ? 0 : 1) || m->n > WM_MB_MAX_BODIES ||
+        (m->base != WM_MB_FIXED && m->base != WM_MB_PRESCRIBED && m->base != WM_MB_FLOATING))
+        return 0;
+    for (i = 0; i < m->n; ++i)
+        if (!m->body || m->body[i].parent < -1 || m->body[i].parent >= i) return 0;
+    return 1;
 }
 
 /* R(theta_f) l with the frame's stored cosine and sine. */
@@ -1819,7 +1828,7 @@ WM_API wm_status wm_mb_check(const wm_mb_t *m)
 {
     int i;
     if (!m || (!m->body && m->n > 0)) return WM_EINVAL;
-    if (!wm_mb_n_ok_(m)) return WM_EDOMAIN;
+    if (!wm_mb_tree_ok_(m)) return WM_EDOMAIN;
     if (!wm_isfinite(m->gravity) || !wm_isfinite(m->base_mass) || !wm_isfinite(m->base_inertia) ||
         !wm_isfinite(m->base_com.x) || !wm_isfinite(m->base_com.z))
         return WM_ENONFINITE;
@@ -1828,11 +1837,8 @@ WM_API wm_status wm_mb_check(const wm_mb_t *m)
         if (!wm_isfinite(b->joint.x) || !wm_isfinite(b->joint.z) || !wm_isfinite(b->mass) ||
             !wm_isfinite(b->inertia) || !wm_isfinite(b->com.x) || !wm_isfinite(b->com.z))
             return WM_ENONFINITE;
-        if (b->parent < -1 || b->parent >= i || !(b->mass > WM_R(0.0)) || b->inertia < WM_R(0.0))
-            return WM_EDOMAIN;
+        if (!(b->mass > WM_R(0.0)) || b->inertia < WM_R(0.0)) return WM_EDOMAIN;
     }
-    if (m->base != WM_MB_FIXED && m->base != WM_MB_PRESCRIBED && m->base != WM_MB_FLOATING)
-        return WM_EDOMAIN;
     if (m->base == WM_MB_FLOATING && (!(m->base_mass > WM_R(0.0)) || m->base_inertia < WM_R(0.0)))
         return WM_EDOMAIN;
     return WM_OK;
@@ -1896,15 +1902,10 @@ static inline void wm_mb_kinematics_raw_(const wm_mb_t *m, const wm_mb_base_moti
 WM_API wm_status wm_mb_kinematics(const wm_mb_t *m, const wm_mb_base_motion *base,
                                   const wm_real *q, const wm_real *qd, wm_mb_frame *kin)
 {
-    int i, nq;
+    int nq;
     if (!m || (!m->body && m->n > 0) || !q || !kin || (m->base == WM_MB_PRESCRIBED && !base))
         return WM_EINVAL;
-    /* the structure only (the model's numbers are wm_mb_check's): no index leaves the arrays */
-    if (!wm_mb_n_ok_(m) ||
-        (m->base != WM_MB_FIXED && m->base != WM_MB_PRESCRIBED && m->base != WM_MB_FLOATING))
-        return WM_EDOMAIN;
-    for (i = 0; i < m->n; ++i)
-        if (m->body[i].parent < -1 || m->body[i].parent >= i) return WM_EDOMAIN;
+    if (!wm_mb_tree_ok_(m)) return WM_EDOMAIN;
     nq = wm_mb_dof(m);
     if (!wm_all_finite_(q, WM_CAST(size_t, nq)) || (qd && !wm_all_finite_(qd, WM_CAST(size_t, nq))))
         return WM_ENONFINITE;
@@ -2065,7 +2066,7 @@ WM_API void wm_mb_point_force_jacobian(const wm_mb_t *m, const wm_mb_frame *kin,
     int idx[WM_MB_MAX_DOF], turns[WM_MB_MAX_DOF], nq, L, a, b, f, k = 0;
     wm_vec2 col[WM_MB_MAX_DOF], dv, d;
     wm_real w[WM_MB_MAX_DOF];
-    if (!m || !kin || !K || !C || frame < 0 || frame > m->n || !wm_mb_n_ok_(m)) return;
+    if (!m || !kin || !K || !C || frame < 0 || frame > m->n || !wm_mb_tree_ok_(m)) return;
     nq = wm_mb_dof(m);
     L = wm_mb_path_(m, NULL, kin, frame, wm_mb_point(kin, frame, local, NULL), idx, col, NULL);
     /* the rate of each path entry's frame: the bodies deepest first, then the floating base's
@@ -2100,7 +2101,7 @@ WM_API void wm_mb_joint_torque_jacobian(const wm_mb_t *m, int body, wm_real dtau
 {
     int rows[2], n = 0, a, b, nq;
     wm_real sign[2];
-    if (!m || !K || !C || body < 0 || body >= m->n || !wm_mb_n_ok_(m)) return;
+    if (!m || !K || !C || body < 0 || body >= m->n || !wm_mb_tree_ok_(m)) return;
     nq = wm_mb_dof(m);
     rows[n] = wm_mb_off_(m) + body; /* phi = theta_i - theta_parent: +1 on the body, -1 on the parent */
     sign[n++] = WM_R(1.0);
@@ -2136,7 +2137,8 @@ WM_API wm_status wm_mb_inverse_dynamics(const wm_mb_t *m, const wm_mb_base_motio
     wm_vec2 col[WM_MB_MAX_DOF], com, acc;
     wm_real mass, inertia;
     if (!m || (!m->body && m->n > 0) || !kin || !qdd || !Q) return WM_EINVAL;
-    if (!wm_mb_n_ok_(m)) return WM_EDOMAIN;
+    if (!wm_mb_tree_ok_(m)) return WM_EDOMAIN;
+    if (m->base == WM_MB_PRESCRIBED && !base) return WM_EINVAL;
     nq = wm_mb_dof(m);
     if (!wm_all_finite_(qdd, WM_CAST(size_t, nq))) return WM_ENONFINITE;
     for (a = 0; a < nq; ++a) Q[a] = WM_R(0.0);
@@ -2161,7 +2163,8 @@ WM_API wm_status wm_mb_forward_dynamics(const wm_mb_t *m, const wm_mb_base_motio
     int fr[WM_MB_MAX_DOF], nf = 0, i, j, nq;
     wm_real *M, *L, *h, *b;
     if (!m || (!m->body && m->n > 0) || !kin || !Q || !qdd || !work) return WM_EINVAL;
-    if (!wm_mb_n_ok_(m)) return WM_EDOMAIN;
+    if (!wm_mb_tree_ok_(m)) return WM_EDOMAIN;
+    if (m->base == WM_MB_PRESCRIBED && !base) return WM_EINVAL;
     nq = wm_mb_dof(m);
     M = work;
     L = M + nq * nq;

@@ -1086,6 +1086,64 @@ static void test_tiny_parameters_2(void)
     CHECK_NEAR(wm_gait_tracking_cost(ref, cur, rng, 1), -1.0, 0.0);
 }
 
+/* Family 2: a malformed structure answers with a status before any dynamics. */
+static wm_biped_work g_bw_;
+static void test_malformed_structure(void)
+{
+    wm_mb_body_t body[2];
+    wm_mb_t m = wm_mb_default();
+    wm_mb_frame kin[WM_MB_FRAMES(2)];
+    wm_real q[2] = {WM_R(0.1), WM_R(0.2)}, qdd[2] = {WM_R(0.0), WM_R(0.0)}, Q[2];
+    wm_real work[WM_MB_FD_WORK_LEN(2)];
+    wm_biped_t bp = wm_biped_default();
+    wm_biped_sim s;
+    wm_real y[WM_BIPED_STATES], dy[WM_BIPED_STATES];
+    int i;
+    SECTION("a multibody body that is its own parent, or a later body's child");
+    for (i = 0; i < 2; ++i) {
+        body[i].parent = i - 1;
+        body[i].joint = wm_vec2_make(WM_R(0.0), i ? WM_R(-0.4) : WM_R(0.0));
+        body[i].mass = WM_R(3.0);
+        body[i].inertia = WM_R(0.05);
+        body[i].com = wm_vec2_make(WM_R(0.0), WM_R(-0.2));
+    }
+    m.n = 2;
+    m.body = body;
+    CHECK_EQ_INT(wm_mb_kinematics(&m, NULL, q, NULL, kin), WM_OK);
+    body[1].parent = 1; /* after the kinematics: the dynamics must not follow it */
+    CHECK_EQ_INT(wm_mb_check(&m), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_mb_kinematics(&m, NULL, q, NULL, kin), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_mb_forward_dynamics(&m, NULL, kin, q, NULL, qdd, NULL, work), WM_EDOMAIN);
+    body[1].parent = 7; /* out of range */
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_mb_forward_dynamics(&m, NULL, kin, q, NULL, qdd, Q, work), WM_EDOMAIN);
+    body[1].parent = -2;
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
+    body[1].parent = 0;
+    m.base = WM_CAST(wm_mb_base_kind, 9);
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
+    m.base = WM_MB_PRESCRIBED; /* a prescribed base needs its motion */
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EINVAL);
+    CHECK_EQ_INT(wm_mb_forward_dynamics(&m, NULL, kin, q, NULL, qdd, NULL, work), WM_EINVAL);
+    m.base = WM_MB_FIXED;
+    CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_OK);
+    SECTION("a biped with more contact points than its arrays hold");
+    memset(&s, 0, sizeof s);
+    s.model = &bp;
+    s.contact = wm_biped_contact_init();
+    s.work = &g_bw_;
+    CHECK_EQ_INT(wm_biped_stand(&bp, WM_R(0.0), y), WM_OK);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_OK);
+    bp.n_contacts = WM_BIPED_CONTACTS + 1;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_EDOMAIN);
+    bp.n_contacts = INT_MAX;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_EDOMAIN);
+    wm_biped_update(&s, WM_R(0.0), y); /* does nothing, reads nothing past the arrays */
+    bp.n_contacts = 0;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_EDOMAIN);
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1104,5 +1162,6 @@ int main(void)
     test_step_in_place();
     test_umberger_published();
     test_tiny_parameters_2();
+    test_malformed_structure();
     return CHECK_DONE();
 }
