@@ -366,7 +366,7 @@ typedef struct wm_biped_problem {
     const wm_knee_t *knee;              /* NULL, or the knee on the right leg */
     wm_biped_tracking tracking;         /* the references, and the gains the parameters replace */
     wm_real y0[WM_BIPED_STATES];
-    wm_real duration;                   /* s, > 0 */
+    wm_real duration;                   /* s, > 0, at most WM_RK4_MAX_STEPS steps of h */
     wm_real h;                          /* RK4 step, s, > 0, at most 1 ms */
     int n_samples;                      /* >= 1 */
     const wm_real *target;              /* NULL: the references */
@@ -1684,6 +1684,8 @@ WM_API wm_real wm_biped_problem_cost(const wm_biped_problem *p, const wm_real *p
         !wm_isfinite(p->h) || !(p->duration > WM_R(0.0)) || !(p->h > WM_R(0.0)) ||
         p->h > period || p->n_samples < 1)
         return WM_R(-1.0);
+    /* a bounded run, and (h <= period) a period count that converts to a long below */
+    if (!(p->duration / p->h <= WM_CAST(wm_real, WM_RK4_MAX_STEPS))) return WM_R(-1.0);
     tr = &work->tracking;
     *tr = p->tracking;
     for (g = 0, i = 0; g < WM_BIPED_GENERATORS; ++g)

@@ -452,8 +452,9 @@ WM_API void wm_swing_leg_update(wm_swing_sim *s, wm_real t, const wm_real *y);
    and restarting there, so the stops' kinks never fall inside a step. y is updated in place and
    *t is the time it belongs to. The knee's discrete state is held: call wm_swing_leg_update
    between calls (once per control period, say). work: WM_RK4_WORK_LEN(2) reals. Returns WM_OK at
-   t_goal, WM_EINVAL (NULL), WM_EDOMAIN (h <= 0, not finite), WM_ENONFINITE (*t or t_goal),
-   WM_ERANGE (an event that makes no progress), or the core's error (y then holds the last good
+   t_goal, WM_EINVAL (NULL), WM_EDOMAIN (h <= 0, not finite, or more than WM_RK4_MAX_STEPS
+   steps of h to t_goal), WM_ENONFINITE (*t or t_goal), WM_ERANGE (an event that makes no
+   progress, or more restarts at events than WM_RK4_MAX_STEPS), or the core's error (y then holds the last good
    state, *t its time). */
 WM_API wm_status wm_swing_leg_advance(wm_swing_sim *s, wm_real *t, wm_real t_goal, wm_real h,
                                       wm_real *y, wm_real *work);
@@ -1572,14 +1573,20 @@ static wm_real wm_swing_stop_guard_(wm_real t, const wm_real *y, void *ctx)
 }
 
 /* RK4 from *t to t_goal in steps of at most h, stopping at every crossing of the guard and
-   restarting there (the stops' kinks never fall inside a step). */
+   restarting there (the stops' kinks never fall inside a step). The loop is bounded: h must
+   give at most WM_RK4_MAX_STEPS steps (else WM_EDOMAIN before any), and the restarts at
+   events at most as many again (else WM_ERANGE, as for an event that makes no progress). */
 static inline wm_status wm_advance_restarting_(const wm_rk4 *r, wm_real *t, wm_real t_goal,
                                                wm_real h, wm_real *y, wm_guard_fn guard)
 {
-    while (*t < t_goal) {
+    long k;
+    if (t_goal > *t && !((t_goal - *t) / h <= WM_CAST(wm_real, WM_RK4_MAX_STEPS))) return WM_EDOMAIN;
+    for (k = 0; *t < t_goal; ++k) {
         const wm_real to = *t + h < t_goal ? *t + h : t_goal;
         wm_real t_end = *t;
-        const wm_status st = wm_rk4_integrate(r, *t, to, h, y, NULL, guard, WM_R(1e-9), &t_end);
+        wm_status st;
+        if (k >= 2 * WM_RK4_MAX_STEPS) return WM_ERANGE;
+        st = wm_rk4_integrate(r, *t, to, h, y, NULL, guard, WM_R(1e-9), &t_end);
         if (st < 0) return st;
         if (!(t_end > *t)) return WM_ERANGE; /* no progress: never loop forever */
         *t = t_end;

@@ -1144,6 +1144,61 @@ static void test_malformed_structure(void)
     CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_EDOMAIN);
 }
 
+/* Families 3 and 5: a huge duration or a tiny step is refused before a float-to-integer
+   conversion or a loop of unbounded length. */
+static wm_biped_run_work g_brw_;
+static wm_walker_work g_ww_;
+static void test_huge_durations(void)
+{
+    wm_swing_leg_t ml = wm_swing_leg_default();
+    wm_knee_t kl = wm_knee_default(WM_KNEE_SPRING);
+    wm_swing_sim sl;
+    wm_platform_t pm = wm_platform_default();
+    wm_platform_sim ps;
+    wm_biped_t bp = wm_biped_default();
+    wm_biped_problem pr;
+    wm_walker_t wk;
+    wm_walker_result res;
+    wm_real ys[2] = {WM_R(0.0), WM_R(0.0)}, ws[WM_RK4_WORK_LEN(2)], t = WM_R(0.0), dummy = WM_R(0.0);
+    wm_real yp[WM_PLATFORM_STATES], wp[WM_RK4_WORK_LEN(WM_PLATFORM_STATES)];
+    SECTION("advance loops refuse a step that gives more than WM_RK4_MAX_STEPS steps");
+    sl.model = &ml;
+    sl.knee = &kl;
+    sl.knee_state = wm_knee_state_init();
+    CHECK_EQ_INT(wm_swing_leg_advance(&sl, &t, WM_R(1.0), WM_R(1e-9), ys, ws), WM_EDOMAIN);
+    CHECK_NEAR(t, 0.0, 0.0);
+    CHECK_EQ_INT(wm_swing_leg_advance(&sl, &t, RTOL(1e300, 1e38), WM_R(1e-3), ys, ws), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_swing_leg_advance(&sl, &t, WM_R(0.01), WM_R(1e-3), ys, ws), WM_OK);
+    ps.model = &pm;
+    ps.knee = &kl;
+    ps.knee_state = wm_knee_state_init();
+    t = WM_R(0.0);
+    CHECK_EQ_INT(wm_platform_init(&ps, t, yp), WM_OK);
+    CHECK_EQ_INT(wm_platform_advance(&ps, &t, WM_R(1.0), WM_R(1e-9), yp, wp), WM_EDOMAIN);
+    SECTION("a biped problem of a huge duration or a tiny step is not a problem");
+    memset(&pr, 0, sizeof pr);
+    pr.model = &bp;
+    CHECK_EQ_INT(wm_biped_tracking_default(&pr.tracking), WM_OK);
+    CHECK_EQ_INT(wm_biped_stand(&bp, WM_R(0.0), pr.y0), WM_OK);
+    pr.n_samples = 1;
+    pr.h = WM_R(1e-3);
+    pr.duration = RTOL(1e300, 1e38); /* duration / period overflows a long */
+    CHECK_NEAR(wm_biped_problem_cost(&pr, &dummy, 0, &g_brw_, NULL), -1.0, 0.0);
+    pr.duration = WM_R(1.0);
+    pr.h = WM_R(1e-10); /* 1e10 steps */
+    CHECK_NEAR(wm_biped_problem_cost(&pr, &dummy, 0, &g_brw_, NULL), -1.0, 0.0);
+    SECTION("the walker and the core refuse a huge duration");
+    CHECK_EQ_INT(wm_walker_default(&wk), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&wk, NULL, RTOL(1e300, 1e38), &g_ww_, &res, NULL, NULL), WM_ERANGE);
+    {
+        wm_real y1[1] = {WM_R(0.0)}, wr[WM_RK4_WORK_LEN(1)];
+        wm_rk4 r = wm_rk4_make(1, rhs_one, NULL, wr);
+        wm_time tt = wm_time_make(WM_R(0.0));
+        CHECK_EQ_INT(wm_rk4_advance(&r, &tt, RTOL(1e300, 1e38), WM_R(1e-3), y1, NULL, NULL, 0,
+                                    WM_R(1e-9), NULL), WM_EDOMAIN);
+    }
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1163,5 +1218,6 @@ int main(void)
     test_umberger_published();
     test_tiny_parameters_2();
     test_malformed_structure();
+    test_huge_durations();
     return CHECK_DONE();
 }
