@@ -2793,6 +2793,8 @@ WM_API wm_real wm_pi_step(const wm_pi_t *p, wm_pi_state *s, wm_real error, wm_re
 {
     wm_real u, di;
     if (!wm_isfinite(s->integral)) s->integral = WM_R(0.0); /* a spoiled state restarts */
+    /* a non-finite input is a glitch even where the limit would clamp its output */
+    if (!wm_isfinite(error) || !wm_isfinite(ff) || !wm_isfinite(dt)) return WM_R(0.0);
     u = wm_pi_output(p, s, error, ff);
     di = dt * wm_pi_integrand(p, s, error, ff);
     /* a non-finite input (a sensor glitch) gives no output and leaves the integral alone */
@@ -2860,11 +2862,15 @@ WM_API wm_servo_out wm_servo_step(const wm_servo_t *c, wm_servo_state *s, const 
                                   wm_real dt)
 {
     wm_servo_out o;
+    /* a non-finite input is a glitch even where the limits would clamp the outputs */
+    const int glitch = !wm_isfinite(in->q_ref) || !wm_isfinite(in->qd_ref) ||
+                       !wm_isfinite(in->i_ff) || !wm_isfinite(in->q) || !wm_isfinite(in->qd) ||
+                       !wm_isfinite(in->i) || !wm_isfinite(dt);
     if (!wm_isfinite(s->velocity.integral)) s->velocity.integral = WM_R(0.0);
     if (!wm_isfinite(s->current.integral)) s->current.integral = WM_R(0.0);
     o = wm_servo_eval(c, s, in);
-    if (!wm_isfinite(o.voltage) || !wm_isfinite(o.d_velocity_integral) ||
-        !wm_isfinite(o.d_current_integral) || !wm_isfinite(dt)) {
+    if (glitch || !wm_isfinite(o.voltage) || !wm_isfinite(o.d_velocity_integral) ||
+        !wm_isfinite(o.d_current_integral)) {
         o.qd_target = o.i_ref = o.voltage = WM_R(0.0); /* a glitch never reaches the motor */
         o.d_velocity_integral = o.d_current_integral = WM_R(0.0);
         return o;

@@ -1199,6 +1199,48 @@ static void test_huge_durations(void)
     }
 }
 
+/* Family 6: an infinite input to the discrete PI and servo gives their documented safe value
+   (0, the state left alone), also where the output limit would have clamped it. */
+static void test_infinite_controller_input(void)
+{
+    const wm_pi_t p = {WM_R(2.0), WM_R(10.0), WM_R(5.0)};
+    wm_pi_state s = {WM_R(0.1)};
+    wm_platform_t pl = wm_platform_default();
+    wm_servo_state ss;
+    wm_servo_in in;
+    wm_servo_out o;
+    const wm_real bad[2] = {WM_R(INFINITY), WM_R(-INFINITY)};
+    int b, f;
+    SECTION("PI: an infinite error or feed-forward gives 0, not the limit");
+    for (b = 0; b < 2; ++b) {
+        CHECK_NEAR(wm_pi_step(&p, &s, bad[b], WM_R(0.0), WM_R(1e-3)), 0.0, 0.0);
+        CHECK_NEAR(wm_pi_step(&p, &s, WM_R(1.0), bad[b], WM_R(1e-3)), 0.0, 0.0);
+        CHECK_NEAR(wm_pi_step(&p, &s, WM_R(1.0), WM_R(0.0), bad[b]), 0.0, 0.0);
+        CHECK_NEAR(s.integral, 0.1, TOL(1e-15, 1e-7));
+    }
+    CHECK_NEAR(wm_pi_step(&p, &s, WM_R(10.0), WM_R(0.0), WM_R(1e-3)), 5.0, 0.0); /* finite: the limit */
+    SECTION("servo: any infinite input gives 0 V and leaves the integrals alone");
+    for (f = 0; f < 6; ++f)
+        for (b = 0; b < 2; ++b) {
+            wm_real *field[6];
+            in.q_ref = in.qd_ref = in.i_ff = in.q = in.qd = in.i = WM_R(0.0);
+            field[0] = &in.q_ref;
+            field[1] = &in.qd_ref;
+            field[2] = &in.i_ff;
+            field[3] = &in.q;
+            field[4] = &in.qd;
+            field[5] = &in.i;
+            *field[f] = bad[b];
+            ss.velocity.integral = WM_R(0.25);
+            ss.current.integral = WM_R(-0.5);
+            o = wm_servo_step(&pl.thigh_servo, &ss, &in, WM_R(1e-3));
+            CHECK_NEAR(o.voltage, 0.0, 0.0);
+            CHECK_NEAR(o.i_ref, 0.0, 0.0);
+            CHECK_NEAR(ss.velocity.integral, 0.25, 0.0);
+            CHECK_NEAR(ss.current.integral, -0.5, 0.0);
+        }
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1219,5 +1261,6 @@ int main(void)
     test_tiny_parameters_2();
     test_malformed_structure();
     test_huge_durations();
+    test_infinite_controller_input();
     return CHECK_DONE();
 }
