@@ -287,7 +287,9 @@ typedef struct wm_delay_t {
    0 passes the input through), every past sample `initial`. WM_EINVAL, WM_ENONFINITE,
    WM_EDOMAIN (dt <= 0, delay < 0 or too long). */
 WM_API wm_status wm_delay_init(wm_delay_t *d, wm_real delay, wm_real dt, wm_real initial);
-/* Pushes this sample's x and returns x(t - delay). */
+/* Pushes this sample's x and returns x(t - delay), interpolated between the two samples
+   around it: finite for any finite samples (two of opposite signs near the largest real are
+   blended without forming their overflowing difference). */
 WM_API wm_real wm_delay_push(wm_delay_t *d, wm_real x);
 
 typedef enum wm_reflex_muscle {
@@ -354,7 +356,9 @@ WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_refle
                                 wm_reflex_state *s);
 /* One sample: pushes the sensors through the delays, then stim[7] (indexed by
    wm_reflex_muscle) from the delayed values. A NULL argument is WM_EINVAL; a non-finite
-   sensor gives WM_ENONFINITE, S0 on every muscle, and leaves the state as it was. */
+   sensor gives WM_ENONFINITE, S0 on every muscle, and leaves the state as it was; finite
+   sensors so large that a law overflows (a gain times 1e308: Inf - Inf) give WM_ERANGE and S0
+   on every muscle (the sample is in the delays). */
 WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const wm_reflex_in *in,
                                 wm_real *stim);
 
@@ -846,12 +850,17 @@ WM_API wm_status wm_delay_init(wm_delay_t *d, wm_real delay, wm_real dt, wm_real
 
 WM_API wm_real wm_delay_push(wm_delay_t *d, wm_real x)
 {
+    wm_real diff;
     int a, b;
     d->head = (d->head + 1) % WM_DELAY_MAX_SAMPLES;
     d->buf[d->head] = x;
     a = (d->head - d->n + WM_DELAY_MAX_SAMPLES) % WM_DELAY_MAX_SAMPLES; /* n samples back */
     b = (a - 1 + WM_DELAY_MAX_SAMPLES) % WM_DELAY_MAX_SAMPLES;         /* one more */
-    return d->buf[a] + d->frac * (d->buf[b] - d->buf[a]);
+    diff = d->buf[b] - d->buf[a];
+    /* the difference overflows only for samples of opposite signs, whose convex blend cannot */
+    if (!wm_isfinite(diff) && wm_isfinite(d->buf[a]) && wm_isfinite(d->buf[b]))
+        return (WM_R(1.0) - d->frac) * d->buf[a] + d->frac * d->buf[b];
+    return d->buf[a] + d->frac * diff;
 }
 
 WM_API wm_reflex_t wm_reflex_default(void)
@@ -1027,6 +1036,11 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
         for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = in->contact ? st[k] : sw[k];
     }
     for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = wm_clamp(stim[k], WM_R(0.01), WM_R(1.0));
+    for (k = 0; k < WM_REFLEX_MUSCLES; ++k) /* the clamp keeps a NaN */
+        if (!wm_isfinite(stim[k])) {
+            for (k = 0; k < WM_REFLEX_MUSCLES; ++k) stim[k] = r->s0;
+            return WM_ERANGE;
+        }
     return WM_OK;
 }
 
