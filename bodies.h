@@ -1543,11 +1543,10 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     }
     /* the external loads */
     o.p_external = WM_R(0.0);
-    if (load) {
-        if ((st = load(load_ctx, &w->mb, w->kin, t, y, w->Q, &o.p_external)) != WM_OK) return st;
-        for (k = 0; k < WM_BIPED_DOF; ++k)
-            if (!wm_isfinite(w->Q[k])) return WM_ERANGE;
-    }
+    if (load && (st = load(load_ctx, &w->mb, w->kin, t, y, w->Q, &o.p_external)) != WM_OK) return st;
+    /* finite input whose forces overflow (a huge torque, a terrain step 1e308 deep, a load) */
+    for (k = 0; k < WM_BIPED_DOF; ++k)
+        if (!wm_isfinite(w->Q[k])) return WM_ERANGE;
     /* the accelerations; with a knee of the interface, again with a unit flexion torque on the
        right knee (affine in it: the rest torque a sticking knee holds) */
     if ((st = wm_mb_forward_dynamics(&w->mb, NULL, w->kin, w->Q, NULL, w->qdd, NULL, w->fd)) != WM_OK)
@@ -1576,6 +1575,13 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
         if (!wm_isfinite(w->qdd[k])) return WM_ERANGE;
     if (!wm_isfinite(o.energy) || !wm_isfinite(o.p_generators) || !wm_isfinite(o.p_ground) ||
         !wm_isfinite(o.p_external))
+        return WM_ERANGE;
+    /* far from the origin the centres of pressure and of mass (sums of force or mass times x)
+       can overflow where the dynamics do not */
+    if (out && (!wm_isfinite(o.cop_x[0]) || !wm_isfinite(o.cop_x[1]) || !wm_isfinite(o.com.x) ||
+                !wm_isfinite(o.com.z) || !wm_isfinite(o.com_velocity.x) ||
+                !wm_isfinite(o.com_velocity.z) || !wm_isfinite(o.tau_knee) ||
+                !wm_isfinite(o.tau_rest)))
         return WM_ERANGE;
     if (out) *out = o;
     if (dy)

@@ -2145,7 +2145,7 @@ WM_API wm_real wm_rng_uniform(wm_rng *r)
 WM_API wm_status wm_terrain_rough(unsigned long seed, int n, wm_real max_change, wm_real *heights)
 {
     wm_rng r = wm_rng_seed(seed);
-    wm_real m = WM_R(0.0);
+    wm_real m = WM_R(0.0), scale;
     int i;
     if (!heights) return WM_EINVAL;
     if (n < 1 || !wm_isfinite(max_change) || max_change < WM_R(0.0)) return WM_EDOMAIN;
@@ -2153,8 +2153,11 @@ WM_API wm_status wm_terrain_rough(unsigned long seed, int n, wm_real max_change,
         heights[i] = WM_R(2.0) * wm_rng_uniform(&r) - WM_R(1.0); /* Timmers E-2 */
         if (wm_fabs(heights[i]) > m) m = wm_fabs(heights[i]);
     }
-    /* m > 0: a uniform draw (k + 1/2)/2^b is never exactly 1/2 */
-    for (i = 0; i < n; ++i) heights[i] *= max_change / m;
+    /* m > 0: a uniform draw (k + 1/2)/2^b is never exactly 1/2; the scale max_change / m
+       overflows only for a max_change near the largest real, where each |height / m| <= 1 is
+       taken first */
+    scale = max_change / m;
+    for (i = 0; i < n; ++i) heights[i] = wm_isfinite(scale) ? heights[i] * scale : heights[i] / m * max_change;
     return WM_OK;
 }
 

@@ -1241,6 +1241,89 @@ static void test_infinite_controller_input(void)
         }
 }
 
+/* Family 4: huge finite inputs give finite outputs or WM_ERANGE, never NaN or Inf with WM_OK. */
+static int all_finite_out_(const wm_biped_out *o)
+{
+    int k, ok = 1;
+    for (k = 0; k < WM_BIPED_GENERATORS; ++k)
+        ok &= wm_isfinite(o->joint[k]) && wm_isfinite(o->joint_rate[k]) && wm_isfinite(o->tau[k]);
+    for (k = 0; k < 2; ++k)
+        ok &= wm_isfinite(o->grf[k].x) && wm_isfinite(o->grf[k].z) && wm_isfinite(o->cop_x[k]);
+    return ok && wm_isfinite(o->tau_knee) && wm_isfinite(o->tau_rest) && wm_isfinite(o->mass) &&
+           wm_isfinite(o->com.x) && wm_isfinite(o->com.z) && wm_isfinite(o->com_velocity.x) &&
+           wm_isfinite(o->com_velocity.z) && wm_isfinite(o->energy) &&
+           wm_isfinite(o->p_generators) && wm_isfinite(o->p_ground) && wm_isfinite(o->p_external);
+}
+
+static void test_huge_inputs(void)
+{
+    const wm_real big = RTOL(1e308, 3e38);
+    wm_delay_t d;
+    wm_reflex_t r = wm_reflex_default();
+    wm_reflex_state rs;
+    wm_reflex_in in;
+    wm_real stim[WM_REFLEX_MUSCLES], v = WM_R(0.0), heights[8];
+    wm_biped_t bp = wm_biped_default();
+    wm_biped_sim s;
+    wm_biped_out o;
+    wm_real y[WM_BIPED_STATES], dy[WM_BIPED_STATES];
+    wm_status st;
+    int i, k, ok = 1;
+    SECTION("a delay line fed alternately +-huge values interpolates without Inf - Inf");
+    CHECK_EQ_INT(wm_delay_init(&d, WM_R(0.0105), WM_R(0.001), WM_R(0.0)), WM_OK);
+    CHECK(d.frac > WM_R(0.1)); /* a fractional delay: the interpolation is in use */
+    for (i = 0; i < 40; ++i) {
+        v = wm_delay_push(&d, i % 2 ? -big : big);
+        ok &= wm_isfinite(v);
+    }
+    CHECK(ok);
+    CHECK(wm_fabs(v) <= big);
+    SECTION("the reflex controller fed huge sensors: finite stimulations or WM_ERANGE");
+    memset(&in, 0, sizeof in);
+    CHECK_EQ_INT(wm_reflex_init(&r, WM_R(0.001), NULL, &rs), WM_OK);
+    for (i = 0; i < 60; ++i) {
+        const wm_real x = i % 2 ? -big : big;
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k) in.force[k] = in.length[k] = x;
+        in.knee = in.knee_rate = in.trunk = in.trunk_rate = x;
+        in.load = big;
+        in.contact = i % 3 != 0;
+        in.contact_contra = i % 5 != 0;
+        st = wm_reflex_step(&r, &rs, &in, stim);
+        for (k = 0; k < WM_REFLEX_MUSCLES; ++k)
+            if (st == WM_OK && !wm_isfinite(stim[k])) ok = 0;
+        if (st != WM_OK && st != WM_ERANGE) ok = 0;
+    }
+    CHECK(ok);
+    SECTION("a biped far from the origin: finite outputs or WM_ERANGE");
+    memset(&s, 0, sizeof s);
+    s.model = &bp;
+    s.contact = wm_biped_contact_init();
+    s.work = &g_bw_;
+    CHECK_EQ_INT(wm_biped_stand(&bp, RTOL(1e300, 3e38), y), WM_OK);
+    y[1] -= WM_R(0.01); /* the feet 1 cm in the ground: the cop's moment n x is in use */
+    st = wm_biped_eval(&s, WM_R(0.0), y, dy, &o);
+    CHECK(st == WM_ERANGE || (st == WM_OK && all_finite_out_(&o)));
+    CHECK_EQ_INT(wm_biped_stand(&bp, WM_R(1e4), y), WM_OK);
+    y[1] -= WM_R(0.01);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK); /* a long walk is fine */
+    CHECK(all_finite_out_(&o));
+    SECTION("a rough terrain with a huge change");
+    st = wm_terrain_rough(7ul, 8, RTOL(1.7976931348623157e308, 3.4028234e38), heights); /* max_change / m overflows */
+    CHECK(st == WM_ERANGE || st == WM_OK);
+    for (i = 0; st == WM_OK && i < 8; ++i)
+        CHECK(wm_isfinite(heights[i]) && wm_fabs(heights[i]) <= RTOL(1.7976931348623157e308, 3.4028234e38));
+    if (st == WM_OK) {
+        bp.terrain = heights;
+        bp.terrain_n = 8;
+        bp.terrain_flat = WM_R(0.0);
+        bp.terrain_tile = WM_R(0.5);
+        CHECK_EQ_INT(wm_biped_check(&bp), WM_OK);
+        CHECK_EQ_INT(wm_biped_stand(&bp, WM_R(1.0), y), WM_OK);
+        st = wm_biped_eval(&s, WM_R(0.0), y, dy, &o);
+        CHECK(st == WM_ERANGE || (st == WM_OK && all_finite_out_(&o)));
+    }
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1262,5 +1345,6 @@ int main(void)
     test_malformed_structure();
     test_huge_durations();
     test_infinite_controller_input();
+    test_huge_inputs();
     return CHECK_DONE();
 }
