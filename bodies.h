@@ -2488,9 +2488,8 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
         w->muscle[0][i].l_opt = mtu[i][2];
         w->muscle[0][i].l_slack = mtu[i][3];
         w->muscle[0][i].ft_pct = mtu[i][4];
-        w->geometry[0][i].joint[WM_JOINT_HIP].kind = WM_ARM_NONE;
-        w->geometry[0][i].joint[WM_JOINT_KNEE].kind = WM_ARM_NONE;
-        w->geometry[0][i].joint[WM_JOINT_ANKLE].kind = WM_ARM_NONE;
+        /* every joint unspanned (WM_ARM_NONE is 0), its fields 0: the check reads them all */
+        wm_bodies_zero_(&w->geometry[0][i], sizeof w->geometry[0][i]);
         w->present[0][i] = w->present[1][i] = 1;
     }
     {
