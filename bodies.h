@@ -1276,8 +1276,8 @@ WM_API wm_status wm_biped_check(const wm_biped_t *m)
     if (m->n_contacts < 1 || m->n_contacts > WM_BIPED_CONTACTS || m->mu < WM_R(0.0) ||
         !(m->k_tangent > WM_R(0.0)) || m->c_tangent < WM_R(0.0) || !(m->v_eps >= WM_WIDTH_MIN))
         return WM_EDOMAIN;
-    if (m->terrain) {
-        if (!wm_isfinite(m->terrain_flat) || !wm_isfinite(m->terrain_tile)) return WM_ENONFINITE;
+    if (!wm_isfinite(m->terrain_flat) || !wm_isfinite(m->terrain_tile)) return WM_ENONFINITE;
+    if (m->terrain) { /* its domain only where it is used */
         if (m->terrain_n < 1 || !(m->terrain_tile > WM_R(0.0))) return WM_EDOMAIN;
         for (i = 0; i < m->terrain_n; ++i)
             if (!wm_isfinite(m->terrain[i])) return WM_ENONFINITE;
@@ -2708,9 +2708,8 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
     if ((st = wm_biped_check(&w->body)) != WM_OK) return st;
     if ((st = wm_muscle_shape_check(&w->shape)) != WM_OK) return st;
     if ((st = wm_metabolic_check(&w->metabolic)) != WM_OK) return st;
-    for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i) {
+    for (i = 0; i < 2 * WM_WALKER_MUSCLES; ++i) { /* an absent muscle's too (it keeps the intact one's) */
         const int leg = i / WM_WALKER_MUSCLES, m = i % WM_WALKER_MUSCLES;
-        if (!w->present[leg][m]) continue;
         if ((st = wm_muscle_check(&w->muscle[leg][m])) != WM_OK) return st;
         if ((st = wm_muscle_geometry_check(&w->geometry[leg][m])) != WM_OK) return st;
     }

@@ -620,11 +620,11 @@ WM_API wm_status wm_muscle_geometry_check(const wm_muscle_geometry_t *g)
     if (!g) return WM_EINVAL;
     for (i = 0; i < WM_MUSCLE_JOINTS; ++i) {
         const wm_muscle_arm_t *j = &g->joint[i];
-        if (j->kind == WM_ARM_NONE) continue;
         if (!wm_isfinite(j->r0) || !wm_isfinite(j->r_max) || !wm_isfinite(j->r_min) ||
             !wm_isfinite(j->phi_max) || !wm_isfinite(j->phi_min) || !wm_isfinite(j->phi_ref) ||
             !wm_isfinite(j->rho))
-            return WM_ENONFINITE;
+            return WM_ENONFINITE; /* at a joint the muscle does not span too */
+        if (j->kind == WM_ARM_NONE) continue;
         if ((j->d != 1 && j->d != -1) || j->rho <= WM_R(0.0)) return WM_EDOMAIN;
         if (j->kind == WM_ARM_CONSTANT && j->r0 <= WM_R(0.0)) return WM_EDOMAIN;
         if (j->kind == WM_ARM_VARIABLE &&

@@ -1368,16 +1368,19 @@ WM_API wm_status wm_knee_check(const wm_knee_t *k)
     wm_status st;
     if (!k) return WM_EINVAL;
     if ((st = wm_limit_check(&k->stop)) != WM_OK) return st;
+    /* every kind's part, whether its kind is the one in use or not (wm_knee_default fills all) */
+    if ((st = wm_spring_check(&k->spring.spring)) != WM_OK) return st;
+    if (!wm_isfinite(k->spring.damping) || !wm_isfinite(k->spring.friction) ||
+        !wm_isfinite(k->spring.top.x) || !wm_isfinite(k->spring.top.z) ||
+        !wm_isfinite(k->spring.bottom.x) || !wm_isfinite(k->spring.bottom.z))
+        return WM_ENONFINITE;
+    if (k->spring.damping < WM_R(0.0) || k->spring.friction < WM_R(0.0)) return WM_EDOMAIN;
+    if ((st = wm_r3r60_check(&k->r3r60)) != WM_OK || (st = wm_atk_check(&k->atk)) != WM_OK)
+        return st;
     switch (k->kind) {
     case WM_KNEE_SPRING:
-        if ((st = wm_spring_check(&k->spring.spring)) != WM_OK) return st;
-        if (!wm_isfinite(k->spring.damping) || !wm_isfinite(k->spring.friction) ||
-            !wm_isfinite(k->spring.top.x) || !wm_isfinite(k->spring.top.z) ||
-            !wm_isfinite(k->spring.bottom.x) || !wm_isfinite(k->spring.bottom.z))
-            return WM_ENONFINITE;
-        return k->spring.damping < WM_R(0.0) || k->spring.friction < WM_R(0.0) ? WM_EDOMAIN : WM_OK;
-    case WM_KNEE_3R60: return wm_r3r60_check(&k->r3r60);
-    case WM_KNEE_ATK: return wm_atk_check(&k->atk);
+    case WM_KNEE_3R60:
+    case WM_KNEE_ATK: return WM_OK;
     case WM_KNEE_USER: return k->user ? WM_OK : WM_EINVAL;
     }
     return WM_EDOMAIN;

@@ -1324,6 +1324,57 @@ static void test_huge_inputs(void)
     }
 }
 
+/* Family 7: a check rejects NaN in every field, also in the parts the model does not use. */
+static void test_unused_parts_checked(void)
+{
+    wm_knee_t k = wm_knee_default(WM_KNEE_SPRING);
+    wm_muscle_geometry_t g = *wm_muscle_geometry(WM_MUSCLE_SOL);
+    wm_biped_t bp = wm_biped_default();
+    wm_walker_t w;
+    int j, none = -1;
+    SECTION("a knee's parts of the other kinds");
+    CHECK_EQ_INT(wm_knee_check(&k), WM_OK);
+    k.atk.profile_v_eps = WM_R(NAN);
+    CHECK_EQ_INT(wm_knee_check(&k), WM_ENONFINITE);
+    k = wm_knee_default(WM_KNEE_SPRING);
+    k.r3r60.friction = WM_R(INFINITY);
+    CHECK_EQ_INT(wm_knee_check(&k), WM_ENONFINITE);
+    k = wm_knee_default(WM_KNEE_3R60);
+    k.spring.damping = WM_R(NAN);
+    CHECK_EQ_INT(wm_knee_check(&k), WM_ENONFINITE);
+    k = wm_knee_default(WM_KNEE_ATK);
+    k.r3r60.swing.damp.v_eps = WM_R(-INFINITY);
+    CHECK_EQ_INT(wm_knee_check(&k), WM_ENONFINITE);
+    SECTION("a muscle's arm at a joint it does not span");
+    CHECK_EQ_INT(wm_muscle_geometry_check(&g), WM_OK);
+    for (j = 0; j < WM_MUSCLE_JOINTS; ++j)
+        if (g.joint[j].kind == WM_ARM_NONE) none = j;
+    CHECK(none >= 0); /* the soleus spans the ankle only */
+    if (none >= 0) {
+        g.joint[none].r0 = WM_R(NAN);
+        CHECK_EQ_INT(wm_muscle_geometry_check(&g), WM_ENONFINITE);
+        g.joint[none].r0 = WM_R(0.0);
+        g.joint[none].phi_ref = WM_R(INFINITY);
+        CHECK_EQ_INT(wm_muscle_geometry_check(&g), WM_ENONFINITE);
+    }
+    SECTION("a flat biped's terrain fields");
+    bp.terrain_tile = WM_R(NAN);
+    CHECK_EQ_INT(wm_biped_check(&bp), WM_ENONFINITE);
+    bp.terrain_tile = WM_R(1.0);
+    bp.terrain_flat = WM_R(-INFINITY);
+    CHECK_EQ_INT(wm_biped_check(&bp), WM_ENONFINITE);
+    SECTION("an amputee walker's absent muscles");
+    CHECK_EQ_INT(wm_walker_default(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_amputee(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
+    CHECK_EQ_INT(w.present[0][WM_REFLEX_SOL], 0);
+    w.muscle[0][WM_REFLEX_SOL].f_max = WM_R(NAN);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_ENONFINITE);
+    w.muscle[0][WM_REFLEX_SOL] = w.muscle[1][WM_REFLEX_SOL];
+    w.geometry[0][WM_REFLEX_SOL].joint[2].rho = WM_R(INFINITY);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_ENONFINITE);
+}
+
 int main(void)
 {
     test_checks_core();
@@ -1346,5 +1397,6 @@ int main(void)
     test_huge_durations();
     test_infinite_controller_input();
     test_huge_inputs();
+    test_unused_parts_checked();
     return CHECK_DONE();
 }
