@@ -496,11 +496,12 @@ WM_API wm_status wm_walkmech_leg_jacobian(wm_real t, const wm_real *y, wm_real *
 WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards);
 /* Sets the discrete mode from the state at t (CL engagement in its window, slider latches, the
    sim knee's state by wm_knee_update); returns the energy the switch releases (J, a CL
-   release), to be booked as a loss. */
+   release), to be booked as a loss (0 without a sim, its model or the state). */
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y);
 /* Mechanical energy: kinetic + gravitational + C2 + C3 + CL (J). Its change over a run equals
    the four work integrals of the state minus the booked releases (with the continuous C2 law:
-   the printed one jumps at its thresholds and has no potential). */
+   the printed one jumps at its thresholds and has no potential); 0 without a sim, its model or
+   the state. */
 WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y);
 
 /* =============================================================================================
@@ -2381,10 +2382,13 @@ WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards)
 
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y)
 {
-    const wm_walkmech_leg_t *m = s->model;
-    const wm_real knee = y[WM_WL_THIGH] - y[WM_WL_SHANK], ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
-    wm_real released, x;
-    int pulling = wm_wl_c2_at_(m, y, &x).f > WM_R(0.0);
+    const wm_walkmech_leg_t *m = s && y ? s->model : NULL;
+    wm_real knee, ankle, released, x;
+    int pulling;
+    if (!m) return WM_R(0.0); /* no sim, model or state: nothing to switch */
+    knee = y[WM_WL_THIGH] - y[WM_WL_SHANK];
+    ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    pulling = wm_wl_c2_at_(m, y, &x).f > WM_R(0.0);
     released = wm_walkmech_cl_set(&m->dev, &s->mode.cl,
                                   wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)), knee, ankle);
     s->mode.slider = wm_walkmech_slider_logic(&m->dev, ankle, pulling, y[WM_WL_SLIDER]);
@@ -2399,11 +2403,13 @@ WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const 
 
 WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y)
 {
-    const wm_walkmech_leg_t *m = s->model;
-    const wm_real knee = y[WM_WL_THIGH] - y[WM_WL_SHANK], ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    const wm_walkmech_leg_t *m = s && y ? s->model : NULL;
     wm_vec2 dir, rail;
-    wm_real c3_energy, x;
+    wm_real c3_energy, x, knee, ankle;
     wm_wl_kin_ k;
+    if (!m) return WM_R(0.0); /* no sim, model or state */
+    knee = y[WM_WL_THIGH] - y[WM_WL_SHANK];
+    ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
     wm_wl_kinematics_(m, y, &k);
     (void)wm_walkmech_c3(&m->dev, m->dev.c3_lever * ankle, &c3_energy);
     (void)wm_wl_c2_(m, &k, y, &x, &dir, &rail, NULL);

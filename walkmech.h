@@ -60,8 +60,11 @@
                  function either fails with an error or returns finite outputs (a finite
                  input whose result overflows gives WM_ERANGE). The value-returning laws are
                  finite for parameters and arguments of physical size (|x| <= 1e6 in SI
-                 units, the range the fuzzers draw from); far beyond it they may overflow to
-                 +-Inf but, given finite input, do not return NaN where a check passed.
+                 units, the range the fuzzers draw from); beyond it they may overflow to
+                 +-Inf, and up to |x| <= 1e12 (both builds) they do not return NaN where a
+                 check passed. Nearer the largest real (|x| ~ 1e300) a law may form Inf - Inf:
+                 a status-returning function answers such input with an error, a law does not
+                 promise it.
                  On any error an output array or the integrator's state is left as it was or
                  zeroed, as each function says; the RK4 functions leave y at its last good
                  state.
@@ -572,18 +575,21 @@ WM_API int wm_mb_angle_index(const wm_mb_t *m, int frame);
 WM_API wm_status wm_mb_kinematics(const wm_mb_t *m, const wm_mb_base_motion *base,
                                   const wm_real *q, const wm_real *qd, wm_mb_frame *kin);
 /* World position of `local` in frame f (0 the base, i + 1 body i); *v (may be NULL) its
-   velocity. */
+   velocity. A negative f gives zeros (f past the record's n + 1 frames is the caller's). */
 WM_API wm_vec2 wm_mb_point(const wm_mb_frame *kin, int frame, wm_vec2 local, wm_vec2 *v);
-/* Jacobian of that point: J[k] = d point / d q_k for the nq coordinates. */
+/* Jacobian of that point: J[k] = d point / d q_k for the nq coordinates (zeros for a frame
+   outside 0 .. n; nothing written for a model whose structure wm_mb_check refuses). */
 WM_API void wm_mb_point_jacobian(const wm_mb_t *m, const wm_mb_frame *kin, int frame,
                                  wm_vec2 local, wm_vec2 *J);
 /* Mass matrix M (nq x nq, row-major) and bias h (Coriolis and centrifugal, gravity and the
-   prescribed base's acceleration): M qdd + h = Q. */
+   prescribed base's acceleration): M qdd + h = Q. A model whose structure wm_mb_check
+   refuses (a body count, base kind or parent out of range) writes nothing; so for the other
+   void functions here, and wm_mb_energy gives 0. */
 WM_API void wm_mb_mass_matrix(const wm_mb_t *m, const wm_mb_frame *kin, wm_real *M);
 WM_API void wm_mb_bias(const wm_mb_t *m, const wm_mb_base_motion *base, const wm_mb_frame *kin,
                        wm_real *h);
 /* Generalised forces, added to Q: a joint torque at body i's joint, a pure torque on frame f,
-   a force F (world, N) at `local` in frame f. */
+   a force F (world, N) at `local` in frame f. A body or frame out of range adds nothing. */
 WM_API void wm_mb_add_joint_torque(const wm_mb_t *m, int body, wm_real tau, wm_real *Q);
 WM_API void wm_mb_add_frame_torque(const wm_mb_t *m, int frame, wm_real tau, wm_real *Q);
 WM_API void wm_mb_add_point_force(const wm_mb_t *m, const wm_mb_frame *kin, int frame,
@@ -1919,7 +1925,13 @@ WM_API wm_status wm_mb_kinematics(const wm_mb_t *m, const wm_mb_base_motion *bas
 
 WM_API wm_vec2 wm_mb_point(const wm_mb_frame *kin, int frame, wm_vec2 local, wm_vec2 *v)
 {
-    const wm_vec2 r = wm_mb_rot_(&kin[frame], local);
+    wm_vec2 r;
+    if (frame < 0) {
+        r = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        if (v) *v = r;
+        return r;
+    }
+    r = wm_mb_rot_(&kin[frame], local);
     if (v) *v = wm_vec2_add(kin[frame].v, wm_vec2_scale(wm_vec2_perp(r), kin[frame].w));
     return wm_vec2_add(kin[frame].o, r);
 }
@@ -1981,7 +1993,9 @@ WM_API void wm_mb_point_jacobian(const wm_mb_t *m, const wm_mb_frame *kin, int f
 {
     int idx[WM_MB_MAX_DOF], k, L;
     wm_vec2 col[WM_MB_MAX_DOF];
+    if (!wm_mb_tree_ok_(m)) return;
     for (k = 0; k < wm_mb_dof(m); ++k) J[k] = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    if (frame < 0 || frame > m->n) return;
     L = wm_mb_path_(m, NULL, kin, frame, wm_mb_point(kin, frame, local, NULL), idx, col, NULL);
     for (k = 0; k < L; ++k) J[idx[k]] = col[k];
 }
@@ -2017,13 +2031,13 @@ static inline void wm_mb_rows_(const wm_mb_t *m, const wm_mb_base_motion *base,
 
 WM_API void wm_mb_mass_matrix(const wm_mb_t *m, const wm_mb_frame *kin, wm_real *M)
 {
-    wm_mb_rows_(m, NULL, kin, NULL, M, NULL);
+    if (wm_mb_tree_ok_(m)) wm_mb_rows_(m, NULL, kin, NULL, M, NULL);
 }
 
 WM_API void wm_mb_bias(const wm_mb_t *m, const wm_mb_base_motion *base, const wm_mb_frame *kin,
                        wm_real *h)
 {
-    wm_mb_rows_(m, base, kin, NULL, NULL, h);
+    if (wm_mb_tree_ok_(m)) wm_mb_rows_(m, base, kin, NULL, NULL, h);
 }
 
 WM_API void wm_mb_add_joint_torque(const wm_mb_t *m, int body, wm_real tau, wm_real *Q)
@@ -2048,6 +2062,8 @@ WM_API void wm_mb_add_point_force(const wm_mb_t *m, const wm_mb_frame *kin, int 
 {
     int idx[WM_MB_MAX_DOF], k, L;
     wm_vec2 col[WM_MB_MAX_DOF];
+    if (frame < 0 || frame > m->n || m->n > WM_MB_MAX_BODIES) return; /* on the hot path: the
+                                                                       frame, not the tree */
     L = wm_mb_path_(m, NULL, kin, frame, wm_mb_point(kin, frame, local, NULL), idx, col, NULL);
     for (k = 0; k < L; ++k) Q[idx[k]] += wm_vec2_dot(col[k], F); /* J^T F */
 }
@@ -2121,6 +2137,7 @@ WM_API wm_real wm_mb_energy(const wm_mb_t *m, const wm_mb_frame *kin)
     wm_real e = WM_R(0.0), mass, inertia;
     wm_vec2 com, v, p;
     int f;
+    if (!wm_mb_tree_ok_(m)) return WM_R(0.0);
     for (f = 0; f <= m->n; ++f) {
         if (!wm_mb_massive_(m, f, &mass, &inertia, &com)) continue;
         p = wm_mb_point(kin, f, com, &v); /* Haider eqs 9-10 */

@@ -760,7 +760,12 @@ static void test_null_and_counts(void)
     sim.input = wl_input;
     sim.model = NULL;
     CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.0), y, dy, NULL), WM_EINVAL);
+    sim.model = NULL; /* the energy and the mode switch of a sim without its model: 0 */
+    CHECK_NEAR(wm_walkmech_leg_energy(&sim, y), 0.0, 0.0);
+    CHECK_NEAR(wm_walkmech_leg_update_mode(&sim, WM_R(0.0), y), 0.0, 0.0);
+    CHECK_NEAR(wm_walkmech_leg_energy(NULL, y), 0.0, 0.0);
     sim.model = &m;
+    CHECK(wm_walkmech_leg_energy(&sim, y) != 0); /* with it: the leg's (gravity at least) */
     m.leg.n = 4; /* the state has room for three segments */
     CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.0), y, dy, NULL), WM_EDOMAIN);
     m.leg.n = 3;
@@ -1110,11 +1115,31 @@ static void test_malformed_structure(void)
     m.n = 2;
     m.body = body;
     CHECK_EQ_INT(wm_mb_kinematics(&m, NULL, q, NULL, kin), WM_OK);
+    { /* frames out of range (found by tests/python/test_calls.py): zeros, nothing added */
+        wm_vec2 J[2], v;
+        wm_real Qf[2] = {WM_R(0.0), WM_R(0.0)};
+        const wm_vec2 p = wm_mb_point(kin, INT_MIN, wm_vec2_make(WM_R(1.0), WM_R(1.0)), &v);
+        CHECK(p.x == 0 && p.z == 0 && v.x == 0 && v.z == 0);
+        J[0] = J[1] = wm_vec2_make(WM_R(5.0), WM_R(5.0));
+        wm_mb_point_jacobian(&m, kin, -1, wm_vec2_make(WM_R(0.0), WM_R(0.0)), J);
+        CHECK(J[0].x == 0 && J[1].z == 0);
+        wm_mb_point_jacobian(&m, kin, 3, wm_vec2_make(WM_R(0.0), WM_R(0.0)), J); /* n + 1 */
+        CHECK(J[0].x == 0 && J[1].z == 0);
+        wm_mb_add_point_force(&m, kin, INT_MIN, wm_vec2_make(0, 0), wm_vec2_make(WM_R(1.0), 0), Qf);
+        wm_mb_add_point_force(&m, kin, 3, wm_vec2_make(0, 0), wm_vec2_make(WM_R(1.0), 0), Qf);
+        CHECK(Qf[0] == 0 && Qf[1] == 0);
+    }
     body[1].parent = 1; /* after the kinematics: the dynamics must not follow it */
     CHECK_EQ_INT(wm_mb_check(&m), WM_EDOMAIN);
     CHECK_EQ_INT(wm_mb_kinematics(&m, NULL, q, NULL, kin), WM_EDOMAIN);
     CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
     CHECK_EQ_INT(wm_mb_forward_dynamics(&m, NULL, kin, q, NULL, qdd, NULL, work), WM_EDOMAIN);
+    { /* and the void functions of a malformed tree write nothing, its energy is 0 */
+        wm_real M[4] = {WM_R(9.0), WM_R(9.0), WM_R(9.0), WM_R(9.0)};
+        wm_mb_mass_matrix(&m, kin, M);
+        CHECK(M[0] == 9 && M[3] == 9);
+        CHECK(wm_mb_energy(&m, kin) == 0);
+    }
     body[1].parent = 7; /* out of range */
     CHECK_EQ_INT(wm_mb_inverse_dynamics(&m, NULL, kin, qdd, Q), WM_EDOMAIN);
     CHECK_EQ_INT(wm_mb_forward_dynamics(&m, NULL, kin, q, NULL, qdd, Q, work), WM_EDOMAIN);

@@ -5,8 +5,8 @@ buffers of 0.1). Asserted:
   - no crash and no hang (the run ends; a crash names the last call in build/<log>.last);
   - a status-returning function that answers WM_OK from finite arguments leaves every output it
     was handed finite (its non-const real buffers and the real fields of its non-const structs);
-  - a value-returning law (a wm_real, or a struct of reals) given finite arguments and structs
-    that pass their checks does not return NaN.
+  - a value-returning law (a wm_real, or a struct of reals) given finite arguments up to 1e12
+    and structs that pass their checks does not return NaN.
 Counts stay within the caller's buffers (the buffer is the caller's promise, as for memcpy).
 Usage: test_calls.py LIBRARY.so [LAST_CALL_FILE]; ends with "N passed, M failed".
 """
@@ -22,6 +22,7 @@ import walkmech  # noqa: E402
 BUFFER = 1 << 13  # reals (or ints) in every caller buffer
 STRUCTS = 64      # structs behind every struct pointer
 COUNT = 50        # the largest count tried: within every buffer (50 x 50 reals, 64 structs)
+LAW_RANGE = 1e12  # a law does not return NaN for arguments up to this size (walkmech.h's Promise)
 passed = failed = 0
 broken = {}
 
@@ -51,8 +52,9 @@ def real_leaves(obj):
 class Arg(object):
     """One argument: its ctypes value, whether it is finite input, whether it is an output."""
 
-    def __init__(self, value, finite_in=True, output=None, valid=True):
+    def __init__(self, value, finite_in=True, output=None, valid=True, in_range=True):
         self.value, self.finite_in, self.output, self.valid = value, finite_in, output, valid
+        self.in_range = in_range  # within the laws' promise (|x| <= LAW_RANGE)
 
 
 def main():
@@ -109,8 +111,9 @@ def main():
 
     def variants(t, decl, base, status_fn):
         if t is real:
-            for v in (float("nan"), float("inf"), float("-inf"), 1e300, -1e300, 1e-300, 0.0, -1.0):
-                yield Arg(real(v), finite_in=finite(v) and finite(real(v).value))
+            for v in (float("nan"), float("inf"), float("-inf"), 1e300, -1e300, 1e12, -1e12, 1e-300, 0.0, -1.0):
+                yield Arg(real(v), finite_in=finite(v) and finite(real(v).value),
+                          in_range=abs(v) <= LAW_RANGE)
         elif t in (ctypes.c_int8, ctypes.c_int16, ctypes.c_int32, ctypes.c_int64):
             for v in (-2 ** 31, -1, 0, 2, COUNT):
                 yield Arg(t(v))
@@ -188,7 +191,7 @@ def main():
                     if bad:
                         break
                 check(bad is None, "%s: WM_OK with %s from finite arguments; %s" % (name, bad, desc))
-            elif value_fn and finite_in and all(a.valid for a in fresh):
+            elif value_fn and finite_in and all(a.valid and a.in_range for a in fresh):
                 if fn.restype is real:
                     check(not math.isnan(result), "%s: NaN from finite arguments; %s" % (name, desc))
                 else:
