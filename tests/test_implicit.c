@@ -236,6 +236,13 @@ static void test_error_estimate(void)
         CHECK_NEAR(wm_ros2_error(&s, y, WM_R(-1.0), WM_R(1.0)), -1.0, 0.0);
         CHECK_NEAR(wm_ros2_error(&s, NULL, WM_R(1.0), WM_R(0.0)), -1.0, 0.0);
         CHECK_NEAR(wm_ros2_error(NULL, y, WM_R(1.0), WM_R(0.0)), -1.0, 0.0);
+        CHECK_NEAR(wm_ros2_error(&s, y, WM_R(1.0), WM_R(-1.0)), -1.0, 0.0); /* rtol < 0 */
+        /* atol + rtol overflows; then a tolerance so small the estimate's square overflows */
+        CHECK_NEAR(wm_ros2_error(&s, y, ((wm_real)TOL(1e308, 3e38)), ((wm_real)TOL(1e308, 3e38))), -1.0, 0.0);
+        y[0] = WM_R(1e6);
+        CHECK_NEAR(wm_ros2_error(&s, y, ((wm_real)TOL(1e-300, 1e-40)), WM_R(0.0)), -1.0, 0.0);
+        wm_ros2_refresh(&r); /* not ROS2, and NULL: nothing to refresh, no crash */
+        wm_ros2_refresh(NULL);
     }
 }
 

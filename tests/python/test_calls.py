@@ -137,6 +137,17 @@ def main():
                 z = (target * STRUCTS)()
                 keep.append(z)
                 yield Arg(z, valid=False, output=None if "const" in decl else z[0])
+            if (isinstance(target, type) and issubclass(target, ctypes.Structure) and status_fn
+                    and "const" in decl and (target.__name__[:-2] + "_check") not in wm.functions):
+                # an input struct without a check of its own (sensors, a state): each real field
+                # NaN in turn (the parameter structs are test_fields.py's)
+                reals_at = [off for _, off, lt in test_fields.leaves(target) if lt is real]
+                if len(reals_at) <= 64:
+                    for off in reals_at:
+                        z = (target * STRUCTS)(*[base.value[0]] * STRUCTS) if base.valid else (target * STRUCTS)()
+                        real.from_address(ctypes.addressof(z) + off).value = float("nan")
+                        keep.append(z)
+                        yield Arg(z, finite_in=False, valid=base.valid)
 
     names = sorted(n for n in wm.functions if not n.startswith("wm_ffi_") and n in decls)
     if len(sys.argv) > 3:

@@ -5,7 +5,7 @@ too)"), through the shared object's own description of its structs.
 For each WM_API wm_status wm_<name>_check(const T *) and each valid T the library makes (its
 wm_<name>_default: without arguments, in place, or with an enumerator, each result kept when
 its check passes): every wm_real leaf (nested structs and every array element included) set to
-NaN, +Inf and -Inf must be refused; every integer leaf set to INT_MIN, -1, a large count and
+NaN, +Inf and -Inf must be refused (and -1, 0 and 1e30 answered somehow); every integer leaf set to INT_MIN, -1, a large count and
 INT_MAX must give some status without a crash (run under the sanitizers by the caller when it
 wants). Usage: test_fields.py LIBRARY.so; ends with "N passed, M failed".
 """
@@ -101,6 +101,22 @@ def made_by_hand(wm):
             keep, arr[i] = arr[i], float("nan")
             check(wm.wm_profile_check(prof) != wm.WM_OK, "wm_profile_check: %s[%d] = nan passes" % (label, i))
             arr[i] = keep
+    # the simulations, which hold pointers to a model and a knee (and the biped's scratch): valid
+    # ones, so that the attack reaches past their NULL checks into the whole bodies
+    plat, knee = wm.wm_platform_default(), wm.wm_knee_default(wm.WM_KNEE_SPRING)
+    biped, work = wm.wm_biped_default(), wm.wm_biped_work()
+    swing, atk = wm.wm_swing_leg_default(), wm.wm_knee_default(wm.WM_KNEE_ATK)
+    _keep.extend([plat, knee, biped, work, swing, atk])
+    ps = wm.wm_platform_sim()
+    ps.model, ps.knee = ctypes.pointer(plat), ctypes.pointer(knee)
+    ps.knee_state = wm.wm_knee_state_init()
+    bs = wm.wm_biped_sim()
+    bs.model, bs.work = ctypes.pointer(biped), ctypes.pointer(work)
+    bs.knee_state = wm.wm_knee_state_init()
+    ss = wm.wm_swing_sim()
+    ss.model, ss.knee = ctypes.pointer(swing), ctypes.pointer(atk)
+    ss.knee_state = wm.wm_knee_state_init()
+    made += [ps, bs, ss]
     bodies[1].parent = 1  # its own parent: a malformed tree is refused, not followed
     check(wm.wm_mb_check(mb) != wm.WM_OK, "wm_mb_check: a body that is its own parent passes")
     bodies[1].parent = 0
@@ -135,6 +151,9 @@ def attack(wm, name, cls, obj):
                 t.from_address(where).value = bad
                 st = check_fn(trial)
                 check(st != wm.WM_OK, "%s: %s%s = %r passes (status %d)" % (name, cls.__name__, path, bad, st))
+            for odd in (-1.0, 0.0, 1e30):  # out of many a domain: any answer, no crash
+                t.from_address(where).value = odd
+                check_fn(trial)
         elif t in (ctypes.c_int32, ctypes.c_int, ctypes.c_uint32, ctypes.c_int64, ctypes.c_uint64):
             for bad in (-2 ** 31, -1, 1 << 20, 2 ** 31 - 1):
                 if t in (ctypes.c_uint32, ctypes.c_uint64) and bad < 0:
