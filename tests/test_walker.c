@@ -8,6 +8,7 @@
 #include "../examples/walker_params.h"
 #include "check.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static wm_walker_work work_a, work_b;
@@ -455,6 +456,47 @@ static void test_standing(void)
     CHECK_EQ_INT(wm_walker_check(&w), WM_ENONFINITE);
 }
 
+/* A few seconds of walking with the shipped set (its 0.1 ms options): the gait's books. The
+   counts follow from the definitions (bodies.h wm_walker_result): the quality means start at the
+   4th touchdown, one sample per control period after it; a stance's peak lies between the weight
+   it carries on average and the run's peak. */
+static void test_walk_books(void)
+{
+    wm_walker_t w = published();
+    int leg, i, n;
+    SECTION("walker: three seconds of the shipped gait, its events and quality books");
+    n = walker_params_read("data/walker_params.txt", &w);
+    if (n < 0) {
+        printf("     data/walker_params.txt not readable here: the walk runs on the host builds\n");
+        return;
+    }
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(3.0), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(res_a.fell, 0);
+    CHECK(res_a.n_td[0] + res_a.n_td[1] >= 5);
+    for (leg = 0; leg < 2; ++leg)
+        for (i = 1; i < res_a.n_td[leg]; ++i) CHECK(res_a.td[leg][i] > res_a.td[leg][i - 1]);
+    {
+        /* the 4th touchdown overall, and the control samples from it to the end */
+        wm_real t4 = WM_R(1e9), all[2 * WM_WALKER_MAX_EVENTS];
+        int m = 0, j, k;
+        for (leg = 0; leg < 2; ++leg)
+            for (i = 0; i < res_a.n_td[leg]; ++i) all[m++] = res_a.td[leg][i];
+        for (j = 0; j < m; ++j) { /* the 4th smallest */
+            int below = 0;
+            for (k = 0; k < m; ++k) below += all[k] < all[j];
+            if (below == 3) t4 = all[j];
+        }
+        CHECK(t4 < WM_R(3.0));
+        /* an event is dated to its first sample and counted WM_WALKER_DEBOUNCE samples later */
+        CHECK(abs(res_a.quality_samples - ((int)((3.0 - (double)t4) / (double)w.control_dt + 0.5) -
+                                           WM_WALKER_DEBOUNCE)) <= 2);
+    }
+    CHECK(res_a.quality_toe_offs >= 1 && res_a.quality_swings >= 1);
+    CHECK((double)res_a.stance_peak_force_mean >= 0.8);
+    CHECK(res_a.stance_peak_force_mean <= res_a.peak_force_bw);
+    CHECK((double)res_a.swing_knee_peak > 0.3 && (double)res_a.swing_knee_peak < 1.6); /* rad */
+}
+
 int main(void)
 {
     test_geometry();
@@ -464,5 +506,6 @@ int main(void)
     test_amputee();
     test_cmg();
     test_standing();
+    test_walk_books();
     return CHECK_DONE();
 }
