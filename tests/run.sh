@@ -288,11 +288,12 @@ fi
 # of reflex_walker ARGS against those numbers (m/s, BW within GRF_TOL (0.4), deg; the RMS against
 # Winter when given). The tolerances keep the published sets inside the gait's bands. The
 # stances' mean peak lies between the run's peak and 0.8 BW: over a periodic stride each foot
-# carries m g T / 2 in a stance of about 0.6 T, a mean force of 0.83 BW, which its peak exceeds.
+# carries m g T / 2 in a stance of about 0.6 T, a mean force of 0.83 BW, which its peak exceeds;
+# STANCE, when set, is the measured mean within GRF_TOL.
 walker_gait() {
     out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
         ./build/examples/reflex_walker $2 --duration 20 build/walker_gait.csv)
-    if echo "$out" | awk -v v="$3" -v g="$4" -v gt="${GRF_TOL:-0.4}" -v l="$5" -v to="$6" -v k="$7" -v rh="${8:-}" -v rk="${9:-}" -v ra="${10:-}" '
+    if echo "$out" | awk -v v="$3" -v g="$4" -v gt="${GRF_TOL:-0.4}" -v sp="${STANCE:-}" -v l="$5" -v to="$6" -v k="$7" -v rh="${8:-}" -v rk="${9:-}" -v ra="${10:-}" '
         function near(x, want, tol) { return x >= want - tol && x <= want + tol }
         $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
         $1 == "speed" { n++; if (!near($3, v, 0.02)) bad = 1 }
@@ -303,7 +304,7 @@ walker_gait() {
         $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, k, 2.0)) bad = 1 }
         $1 ~ /^rms_vs_winter_natural_/ && rh != "" { n++; want = $1 ~ /_hip_/ ? rh : $1 ~ /_knee_/ ? rk : ra
             if (!near($3, want, 1.0)) bad = 1 }
-        END { if (stance < 0.8 || stance > peak) bad = 1
+        END { if (stance < 0.8 || stance > peak || (sp != "" && !near(stance, sp, gt))) bad = 1
               exit !(n == (rh != "" ? 13 : 7) && !bad) }'; then
         echo "walker $1: walks 20 s, its speed and gait as measured"
         total_pass=$((total_pass + 1))
@@ -314,9 +315,9 @@ walker_gait() {
     fi
 }
 if want reproducible; then
-    walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
-    walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
-    GRF_TOL=0.3 walker_gait data/walker_geyer_params.txt "--params data/walker_geyer_params.txt" 1.165 3.70 9.36 6.88 71.6
+    STANCE=3.47 walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
+    STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
+    STANCE=3.39 GRF_TOL=0.3 walker_gait data/walker_geyer_params.txt "--params data/walker_geyer_params.txt" 1.165 3.70 9.36 6.88 71.6
 fi
 
 # ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
