@@ -9,6 +9,8 @@
 #include "../bodies.h"
 #include "check.h"
 
+#include <string.h>
+
 static wm_biped_tracking tracking;
 static wm_biped_work scratch;
 
@@ -366,6 +368,69 @@ static void test_cost_and_statuses(void)
     CHECK_EQ_INT(wm_biped_tracking_check(&tracking), WM_EDOMAIN);
 }
 
+/* The flat cost an optimiser calls (wm_biped_problem_cost): standing under PD generators held
+   at 0 for 0.2 s. Identities: a run that tracks its own recording costs exactly 0, and the
+   recording with other gains costs more; every refused problem answers -1, a controller its
+   check refuses 1001, a run that falls 1000 + the share it did not run. */
+static wm_biped_run_work problem_work;
+static wm_real problem_record[20 * WM_BIPED_GENERATORS];
+static void test_problem(void)
+{
+    static wm_biped_problem p;
+    const wm_biped_t m = wm_biped_default();
+    const wm_knee_t bad_knee = wm_knee_default((wm_knee_kind)99);
+    wm_real params[2] = {WM_R(400.0), WM_R(40.0)}, other[2] = {WM_R(100.0), WM_R(5.0)};
+    double c;
+    int g;
+    SECTION("biped problem: the cost of a run against its own recording, and its refusals");
+    memset(&p, 0, sizeof p);
+    p.model = &m;
+    CHECK_EQ_INT(wm_biped_tracking_default(&p.tracking), WM_OK);
+    for (g = 0; g < WM_BIPED_GENERATORS; ++g) {
+        p.tracking.pd[g].kp = WM_R(300.0);
+        p.tracking.pd[g].kd = WM_R(30.0);
+        p.range[g] = WM_R(1.0);
+    }
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), p.y0), WM_OK);
+    p.duration = WM_R(0.2);
+    p.h = WM_R(1e-4);
+    p.n_samples = 20;
+    p.free_gains = 1u << 3; /* the left hip's kp and kd are the parameters */
+    CHECK_EQ_INT(wm_biped_problem_size(&p), 2);
+    CHECK_EQ_INT(wm_biped_problem_size(NULL), -1);
+    c = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, problem_record);
+    CHECK(c >= 0.0 && c < 0.01); /* standing near the zero references */
+    p.target = problem_record;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), 0.0, 0.0);
+    CHECK((double)wm_biped_problem_cost(&p, other, 2, &problem_work, NULL) > 0.0);
+    p.target = NULL;
+    CHECK_NEAR(wm_biped_problem_cost(NULL, params, 2, &problem_work, NULL), -1.0, 0.0);
+    CHECK_NEAR(wm_biped_problem_cost(&p, NULL, 2, &problem_work, NULL), -1.0, 0.0);
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, NULL, NULL), -1.0, 0.0);
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 4, &problem_work, NULL), -1.0, 0.0);
+    p.duration = WM_R(NAN);
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.duration = WM_R(0.2);
+    p.h = WM_R(2e-3); /* over the 1 ms discrete period */
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.h = WM_R(1e-4);
+    p.n_samples = 0;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.n_samples = 20;
+    p.knee = &bad_knee;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.knee = NULL;
+    params[0] = WM_R(-1.0); /* a negative gain: not a controller */
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), 1001.0, 0.0);
+    params[0] = WM_R(400.0);
+    /* no generators at all: the biped folds and falls; the cost says how far it got */
+    for (g = 0; g < WM_BIPED_GENERATORS; ++g) p.tracking.pd[g].kp = p.tracking.pd[g].kd = WM_R(0.0);
+    p.duration = WM_R(3.0);
+    params[0] = params[1] = WM_R(0.0);
+    c = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, NULL);
+    CHECK(c > 1000.0 && c < 1001.0);
+}
+
 /* Geyer & Herr 2010's two-state tangential law (WM_BIPED_FRICTION_GEYER) by hand: the body
    standing 2 mm into the ground, every point loaded; a point sticking 1 mm ahead of its anchor
    pulls back with k dx (1 + sgn(dx) v / 0.03 m/s); a sliding point with mu N against its
@@ -449,5 +514,6 @@ int main(void)
     test_pose();
     test_cost_and_statuses();
     test_geyer_friction();
+    test_problem();
     return CHECK_DONE();
 }
