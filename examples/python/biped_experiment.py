@@ -161,14 +161,17 @@ def spec_for(case, free, gains, ranges=None, knee=None):
 
 
 def main():
-    quick = "--quick" in sys.argv
-    argv = sys.argv[1:]
-    procs = 2
-    if "--pool" in argv:
-        procs = int(argv[argv.index("--pool") + 1])
-        del argv[argv.index("--pool"):argv.index("--pool") + 2]
-    args = [a for a in argv if not a.startswith("--")]
-    prefix = args[0] if args else None
+    import argparse
+    ap = argparse.ArgumentParser(description="CMA-ES for the biped's generator gains and the "
+                                 "All-Terrain knee's settings at Winter's three cadences")
+    ap.add_argument("out_prefix", nargs="?", default=None,
+                    help="writes <out_prefix>_gains.txt, .csv and _convergence.csv (nothing by default)")
+    ap.add_argument("--quick", action="store_true", help="a few generations, for make test")
+    ap.add_argument("--pool", type=int, default=2, help="worker processes (2)")
+    a = ap.parse_args()
+    if a.pool < 1:
+        ap.error("--pool takes a count of at least 1")
+    quick, procs, prefix = a.quick, a.pool, a.out_prefix
     wm = walkmech.load()
     start = time.perf_counter()
     gens, knee_gens = (3, 2) if quick else (40, 15)

@@ -93,8 +93,12 @@ def swing(knee, cadence, hip, knee_ref, fz):
 
 
 def main():
-    quick = "--quick" in sys.argv
-    png = next((a for a in sys.argv[1:] if not a.startswith("--")), None)
+    import argparse
+    ap = argparse.ArgumentParser(description="the swing leg and three knee laws swept over cadence")
+    ap.add_argument("out_png", nargs="?", default=None, help="the figure (needs python3-matplotlib)")
+    ap.add_argument("--quick", action="store_true", help="a short sweep, for make test")
+    a = ap.parse_args()
+    quick, png = a.quick, a.out_png
     hip, knee_ref, fz = winter_natural()
     knees = [("All-Terrain knee", wm.WM_KNEE_ATK), ("3R60 swing", wm.WM_KNEE_3R60),
              ("spring knee", wm.WM_KNEE_SPRING)]

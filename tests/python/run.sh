@@ -40,6 +40,13 @@ if ! ${MAKE:-make} -s shared >$b/python.build.log 2>&1 ||
 fi
 $py tests/python/test_python.py $b "$(./$b/swing_ref)" "$(./$b/swing_ref_float)" >$b/python-test.log 2>&1
 add_summary $b/python-test.log $?
+# the Python examples as programs (argparse): --help exits 0, an unknown option exits 2
+st=0
+for e in examples/python/*.py; do
+    $py "$e" --help >/dev/null 2>&1 || st=1
+    $py "$e" --no-such-option >/dev/null 2>&1; [ $? = 2 ] || st=1
+done
+res "the Python examples answer --help and refuse an unknown option (exit 2)" $st
 # every parameter struct's check against NaN and +-Inf in every field, and every public
 # function against hostile arguments (each in a child process: a crash is a finding with its
 # name), both precisions; the double build once more under ASan and UBSan (gcc's runtimes
