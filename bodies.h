@@ -931,7 +931,7 @@ static wm_status wm_platform_frame_make_(const wm_platform_t *m, wm_real t, cons
     f->qd[3] = driven ? y[WM_PLATFORM_THIGH_RATE] : f->thigh_rate_ref;
     f->q[4] = y[WM_PLATFORM_SHANK];
     f->qd[4] = y[WM_PLATFORM_SHANK_RATE];
-    wm_leg_chain_(&m->leg, WM_MB_FLOATING, f->body, &f->mb);
+    wm_leg_chain_(&m->leg, WM_MB_FLOATING, f->body, 2, &f->mb);
     f->body[0].inertia += wm_platform_reflected_inertia_(m);
     f->m_refl = wm_platform_reflected_mass_(m);
     f->mb.base_mass = m->screw.carriage_mass + f->m_refl;

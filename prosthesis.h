@@ -748,16 +748,17 @@ static inline int wm_leg_n_(const wm_leg_t *leg)
    joint, the hip is the base, prescribed (or fixed at the origin where only the chain's shape
    matters). One dynamics engine serves this leg, the floating one and the WalkMECH leg. */
 static inline void wm_leg_chain_(const wm_leg_t *leg, wm_mb_base_kind base, wm_mb_body_t *b,
-                                 wm_mb_t *m)
+                                 int cap, wm_mb_t *m)
 {
     int i;
-    m->n = wm_leg_n_(leg);
-    for (i = 0; i < m->n; ++i) {
+    m->n = wm_leg_n_(leg) < cap ? wm_leg_n_(leg) : cap; /* b holds cap bodies */
+    for (i = 0; i < cap; ++i) { /* every entry written: none read uninitialised */
+        const int used = i < m->n;
         b[i].parent = i - 1;
-        b[i].joint = i ? leg->seg[i - 1].distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
-        b[i].mass = leg->seg[i].mass;
-        b[i].inertia = leg->seg[i].inertia;
-        b[i].com = leg->seg[i].com;
+        b[i].joint = i && used ? leg->seg[i - 1].distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+        b[i].mass = used ? leg->seg[i].mass : WM_R(0.0);
+        b[i].inertia = used ? leg->seg[i].inertia : WM_R(0.0);
+        b[i].com = used ? leg->seg[i].com : wm_vec2_make(WM_R(0.0), WM_R(0.0));
     }
     m->body = b;
     m->base = base;
@@ -791,7 +792,7 @@ static inline void wm_leg_kin_(const wm_leg_t *leg, const wm_hip_t *hip, const w
                                const wm_real *qd, wm_mb_body_t *b, wm_mb_t *m,
                                wm_mb_base_motion *bm, wm_mb_frame *kin)
 {
-    wm_leg_chain_(leg, WM_MB_PRESCRIBED, b, m);
+    wm_leg_chain_(leg, WM_MB_PRESCRIBED, b, WM_LEG_MAX_SEGMENTS, m);
     *bm = wm_leg_hip_motion_(hip);
     wm_mb_kinematics_raw_(m, bm, q, qd, kin);
 }
@@ -835,7 +836,7 @@ WM_API void wm_leg_point_jacobian(const wm_leg_t *leg, const wm_real *q, int s, 
     for (k = 0; k < WM_LEG_MAX_SEGMENTS; ++k) J[k] = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     if (s < 0 || wm_leg_n_(leg) == 0) return;
     if (s >= wm_leg_n_(leg)) s = wm_leg_n_(leg) - 1;
-    wm_leg_chain_(leg, WM_MB_FIXED, b, &m);
+    wm_leg_chain_(leg, WM_MB_FIXED, b, WM_LEG_MAX_SEGMENTS, &m);
     wm_mb_kinematics_raw_(&m, NULL, q, NULL, kin);
     wm_mb_point_jacobian(&m, kin, s + 1, local, J); /* Haider eq 14 */
 }
@@ -845,7 +846,7 @@ WM_API void wm_leg_mass_matrix(const wm_leg_t *leg, const wm_real *q, wm_real *M
     wm_mb_body_t b[WM_LEG_MAX_SEGMENTS];
     wm_mb_frame kin[WM_MB_FRAMES(WM_LEG_MAX_SEGMENTS)];
     wm_mb_t m;
-    wm_leg_chain_(leg, WM_MB_FIXED, b, &m);
+    wm_leg_chain_(leg, WM_MB_FIXED, b, WM_LEG_MAX_SEGMENTS, &m);
     wm_mb_kinematics_raw_(&m, NULL, q, NULL, kin);
     wm_mb_mass_matrix(&m, kin, M); /* Haider eqs 9-12 */
 }
@@ -878,7 +879,7 @@ WM_API void wm_leg_add_point_force(const wm_leg_t *leg, const wm_real *q, int s,
     wm_mb_t m;
     if (s < 0 || wm_leg_n_(leg) == 0) return;
     if (s >= wm_leg_n_(leg)) s = wm_leg_n_(leg) - 1;
-    wm_leg_chain_(leg, WM_MB_FIXED, b, &m);
+    wm_leg_chain_(leg, WM_MB_FIXED, b, WM_LEG_MAX_SEGMENTS, &m);
     wm_mb_kinematics_raw_(&m, NULL, q, NULL, kin);
     wm_mb_add_point_force(&m, kin, s + 1, local, F, Q); /* J^T F, Haider eq 13 */
 }
