@@ -133,6 +133,10 @@ def main():
             if target is real:
                 b = real_buffer(float("nan"))
                 yield Arg(b, finite_in=False, output=None)
+                for huge in (1e150, 1e30):  # finite, far out: an error or finite outputs
+                    b = real_buffer(huge)
+                    yield Arg(b, finite_in=finite(real(huge).value), in_range=False,
+                              output=None if "const" in decl else b)
             elif isinstance(target, type) and issubclass(target, ctypes.Structure) and base.valid and status_fn:
                 z = (target * STRUCTS)()
                 keep.append(z)
