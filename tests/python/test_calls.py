@@ -1,6 +1,7 @@
 """Every public function of the shared object called with hostile arguments (walkmech.h's Promise):
-each argument in turn NULL or a struct of zeros (for the functions that return a status: a law
-is not handed NULL nor a struct its check refuses, walkmech.h's Status convention), NaN, +-Inf, huge, tiny, negative or zero, a count out of range, with every other argument valid (the library's own defaults, caller
+each argument in turn NULL or a struct of zeros (a law is not handed NULL nor a struct its
+check refuses, walkmech.h's Status convention: for a law these run alone in a process of their
+own and may crash; a status-returning function must answer), NaN, +-Inf, huge, tiny, negative or zero, a count out of range, with every other argument valid (the library's own defaults, caller
 buffers of 0.1). Asserted:
   - no crash and no hang (the run ends; a crash names the last call in build/<log>.last);
   - a status-returning function that answers WM_OK from finite arguments leaves every output it
@@ -19,6 +20,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import test_fields  # noqa: E402
 import walkmech  # noqa: E402
 
+LIBC = ctypes.CDLL(None)
 BUFFER = 1 << 13  # reals (or ints) in every caller buffer
 STRUCTS = 64      # structs behind every struct pointer
 COUNT = 50        # the largest count tried: within every buffer (50 x 50 reals, 64 structs)
@@ -52,8 +54,9 @@ def real_leaves(obj):
 class Arg(object):
     """One argument: its ctypes value, whether it is finite input, whether it is an output."""
 
-    def __init__(self, value, finite_in=True, output=None, valid=True, in_range=True):
+    def __init__(self, value, finite_in=True, output=None, valid=True, in_range=True, may_crash=False):
         self.value, self.finite_in, self.output, self.valid = value, finite_in, output, valid
+        self.may_crash = may_crash  # outside a law's contract: run alone, a crash is no finding
         self.in_range = in_range  # within the laws' promise (|x| <= LAW_RANGE)
 
 
@@ -127,8 +130,9 @@ def main():
                     lt.from_address(ctypes.addressof(v) + off).value = float("nan")
             yield Arg(v, finite_in=False)
         elif hasattr(t, "_type_") and not isinstance(t._type_, str):
-            if status_fn:  # a law is not handed NULL (walkmech.h's Status convention)
-                yield Arg(None)
+            # a law is not handed NULL (walkmech.h's Status convention): for the laws a NULL is
+            # tried in a process of its own, for the guards a law may keep; a crash is allowed
+            yield Arg(None, may_crash=not status_fn)
             target = t._type_
             if target is real:
                 b = real_buffer(float("nan"))
@@ -137,10 +141,10 @@ def main():
                     b = real_buffer(huge)
                     yield Arg(b, finite_in=finite(real(huge).value), in_range=False,
                               output=None if "const" in decl else b)
-            elif isinstance(target, type) and issubclass(target, ctypes.Structure) and base.valid and status_fn:
+            elif isinstance(target, type) and issubclass(target, ctypes.Structure) and base.valid:
                 z = (target * STRUCTS)()
                 keep.append(z)
-                yield Arg(z, valid=False, output=None if "const" in decl else z[0])
+                yield Arg(z, valid=False, output=None if "const" in decl else z[0], may_crash=not status_fn)
             if (isinstance(target, type) and issubclass(target, ctypes.Structure) and status_fn
                     and "const" in decl and (target.__name__[:-2] + "_check") not in wm.functions):
                 # an input struct without a check of its own (sensors, a state): each real field
@@ -186,6 +190,19 @@ def main():
             if last:
                 with open(last, "w") as f:
                     f.write(desc + "\n")
+            if any(a.may_crash for a in fresh):  # alone in a child: whatever it does is allowed
+                pid = os.fork()
+                if pid == 0:
+                    null = os.open(os.devnull, os.O_WRONLY)  # a sanitizer's report of an allowed crash
+                    os.dup2(null, 2)
+                    fn(*[a.value for a in fresh])
+                    sys.stdout.flush()
+                    LIBC.exit(0)  # C's exit: a coverage build's counters are written, no unwinding
+                os.waitpid(pid, 0)
+                calls += 1
+                del keep[:]
+                check(True, "")
+                continue
             result = fn(*[a.value for a in fresh])
             calls += 1
             del keep[:]

@@ -155,7 +155,7 @@ def attack(wm, name, cls, obj):
                 t.from_address(where).value = odd
                 check_fn(trial)
         elif t in (ctypes.c_int32, ctypes.c_int, ctypes.c_uint32, ctypes.c_int64, ctypes.c_uint64):
-            for bad in (-2 ** 31, -1, 1 << 20, 2 ** 31 - 1):
+            for bad in (-2 ** 31, -1, 0, 1, 2, 3, 1 << 20, 2 ** 31 - 1):  # and the small kinds and counts
                 if t in (ctypes.c_uint32, ctypes.c_uint64) and bad < 0:
                     continue
                 t.from_address(where).value = bad
