@@ -414,6 +414,37 @@ static void test_cmg(void)
     CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
 }
 
+/* An obstacle in the feet's path (a box 5 cm long and 6 cm high, 0.25 m ahead): the collision
+   is found, and the obstacle acts only on contact: up to just before the collision the run is
+   bitwise the run without it, a box that no foot may touch (feet 0) changes nothing, and the
+   collision changes the run after it. */
+static void test_obstacle(void)
+{
+    wm_walker_t w = amputee(), v;
+    wm_real t_col;
+    int i, same = 1;
+    SECTION("walker: an obstacle acts from the collision on, and only then");
+    w.h = WM_R(1e-4); /* a quicker run (the collision, not the gait, is tested) */
+    w.obstacle.x = WM_R(0.25);
+    w.obstacle.width = WM_R(0.05);
+    w.obstacle.height = WM_R(0.06);
+    w.obstacle.feet = 3;
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(0.6), &work_a, &res_a, NULL, NULL), WM_OK);
+    t_col = res_a.t_collision;
+    CHECK((double)t_col > 0.0 && (double)t_col < 0.6);
+    if (!((double)t_col > 0.05)) return;
+    v = w;
+    v.obstacle.feet = 0; /* no foot may touch it */
+    CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(0.6), &work_b, &res_b, NULL, NULL), WM_OK);
+    CHECK_NEAR(res_b.t_collision, -1.0, 0.0);
+    for (i = 0; i < WM_WALKER_STATES; ++i) same &= res_a.y[i] == res_b.y[i];
+    CHECK(!same); /* the collision changed the run */
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, t_col - WM_R(0.01), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&v, NULL, t_col - WM_R(0.01), &work_b, &res_b, NULL, NULL), WM_OK);
+    CHECK(!memcmp(res_a.y, res_b.y, sizeof res_a.y)); /* before it: bitwise the free run */
+}
+
 /* Standing: Geyer & Herr 2010's reflexes alone do not stand (a walking controller), with the
    standing-balance reflex (wm_walker_stand_t, our addition) the shipped gains stand. Both feet
    together, knees 6 deg flexed, at rest. */
@@ -507,5 +538,6 @@ int main(void)
     test_cmg();
     test_standing();
     test_walk_books();
+    test_obstacle();
     return CHECK_DONE();
 }
