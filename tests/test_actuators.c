@@ -438,6 +438,35 @@ static void test_platform(void)
     CHECK_EQ_INT(wm_platform_eval(&s, WM_R(0.0), y, NULL, NULL), WM_ENONFINITE);
     m.leg.n = 3;
     CHECK_EQ_INT(wm_platform_check(&m), WM_EDOMAIN);
+    {   /* a leg of three segments is refused by every function that would walk it as two; a
+           sim without its knee or state is WM_EINVAL, an infinite time WM_ENONFINITE, h <= 0
+           WM_EDOMAIN; the update of a sim that fails its evaluation changes nothing */
+        wm_real t = WM_R(0.0), work[WM_RK4_WORK_LEN(WM_PLATFORM_STATES)];
+        const wm_knee_t *knee = s.knee;
+        const wm_knee_state before = s.knee_state;
+        y[WM_PLATFORM_SHANK] = WM_R(0.0);
+        CHECK_EQ_INT(wm_platform_design_servos(&m, WM_R(1500.0), WM_R(150.0), WM_R(15.0), WM_R(5.0), WM_R(5.0)),
+                     WM_EDOMAIN);
+        CHECK_EQ_INT(wm_platform_eval(&s, WM_R(0.0), y, NULL, NULL), WM_EDOMAIN);
+        CHECK_EQ_INT(wm_platform_init(&s, WM_R(0.0), y), WM_EDOMAIN);
+        wm_platform_update(&s, WM_R(0.0), y);
+        CHECK(!memcmp(&s.knee_state, &before, sizeof before));
+        m.leg.n = 2;
+        s.knee = NULL;
+        CHECK_EQ_INT(wm_platform_eval(&s, WM_R(0.0), y, NULL, NULL), WM_EINVAL);
+        CHECK_EQ_INT(wm_platform_advance(&s, &t, WM_R(0.01), WM_R(1e-4), y, work), WM_EINVAL);
+        s.knee = knee;
+        CHECK_EQ_INT(wm_platform_eval(&s, WM_R(INFINITY), y, NULL, NULL), WM_ENONFINITE);
+        CHECK_EQ_INT(wm_platform_init(&s, WM_R(NAN), y), WM_ENONFINITE);
+        CHECK_EQ_INT(wm_platform_init(&s, WM_R(0.0), NULL), WM_EINVAL);
+        CHECK_EQ_INT(wm_platform_advance(&s, &t, WM_R(NAN), WM_R(1e-4), y, work), WM_ENONFINITE);
+        CHECK_EQ_INT(wm_platform_advance(&s, &t, WM_R(0.01), WM_R(0.0), y, work), WM_EDOMAIN);
+        CHECK_EQ_INT(wm_platform_advance(&s, &t, WM_R(0.01), WM_R(1e-4), y, NULL), WM_EINVAL);
+        m.thigh_gear.ratio = WM_R(0.0); /* the design needs a transmission its check passes */
+        CHECK_EQ_INT(wm_platform_design_servos(&m, WM_R(1500.0), WM_R(150.0), WM_R(15.0), WM_R(5.0), WM_R(5.0)),
+                     WM_EDOMAIN);
+        m = wm_platform_default();
+    }
     m.leg.n = 2;
     m.condition = (wm_platform_condition)7;
     CHECK_EQ_INT(wm_platform_check(&m), WM_EDOMAIN);
