@@ -157,8 +157,8 @@ build/libwalkmech_float.so: build/walkmech_ffi.c
 
 # libFuzzer with ASan and UBSan (needs clang and libclang-rt-14-dev): one harness per header
 # (tests/fuzz/fuzz_<header>.c), each run for FUZZ_SECONDS from its seed corpus
-# (tests/fuzz/corpus/<header>, copied into build/fuzz/<header>/corpus so the repository stays
-# clean). An input that runs longer than FUZZ_TIMEOUT s counts as a hang. A finding is written
+# (tests/fuzz/corpus/<header>, copied afresh into build/fuzz/<header>/corpus for every run, so
+# the repository stays clean and a run does not start from the last run's findings). An input that runs longer than FUZZ_TIMEOUT s counts as a hang. A finding is written
 # to build/fuzz/<header>/ and `make fuzz` fails.
 FUZZ_SECONDS ?= 60
 FUZZ_TIMEOUT ?= 10
@@ -169,7 +169,7 @@ FUZZ_FLAGS ?=
 FUZZERS := $(basename $(HEADERS))
 fuzz:
 	@fail=0; for h in $(FUZZERS); do \
-	  mkdir -p build/fuzz/$$h/corpus && cp tests/fuzz/corpus/$$h/* build/fuzz/$$h/corpus/ && \
+	  rm -rf build/fuzz/$$h/corpus && mkdir -p build/fuzz/$$h/corpus && cp tests/fuzz/corpus/$$h/* build/fuzz/$$h/corpus/ && \
 	  $(CLANG) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
 	      tests/fuzz/fuzz_$$h.c -o build/fuzz/fuzz_$$h -lm || exit 1; \
 	  if ./build/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_TIMEOUT) -print_final_stats=1 $(FUZZ_FLAGS) \
