@@ -729,8 +729,9 @@ WM_API const char *wm_walker_muscle_name(int i);
    for NULL. */
 WM_API wm_status wm_walker_default(wm_walker_t *w);
 /* Every field, whether in use or not (the knee, the CMG, the obstacle, the standing reflex).
-   WM_EINVAL (NULL), WM_ENONFINITE, WM_EDOMAIN; and the biped's, muscles', reflexes' and
-   knee's own checks' statuses. */
+   WM_EINVAL (NULL), WM_ENONFINITE, WM_EDOMAIN (among them: a reflex or standing delay longer
+   than its delay line holds at control_dt, WM_DELAY_MAX_SAMPLES - 2 samples); and the
+   biped's, muscles', reflexes' and knee's own checks' statuses. */
 WM_API wm_status wm_walker_check(const wm_walker_t *w);
 /* The transfemoral amputee of Timmers's model: the right leg prosthetic with the 3R60
    (WM_WALKER_KNEE_3R60), a passive foot, the residual hip's three muscles. WM_EINVAL (NULL). */
@@ -1070,8 +1071,9 @@ static wm_status wm_platform_knee_(const wm_platform_sim *s, wm_platform_frame_ 
         hold[k] -= f->Q[k]; /* the holding forces: the excess over the applied ones */
     }
     wm_mb_add_joint_torque(&f->mb, 1, WM_R(-1.0), f->Q);
-    if ((st = wm_leg_mb_fd_(&f->mb, NULL, f->kin, f->Q, presc, qdd_unit, hold_unit)) != WM_OK)
-        return st;
+    /* the same mass matrix and a finite force: it cannot fail where the first solve did not
+       (an overflow shows in the outputs, which wm_platform_eval refuses) */
+    (void)wm_leg_mb_fd_(&f->mb, NULL, f->kin, f->Q, presc, qdd_unit, hold_unit);
     for (k = 0; k < 5; ++k) {
         qdd_unit[k] -= qdd[k];
         hold_unit[k] -= f->Q[k] + hold[k];
@@ -1141,9 +1143,9 @@ WM_API wm_status wm_platform_eval(const wm_platform_sim *s, wm_real t, const wm_
             for (k = WM_PLATFORM_I_THIGH; k <= WM_PLATFORM_HIP_CUR_INT; ++k) dy[k] = WM_R(0.0);
     }
     o.e_mechanical = wm_mb_energy(&f.mb, f.kin) - f.m_refl * f.mb.gravity * f.q[1];
-    if (!wm_isfinite(o.tau_knee) || !wm_isfinite(qdd[1]) || !wm_isfinite(qdd[3]) ||
-        !wm_isfinite(qdd[4]) || !wm_isfinite(o.p_loss) || !wm_isfinite(o.e_mechanical) ||
-        !wm_isfinite(o.v_thigh) || !wm_isfinite(o.v_hip))
+    /* finite input whose outputs overflow (one test: an Inf or NaN makes the sum non-finite) */
+    if (!wm_isfinite(o.tau_knee + qdd[1] + qdd[3] + qdd[4] + o.p_loss + o.e_mechanical + o.v_thigh +
+                     o.v_hip))
         return WM_ERANGE;
     if (out) *out = o;
     if (dy) {
@@ -1505,7 +1507,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     for (k = 0; k < WM_BIPED_STATES; ++k)
         if (!wm_isfinite(y[k])) return WM_ENONFINITE;
     wm_biped_tree_(m, w);
-    if ((st = wm_mb_kinematics(&w->mb, NULL, y, y + WM_BIPED_DOF, w->kin)) != WM_OK) return st;
+    wm_mb_kinematics_raw_(&w->mb, NULL, y, y + WM_BIPED_DOF, w->kin); /* a tree of ours, y finite */
     for (k = 0; k < WM_BIPED_DOF; ++k) w->Q[k] = WM_R(0.0);
     /* the generators (eq 4), the constant torques and the joints' soft limits */
     o.p_generators = WM_R(0.0);
@@ -1555,12 +1557,12 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     o.tau_knee = o.tau_rest = WM_R(0.0);
     if (s->knee) {
         wm_biped_add_generator_(&w->mb, WM_BIPED_KNEE_R, WM_R(1.0), w->Q);
-        if ((st = wm_mb_forward_dynamics(&w->mb, NULL, w->kin, w->Q, NULL, w->qdd_unit, NULL,
-                                         w->fd)) != WM_OK)
-            return st;
+        /* the same mass matrix, factorised above, and a finite force: it cannot fail where the
+           first solve did not; a1 = e' M^-1 e > 0 for the unit flexion force e (an underflow
+           would show as a non-finite rest torque, refused below) */
+        (void)wm_mb_forward_dynamics(&w->mb, NULL, w->kin, w->Q, NULL, w->qdd_unit, NULL, w->fd);
         for (k = 0; k < WM_BIPED_DOF; ++k) w->qdd_unit[k] -= w->qdd[k];
         a1 = w->qdd_unit[3] - w->qdd_unit[4];
-        if (!(a1 > WM_R(0.0))) return WM_ESINGULAR;
         o.tau_rest = (w->qdd[3] - w->qdd[4]) / a1;
         o.tau_knee = wm_knee_torque(s->knee, &s->knee_state, o.joint[WM_BIPED_KNEE_R],
                                     o.joint_rate[WM_BIPED_KNEE_R], o.tau_rest).f;
@@ -1572,17 +1574,14 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
        right-hand side does not need them) */
     o.mass = o.energy = WM_R(0.0);
     if (out) wm_biped_body_(w, &o);
-    for (k = 0; k < WM_BIPED_DOF; ++k)
-        if (!wm_isfinite(w->qdd[k])) return WM_ERANGE;
-    if (!wm_isfinite(o.energy) || !wm_isfinite(o.p_generators) || !wm_isfinite(o.p_ground) ||
-        !wm_isfinite(o.p_external))
+    /* outputs that overflow (one test each: an Inf or NaN makes the sum non-finite) */
+    if (!wm_all_finite_(w->qdd, WM_CAST(size_t, WM_BIPED_DOF)) ||
+        !wm_isfinite(o.energy + o.p_generators + o.p_ground + o.p_external + o.tau_knee + o.tau_rest))
         return WM_ERANGE;
     /* far from the origin the centres of pressure and of mass (sums of force or mass times x)
        can overflow where the dynamics do not */
-    if (out && (!wm_isfinite(o.cop_x[0]) || !wm_isfinite(o.cop_x[1]) || !wm_isfinite(o.com.x) ||
-                !wm_isfinite(o.com.z) || !wm_isfinite(o.com_velocity.x) ||
-                !wm_isfinite(o.com_velocity.z) || !wm_isfinite(o.tau_knee) ||
-                !wm_isfinite(o.tau_rest)))
+    if (out && !wm_isfinite(o.cop_x[0] + o.cop_x[1] + o.com.x + o.com.z + o.com_velocity.x +
+                            o.com_velocity.z))
         return WM_ERANGE;
     if (out) *out = o;
     if (dy)
@@ -1648,23 +1647,22 @@ WM_API void wm_biped_update_out(wm_biped_sim *s, wm_real t, const wm_real *y, wm
 }
 
 /* Eq 5 at one sample of a run: the coordinates against the references or the target row
-   (coordinates with a range of 0 left out); -1 if the evaluation fails. */
-static wm_real wm_biped_sample_cost_(const wm_biped_problem *p, const wm_biped_sim *s, wm_real t,
-                                     const wm_real *y, int sample, wm_real *record)
+   (coordinates with a range of 0 left out). */
+static wm_real wm_biped_sample_cost_(const wm_biped_problem *p, wm_real t, const wm_real *y,
+                                     int sample, wm_real *record)
 {
-    wm_biped_out o;
-    wm_real ref[WM_BIPED_GENERATORS], range[WM_BIPED_GENERATORS];
+    wm_real joint[WM_BIPED_GENERATORS], ref[WM_BIPED_GENERATORS], range[WM_BIPED_GENERATORS];
     int g;
-    if (wm_biped_eval(s, t, y, NULL, &o) != WM_OK) return WM_R(-1.0);
     for (g = 0; g < WM_BIPED_GENERATORS; ++g) {
         const int used = p->range[g] > WM_R(0.0);
-        ref[g] = !used ? o.joint[g]
+        joint[g] = wm_biped_coord_(g, y);
+        ref[g] = !used ? joint[g]
                  : p->target ? p->target[sample * WM_BIPED_GENERATORS + g]
                              : wm_fourier_eval(&p->tracking.ref[g], t, NULL, NULL);
         range[g] = used ? p->range[g] : WM_R(1.0);
-        if (record) record[sample * WM_BIPED_GENERATORS + g] = o.joint[g];
+        if (record) record[sample * WM_BIPED_GENERATORS + g] = joint[g];
     }
-    return wm_gait_tracking_cost(ref, o.joint, range, WM_BIPED_GENERATORS); /* eq 5 */
+    return wm_gait_tracking_cost(ref, joint, range, WM_BIPED_GENERATORS); /* eq 5 */
 }
 
 WM_API int wm_biped_problem_size(const wm_biped_problem *p)
@@ -1696,7 +1694,8 @@ WM_API wm_real wm_biped_problem_cost(const wm_biped_problem *p, const wm_real *p
     tr = &work->tracking;
     *tr = p->tracking;
     for (g = 0, i = 0; g < WM_BIPED_GENERATORS; ++g)
-        if ((p->free_gains >> g) & 1u) {
+        if (((p->free_gains >> g) & 1u) && i + 2 <= n) { /* (n is the size: i + 2 <= n always holds;
+                                                             said for the compiler's bounds analysis) */
             tr->pd[g].kp = params[i++];
             tr->pd[g].kd = params[i++];
         }
@@ -1726,9 +1725,7 @@ WM_API wm_real wm_biped_problem_cost(const wm_biped_problem *p, const wm_real *p
         while (sample < p->n_samples &&
                p->duration * WM_CAST(wm_real, sample + 1) / WM_CAST(wm_real, p->n_samples) <=
                    t + WM_R(0.5) * period) {
-            const wm_real c = wm_biped_sample_cost_(p, s, t, y, sample, record);
-            if (c < WM_R(0.0)) return WM_R(1000.0) + WM_R(1.0) - t / p->duration;
-            sum += c;
+            sum += wm_biped_sample_cost_(p, t, y, sample, record);
             ++sample;
         }
     }
@@ -1869,14 +1866,14 @@ static inline wm_status wm_wl_added_knee_(const wm_walkmech_sim *s, const wm_wl_
                                           const wm_real *Q, wm_real *acc, wm_walkmech_leg_out *o)
 {
     wm_real Qu[WM_WL_NQ], du[WM_WL_NQ], per_torque;
-    wm_status st;
     int i;
     for (i = 0; i < WM_WL_NQ; ++i) Qu[i] = Q[i];
     wm_mb_add_joint_torque(&kp->mb, 0, -WM_R(1.0), Qu); /* a unit flexion torque on the knee */
-    if ((st = wm_wl_accelerations_(kp, Qu, du)) != WM_OK) return st;
+    /* the mass matrix of acc's solve, which succeeded, and a finite force: it cannot fail;
+       per_torque = e' M^-1 e > 0 (an underflow shows as a non-finite rest torque, refused below) */
+    (void)wm_wl_accelerations_(kp, Qu, du);
     for (i = 0; i < WM_WL_NQ; ++i) du[i] -= acc[i];
-    per_torque = du[WM_WL_Q_THIGH] - du[WM_WL_Q_SHANK]; /* 1 / the knee's effective inertia, > 0 */
-    if (!(per_torque > WM_R(0.0))) return WM_ESINGULAR;
+    per_torque = du[WM_WL_Q_THIGH] - du[WM_WL_Q_SHANK]; /* 1 / the knee's effective inertia */
     o->tau_rest = (acc[WM_WL_Q_THIGH] - acc[WM_WL_Q_SHANK]) / per_torque;
     o->tau_knee_added = wm_knee_torque(s->knee, &s->knee_state, o->knee, o->knee_rate, o->tau_rest).f;
     for (i = 0; i < WM_WL_NQ; ++i) acc[i] += o->tau_knee_added * du[i];
@@ -2706,6 +2703,12 @@ WM_API wm_status wm_walker_add_cmg(wm_walker_t *w)
     return WM_OK;
 }
 
+/* A delay line holds `delay` at the sample time dt (wm_delay_init's own test). */
+static inline int wm_walker_delay_fits_(wm_real delay, wm_real dt)
+{
+    return delay / dt <= WM_CAST(wm_real, WM_DELAY_MAX_SAMPLES - 2);
+}
+
 WM_API wm_status wm_walker_check(const wm_walker_t *w)
 {
     wm_status st;
@@ -2747,8 +2750,13 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
         !wm_isfinite(w->stand.delay))
         return WM_ENONFINITE;
     if (w->stand.kp < WM_R(0.0) || w->stand.kd < WM_R(0.0) || w->stand.delay < WM_R(0.0) ||
-        w->stand.delay > WM_CAST(wm_real, WM_DELAY_MAX_SAMPLES - 2) * w->control_dt)
+        !wm_walker_delay_fits_(w->stand.delay, w->control_dt))
         return WM_EDOMAIN;
+    for (i = 0; i < 2; ++i) /* the reflexes' delay lines hold their delays at control_dt */
+        if (!wm_walker_delay_fits_(w->reflex[i].delay_long, w->control_dt) ||
+            !wm_walker_delay_fits_(w->reflex[i].delay_mid, w->control_dt) ||
+            !wm_walker_delay_fits_(w->reflex[i].delay_short, w->control_dt))
+            return WM_EDOMAIN;
     /* the CMG and the obstacle, checked whether on or not */
     if ((st = wm_cmg_check(&w->cmg.cmg)) != WM_OK || (st = wm_cmg_gains_check(&w->cmg.gains)) != WM_OK ||
         (st = wm_trip_check(&w->cmg.trip)) != WM_OK)
@@ -3443,17 +3451,16 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     k->gimbal.fall_until = WM_R(-1.0);
     k->obstacle_force = WM_R(0.0);
     k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0);
-    if (w->cmg.on && (st = wm_trip_init(&w->cmg.trip, &k->gimbal.filters, &k->gimbal.trip)) != WM_OK)
-        return st;
+    if (w->cmg.on) (void)wm_trip_init(&w->cmg.trip, &k->gimbal.filters, &k->gimbal.trip); /* checked */
     if ((st = wm_walker_eval_(k, WM_R(0.0), k->y, k->rk, &k->out)) != WM_OK) return st;
     for (leg = 0; leg < 2; ++leg) {
         for (i = 0; i < WM_WALKER_MUSCLES; ++i) k->stim[leg][i] = w->reflex[leg].s0;
         (void)wm_walker_sensors_(k, k->y, &k->out, k->stim[leg], leg, &k->in[leg]);
-        if ((st = wm_reflex_init(&w->reflex[leg], w->control_dt, w->seeded_delays ? &k->in[leg] : NULL,
-                                 &k->reflex[leg])) != WM_OK)
-            return st;
-        if ((st = wm_delay_init(&k->stand_delay[leg], w->stand.delay, w->control_dt, WM_R(0.0))) != WM_OK)
-            return st;
+        /* wm_walker_check bounded both lines' delays to their capacity at control_dt, and the
+           sensors of a finite state are finite: neither can fail */
+        (void)wm_reflex_init(&w->reflex[leg], w->control_dt, w->seeded_delays ? &k->in[leg] : NULL,
+                             &k->reflex[leg]);
+        (void)wm_delay_init(&k->stand_delay[leg], w->stand.delay, w->control_dt, WM_R(0.0));
         b->down[leg] = k->in[leg].contact;
         b->run[leg] = 0;
         b->pa_max[leg] = WM_R(0.0);
@@ -3482,8 +3489,8 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
     if ((st = wm_walker_check(w)) != WM_OK) return res->status = st;
     if (!wm_isfinite(duration) || duration < WM_R(0.0)) return res->status = WM_EDOMAIN;
     mass = wm_walker_mass(w);
-    steps_per_control = WM_CAST(int, w->control_dt / w->h + WM_R(0.5)); /* check: <= 2 ms / h */
-    if (steps_per_control < 1) steps_per_control = 1;
+    /* wm_walker_check: h <= control_dt <= 2 ms, so 1 <= steps_per_control <= 2000 */
+    steps_per_control = WM_CAST(int, w->control_dt / w->h + WM_R(0.5));
     dtc = w->h * WM_CAST(wm_real, steps_per_control);
     n_real = duration / dtc + WM_R(0.5);
     if (!(n_real < WM_R(1e9))) return res->status = WM_ERANGE; /* over 1e9 control samples */

@@ -258,6 +258,12 @@ static void test_servo(void)
     CHECK_NEAR(r.c.current.limit, 48.0, 0.0);
     CHECK_EQ_INT(wm_servo_design(&r.m, r.ratio, r.torque_per_amp, r.inertia, (wm_real)wv, (wm_real)wv,
                                  (wm_real)wp, WM_R(50.0), &r.c), WM_EDOMAIN);
+    {   /* no current to give: refused, the design left as it was */
+        wm_servo_t before = r.c;
+        CHECK_EQ_INT(wm_servo_design(&r.m, r.ratio, r.torque_per_amp, r.inertia, (wm_real)wc, (wm_real)wv,
+                                     (wm_real)wp, WM_R(0.0), &r.c), WM_EDOMAIN);
+        CHECK(!memcmp(&before, &r.c, sizeof before));
+    }
     CHECK_EQ_INT(wm_servo_check(&r.c), WM_OK);
 
     SECTION("servo current loop step");
@@ -320,6 +326,15 @@ static void test_servo(void)
         o2 = wm_servo_step(&r.c, &st, &in, WM_R(1e-3));
         CHECK_NEAR(o2.voltage, 0.0, 0.0);
         CHECK_NEAR(st.velocity.integral, 1e-3 * (double)o1.d_velocity_integral, TOL(1e-15, 1e-9));
+        /* a state whose integrals are NaN (a corrupted controller): each restarts from 0,
+           and the step is the fresh controller's */
+        in.qd = WM_R(0.2);
+        st.velocity.integral = WM_R(NAN);
+        st.current.integral = WM_R(INFINITY);
+        o2 = wm_servo_step(&r.c, &st, &in, WM_R(1e-3));
+        CHECK_NEAR(o2.voltage, o1.voltage, 0.0);
+        CHECK_NEAR(st.velocity.integral, 1e-3 * (double)o1.d_velocity_integral, TOL(1e-15, 1e-9));
+        CHECK_NEAR(st.current.integral, 1e-3 * (double)o1.d_current_integral, TOL(1e-15, 1e-9));
     }
 }
 

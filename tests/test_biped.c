@@ -374,6 +374,26 @@ static void test_cost_and_statuses(void)
    check refuses 1001, a run that falls 1000 + the share it did not run. */
 static wm_biped_run_work problem_work;
 static wm_real problem_record[20 * WM_BIPED_GENERATORS];
+/* A problem of standing 0.2 s on PD gains 300 / 30, every coordinate on zero references,
+   the left hip's kp and kd the parameters. */
+static void problem_init(wm_biped_problem *p, const wm_biped_t *m)
+{
+    int g;
+    memset(p, 0, sizeof *p);
+    p->model = m;
+    CHECK_EQ_INT(wm_biped_tracking_default(&p->tracking), WM_OK);
+    for (g = 0; g < WM_BIPED_GENERATORS; ++g) {
+        p->tracking.pd[g].kp = WM_R(300.0);
+        p->tracking.pd[g].kd = WM_R(30.0);
+        p->range[g] = WM_R(1.0);
+    }
+    CHECK_EQ_INT(wm_biped_stand(m, WM_R(0.0), p->y0), WM_OK);
+    p->duration = WM_R(0.2);
+    p->h = WM_R(1e-4);
+    p->n_samples = 20;
+    p->free_gains = 1u << 3;
+}
+
 static void test_problem(void)
 {
     static wm_biped_problem p;
@@ -383,19 +403,7 @@ static void test_problem(void)
     double c;
     int g;
     SECTION("biped problem: the cost of a run against its own recording, and its refusals");
-    memset(&p, 0, sizeof p);
-    p.model = &m;
-    CHECK_EQ_INT(wm_biped_tracking_default(&p.tracking), WM_OK);
-    for (g = 0; g < WM_BIPED_GENERATORS; ++g) {
-        p.tracking.pd[g].kp = WM_R(300.0);
-        p.tracking.pd[g].kd = WM_R(30.0);
-        p.range[g] = WM_R(1.0);
-    }
-    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), p.y0), WM_OK);
-    p.duration = WM_R(0.2);
-    p.h = WM_R(1e-4);
-    p.n_samples = 20;
-    p.free_gains = 1u << 3; /* the left hip's kp and kd are the parameters */
+    problem_init(&p, &m);
     CHECK_EQ_INT(wm_biped_problem_size(&p), 2);
     CHECK_EQ_INT(wm_biped_problem_size(NULL), -1);
     c = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, problem_record);
@@ -429,6 +437,97 @@ static void test_problem(void)
     params[0] = params[1] = WM_R(0.0);
     c = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, NULL);
     CHECK(c > 1000.0 && c < 1001.0);
+}
+
+#ifdef WM_FLOAT
+#define BIG_RATE WM_R(1e15)    /* its square (1e30) is finite, a step's acceleration is not */
+#define OVERFLOW_X WM_R(3e38)
+#define HIGH WM_R(1e36)        /* 80 kg g HIGH overflows */
+#else
+#define BIG_RATE WM_R(1e120)
+#define OVERFLOW_X WM_R(1.7e308)
+#define HIGH WM_R(1e306)
+#endif
+
+/* The error paths of the evaluation and of the tuning problem, reached from outside: a model
+   the evaluation does not check, rates and heights whose outputs overflow (WM_ERANGE, never a
+   NaN), each refusal of the problem and a first step that cannot be taken. */
+static wm_biped_problem problem;
+static void test_error_paths(void)
+{
+    wm_biped_t m = wm_biped_default();
+    const wm_knee_t knee = wm_knee_default(WM_KNEE_SPRING);
+    wm_biped_sim s = make_sim(&m, NULL);
+    wm_biped_out o;
+    wm_real y[WM_BIPED_STATES], dy[WM_BIPED_STATES], params[2] = {WM_R(300.0), WM_R(30.0)};
+    double c;
+    SECTION("biped: the statuses of its evaluation and of its tuning problem");
+    s.knee = &knee;
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[1] -= WM_R(0.002); /* 2 mm into the ground */
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK(o.tau_rest == o.tau_rest && o.contacts[0] > 0);
+    /* a foot without mass or inertia (the evaluation checks the structure, not the numbers):
+       the mass matrix is singular */
+    m.foot[0].mass = m.foot[0].inertia = WM_R(0.0);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_ESINGULAR);
+    m = wm_biped_default();
+    /* rates that overflow the accelerations, the energy and the powers */
+    y[WM_BIPED_DOF + 4] = BIG_RATE * BIG_RATE;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_ERANGE);
+    y[WM_BIPED_DOF + 4] = WM_R(0.0);
+    /* far from the origin the centres of pressure and of mass overflow where the dynamics do
+       not: WM_ERANGE with outputs asked for, the right-hand side alone still computes */
+    CHECK_EQ_INT(wm_biped_stand(&m, OVERFLOW_X / WM_R(4.0), y), WM_OK);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_ERANGE);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_OK);
+    /* high above the ground the potential energy m g z overflows where nothing else does */
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[1] = HIGH;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_OK);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_ERANGE);
+    /* a rough terrain with a NaN height */
+    {
+        const wm_real heights[2] = {WM_R(0.01), WM_R(NAN)};
+        m.terrain = heights;
+        m.terrain_n = 2;
+        m.terrain_tile = WM_R(0.1);
+        CHECK_EQ_INT(wm_biped_check(&m), WM_ENONFINITE);
+        m = wm_biped_default();
+    }
+
+    /* the tuning problem: each refusal -1, a run that cannot be integrated 1001 */
+    problem_init(&problem, &m);
+    problem.range[2] = WM_R(0.0); /* the right ankle left out */
+    problem.duration = WM_R(0.05);
+    problem.n_samples = 5;
+    c = (double)wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL);
+    CHECK(c >= 0.0 && c < 0.01);
+    problem.knee = &knee; /* a knee of the interface on the right leg: a cost as well */
+    c = (double)wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL);
+    CHECK(c >= 0.0 && c < 1000.0);
+    problem.knee = NULL;
+    m.hat.mass = WM_R(NAN);
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), -1.0, 0.0);
+    m = wm_biped_default();
+    problem.tracking.pd[0].kp = WM_R(NAN);
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), -1.0, 0.0);
+    problem.tracking.pd[0].kp = WM_R(300.0);
+    problem.h = WM_R(NAN);
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), -1.0, 0.0);
+    problem.h = WM_R(0.0);
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), -1.0, 0.0);
+    problem.h = WM_R(1e-4);
+    problem.duration = WM_R(0.0);
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), -1.0, 0.0);
+    /* shorter than half a discrete period: one period, every sample in it */
+    problem.duration = WM_R(2e-4);
+    c = (double)wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL);
+    CHECK(c >= 0.0 && c < 0.01);
+    problem.duration = WM_R(0.05);
+    /* an initial state whose rates overflow the first step: the run fails at t = 0 */
+    problem.y0[WM_BIPED_DOF + 4] = BIG_RATE;
+    CHECK_NEAR(wm_biped_problem_cost(&problem, params, 2, &problem_work, NULL), 1001.0, 0.0);
 }
 
 /* Geyer & Herr 2010's two-state tangential law (WM_BIPED_FRICTION_GEYER) by hand: the body
@@ -515,5 +614,6 @@ int main(void)
     test_cost_and_statuses();
     test_geyer_friction();
     test_problem();
+    test_error_paths();
     return CHECK_DONE();
 }

@@ -178,6 +178,9 @@ static void test_double_support_and_swing(void)
         bad = wm_reflex_default();
         bad.delay_long = WM_R(1.0); /* 1000 samples: longer than the buffer */
         CHECK_EQ_INT(wm_reflex_init(&bad, WM_R(0.001), &in, &s), WM_EDOMAIN);
+        bad = wm_reflex_default();
+        bad.g_sol = WM_R(NAN); /* the init checks the reflex first */
+        CHECK_EQ_INT(wm_reflex_init(&bad, WM_R(0.001), &in, &s), WM_ENONFINITE);
     }
 }
 
