@@ -42,4 +42,16 @@ for h in $HEADERS; do
                    bt ? 100 * bv / bt : 100, lv, lt, lt ? 100 * lv / lt : 100;
             printf "TOTAL %d %d\n", bv, bt > "/dev/stderr" }' 2>>totals.txt
 done
+# every untaken branch, a line each (header, line, how many of its branches, the source) in
+# uncovered.txt: docs/coverage.md gives the reason of each
+for h in $HEADERS; do
+    cat ./*"##$h.gcov" 2>/dev/null | awk -v h="$h" '
+        /^ *(-|#####|=====|[0-9]+\*?):/ {
+            split($0, f, ":"); ln = f[2] + 0; t = $0; sub(/^[^:]*:[^:]*:/, "", t); src[ln] = t;
+            bi = 0; next }
+        /^branch/ { key = ln ":" bi++; br[key] = 1; if ($3 == "taken" && $4 + 0 > 0) bhit[key] = 1 }
+        END { for (k in br) if (!(k in bhit)) { split(k, a, ":"); miss[a[1]]++ }
+              for (l in miss) printf "%s:%d %d %s\n", h, l, miss[l], src[l] }' | sort -t: -k2 -n
+done >uncovered.txt
 awk '{v += $2; t += $3} END {printf "branch_coverage_pct = %.2f %%\n", t ? 100 * v / t : 100}' totals.txt
+echo "untaken branches: $dir/uncovered.txt"
