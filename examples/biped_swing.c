@@ -23,6 +23,7 @@
 #include "bodies.h"
 #include "winter.h"
 #include "cli.h"
+#include "view.h"
 
 #define N_SAMPLES 40
 static const char *names[3] = {"slow", "natural", "fast"};
@@ -163,8 +164,9 @@ static double rmse(const wm_biped_problem *p, const wm_real *record, int g)
 }
 
 /* The natural cadence's all-driven swing again, step by step, drawn every 40 ms as a stick
-   figure (the HAT, both legs from hip to toe: blocks of rows for gnuplot) into `stick`. */
-static int stick_figure(const wm_biped_problem *p, FILE *stick)
+   figure (the HAT, both legs from hip to toe: blocks of rows for gnuplot) into `stick`, and
+   every 5 ms into `view` (examples/view/view.py's page and filmstrip). */
+static int stick_figure(const wm_biped_problem *p, FILE *stick, FILE *view)
 {
     static wm_biped_work w;
     static wm_real rk[WM_RK4_WORK_LEN(WM_BIPED_STATES)];
@@ -180,7 +182,14 @@ static int stick_figure(const wm_biped_problem *p, FILE *stick)
     s.work = &w;
     for (k = 0; k < WM_BIPED_STATES; ++k) y[k] = p->y0[k];
     r = wm_rk4_make(WM_BIPED_STATES, wm_biped_rhs, &s, rk);
+    view_biped_header(view, "Toronto biped: the all-driven swing at Winter's natural cadence "
+                            "(the prosthetic leg on the right)", p->model, "R", 0);
     for (k = 0; ; ++k) {
+        if (k % 5 == 0 && view) { /* every 5 ms: the view's frame */
+            wm_biped_out o;
+            if (wm_biped_eval(&s, t, y, NULL, &o) != WM_OK) return 1;
+            view_biped_row(view, (double)t, w.kin, p->model, &o);
+        }
         if (k % 40 == 0) { /* every 40 ms: the figure from the kinematics of an evaluation */
             wm_biped_out o;
             if (wm_biped_eval(&s, t, y, NULL, &o) != WM_OK) return 1;
@@ -201,6 +210,12 @@ static int stick_figure(const wm_biped_problem *p, FILE *stick)
             wm_biped_update(&s, t, y);
         }
     }
+    if (view) { /* the run starts at the right toe-off and ends at its heel strike: its stride
+                   began period - duration before the run */
+        const double period = 120.0 / cadences[1];
+        fprintf(view, "# events: touchdown R %.4f %.4f\n# events: toe-off R 0\n",
+                (double)p->duration - period, (double)p->duration);
+    }
     return 0;
 }
 
@@ -216,7 +231,7 @@ static const char usage[] =
     "usage: biped_swing [out.csv [gains.txt]]\n"
     "  the biped swinging the All-Terrain knee at Winter's three cadences; gains.txt: the servo\n"
     "  gains and knee settings (default data/biped_gains.txt); beside out.csv: out_joints.csv,\n"
-    "  out_stick.csv\n";
+    "  out_stick.csv, out_view.csv (examples/view/view.py)\n";
 
 int main(int argc, char **argv)
 {
@@ -226,7 +241,7 @@ int main(int argc, char **argv)
     const char *pos[2];
     static wm_real knee_rec[4][N_SAMPLES];
     /* beside the output: <out>_joints.csv (every joint against its reference), <out>_stick.csv */
-    FILE *csv, *joints_csv, *stick;
+    FILE *csv, *joints_csv, *stick, *view;
     const char *path;
     int i, r;
     clock_t wall = clock();
@@ -241,6 +256,7 @@ int main(int argc, char **argv)
     csv = cli_open_out(pos[0]);
     joints_csv = sibling_out(pos[0], "_joints");
     stick = sibling_out(pos[0], "_stick");
+    view = sibling_out(pos[0], "_view");
     if (joints_csv) fprintf(joints_csv, "cadence,t_s,joint,ref_deg,sim_deg\n");
     if (csv) fprintf(csv, "cadence,t_s,knee_ref_deg,knee_driven_deg,knee_atk_deg,knee_atk_tuned_deg,knee_atk_one_setting_deg\n");
     if (read_params(path, &prm) != 0) return 1;
@@ -259,7 +275,7 @@ int main(int argc, char **argv)
                         (double)wm_fourier_eval(&p.tracking.ref[g], t, NULL, NULL) / 0.017453292519943295,
                         (double)record[i * WM_BIPED_GENERATORS + g] / 0.017453292519943295);
             }
-        if (stick && c == 1 && stick_figure(&p, stick) != 0) return 1;
+        if (stick && c == 1 && stick_figure(&p, stick, view) != 0) return 1;
         joints[c] = 0.0;
         for (g = 0; g < 6; ++g)
             if (rmse(&p, record, g) > joints[c]) joints[c] = rmse(&p, record, g);
@@ -290,6 +306,7 @@ int main(int argc, char **argv)
     cli_close_out(csv, pos[0]);
     cli_close_out(joints_csv, "the _joints.csv beside it");
     cli_close_out(stick, "the _stick.csv beside it");
+    cli_close_out(view, "the _view.csv beside it");
     printf("%8s %16s %14s %12s %14s\n", "cadence", "joints RMSE max", "ATK 11 kN/m", "ATK tuned",
            "one setting");
     for (c = 0; c < 3; ++c)

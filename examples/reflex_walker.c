@@ -39,6 +39,7 @@
 #include "walker_params.h"
 #include "winter.h"
 #include "cli.h"
+#include "view.h"
 
 static wm_walker_work work;
 static wm_walker_result result;
@@ -101,7 +102,7 @@ static int serve_costs(const wm_walker_t *base, double duration, int by_distance
 }
 
 typedef struct log_ctx {
-    FILE *csv;
+    FILE *csv, *view; /* the CSV, and its _view.csv for examples/view/view.py */
     int n;
     double peak[2]; /* each foot's largest vertical force since the last CSV row, BW */
 } log_ctx;
@@ -157,6 +158,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
         }
         fprintf(c->csv, ",%.4f,%.4f\n", c->peak[0], c->peak[1]);
         c->peak[0] = c->peak[1] = 0.0;
+        view_biped_row(c->view, (double)t, work.eval.kin, &work.model->body, o);
     }
     ++c->n;
 }
@@ -340,14 +342,15 @@ static double trip_simulated; /* the simulated time of every run of the study, s
 static int trip_n;
 
 typedef struct trip_ctx {
-    FILE *csv;
+    FILE *csv, *view; /* the CSV, and its _view.csv for examples/view/view.py */
+    int n;
 } trip_ctx;
 
 /* The left ball's path (to place the obstacle) and, with a CSV, the gimbal each sample. */
 static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
                          const wm_real stim[2][WM_WALKER_MUSCLES])
 {
-    const trip_ctx *c = (const trip_ctx *)ctx;
+    trip_ctx *c = (trip_ctx *)ctx;
     const wm_walker_gimbal *g = &work.gimbal;
     const wm_vec2 ball = wm_mb_point(work.eval.kin, 6, work.model->body.contact[1], NULL);
     (void)stim;
@@ -367,6 +370,17 @@ static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_
                 g->trip.detected ? 2.0 * H * fabs(sin(0.5 * (double)(g->gamma - g->gamma_detect))) : 0.0,
                 (double)work.obstacle_force);
     }
+    if (c->view && c->n % 5 == 0) view_biped_row(c->view, (double)t, work.eval.kin, &work.model->body, o);
+    ++c->n;
+}
+
+/* The gait events of a run, at the end of its view CSV. */
+static void view_run_events(FILE *f, const wm_walker_result *r)
+{
+    view_events(f, "touchdown", "R", r->td[0], r->n_td[0]);
+    view_events(f, "touchdown", "L", r->td[1], r->n_td[1]);
+    view_events(f, "toe-off", "R", r->lo[0], r->n_lo[0]);
+    view_events(f, "toe-off", "L", r->lo[1], r->n_lo[1]);
 }
 
 /* One run with the obstacle (fall control on or off); prints its line; 1 if it walked on. */
@@ -374,14 +388,22 @@ static int trip_run(const wm_walker_t *base, double duration, int fall_control, 
                     const char *label)
 {
     wm_walker_t w = *base;
-    trip_ctx c = {NULL};
+    trip_ctx c = {NULL, NULL, 0};
     w.cmg.fall_control = fall_control;
     if ((c.csv = cli_open_out(csv_path)) != NULL)
         fprintf(c.csv, "t,x,z,trunk_deg,gamma_deg,gamma_dot,tau_gm,tau_ap,mode,fz_R,fz_L,fx_R,fx_L,"
                        "trip_mag,dH,obstacle_N\n");
+    if ((c.view = sibling_out(csv_path, "_view")) != NULL) {
+        view_biped_header(c.view, "reflex walker: the amputee with the CMG, tripped (fall control on)",
+                          &w.body, "R", 1);
+        fprintf(c.view, "# obstacle: %.4f %.4f %.4f\n", (double)w.obstacle.x, (double)w.obstacle.width,
+                (double)w.obstacle.height);
+    }
     trip_n = 0;
     (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, trip_observe, &c);
     cli_close_out(c.csv, csv_path);
+    view_run_events(c.view, &result);
+    cli_close_out(c.view, "the _view.csv beside the output");
     trip_simulated += (double)result.t_end;
     printf("  %-22s collision %6.3f s  detected %6.3f s  %s at %6.3f s (hips at %.3f m, trunk %.0f deg)  "
            "|tau_AP| %5.2f N m  |dH| %5.3f N m s  |tau_GM| %5.2f N m\n",
@@ -400,7 +422,7 @@ static double trip_clear = 0.03; /* the box's top over the ball's height then, m
 static int place_obstacle(wm_walker_t *w, double t_trip, double phase)
 {
     wm_walker_t probe = *w;
-    trip_ctx c = {NULL};
+    trip_ctx c = {NULL, NULL, 0};
     int i, n;
     probe.obstacle.height = WM_R(0.0);
     trip_n = 0;
@@ -511,7 +533,7 @@ int main(int argc, char **argv)
     int trip_scan = 0;
     double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0;
     int y_right = 0;
-    log_ctx lc = {NULL, 0, {0.0, 0.0}};
+    log_ctx lc = {NULL, NULL, 0, {0.0, 0.0}};
     clock_t c0;
     (void)wm_walker_default(&w);
     for (i = 1; i < argc; ++i) {
@@ -603,10 +625,24 @@ int main(int argc, char **argv)
     }
     set_terrain(&w, terrain_k);
     if (terrain_k) printf("terrain: rough %d (1 cm, flat for 10 m)\n", terrain_k);
+    if ((lc.view = sibling_out(csv_path, "_view")) != NULL) { /* for examples/view/view.py */
+        char title[256];
+        snprintf(title, sizeof title, "reflex walker%s: %s%s%s", amputee ? ", amputee" : "",
+                 params ? params : table1 ? "Geyer & Herr 2010's Table 1 set" : "Geyer's published set",
+                 cmg ? ", with the CMG" : "", terrain_k ? ", rough terrain" : "");
+        view_biped_header(lc.view, title, &w.body, amputee ? "R" : NULL, cmg);
+        if (w.body.terrain) {
+            fprintf(lc.view, "# terrain: %.4f %.4f", (double)w.body.terrain_flat, (double)w.body.terrain_tile);
+            for (i = 0; i < w.body.terrain_n; ++i) fprintf(lc.view, " %.5f", (double)w.body.terrain[i]);
+            fprintf(lc.view, "\n");
+        }
+    }
     c0 = clock();
     (void)wm_walker_run(&w, NULL, (wm_real)duration, &work, &result, observe, &lc);
     wall = (double)(clock() - c0) / CLOCKS_PER_SEC;
     cli_close_out(lc.csv, csv_path);
+    view_run_events(lc.view, &result);
+    cli_close_out(lc.view, "the _view.csv beside the output");
     gait_summary(&result, gait);
     strides = csv_path ? stride_average(&result, csv_path) : 0;
     mass = (double)wm_walker_mass(&w);

@@ -162,8 +162,26 @@ typedef struct platform_result {
     int ok;
 } platform_result;
 
+/* One frame of the platform for examples/view/view.py: the carriage, hip, knee and foot, the
+   stance load at its point, the thigh and knee angles. */
+static void view_row(FILE *view, const wm_platform_t *pm, double t, double pct, const wm_real *y,
+                     const wm_platform_out *o)
+{
+    wm_hip_t hip;
+    const wm_real q[2] = {y[WM_PLATFORM_THIGH], y[WM_PLATFORM_SHANK]};
+    wm_vec2 knee, foot;
+    hip.p = wm_vec2_make(WM_R(0.0), o->hip_z);
+    hip.v = hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    knee = wm_leg_joint(&pm->leg, &hip, q, 1);
+    foot = wm_leg_joint(&pm->leg, &hip, q, 2);
+    fprintf(view, "%.5f,%.2f,0,%.4f,0,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,0,%.2f,%.3f,%.3f\n", t, pct,
+            (double)o->hip_z + 0.25, (double)o->hip_z, (double)knee.x, (double)knee.z, (double)foot.x,
+            (double)foot.z, (double)o->load_point.x, (double)o->load_point.z, (double)o->load_force,
+            (double)(o->thigh / WM_DEG), (double)(o->kappa / WM_DEG));
+}
+
 static platform_result simulate_platform(const wm_platform_t *pm, const wm_knee_t *knee, int strides,
-                                         FILE *csv)
+                                         FILE *csv, FILE *view)
 {
     platform_result r;
     static wm_real work[WM_RK4_WORK_LEN(WM_PLATFORM_STATES)];
@@ -212,6 +230,8 @@ static platform_result simulate_platform(const wm_platform_t *pm, const wm_knee_
                     (double)(o.thigh / WM_DEG), (double)(o.thigh_ref / WM_DEG), (double)o.hip_z,
                     (double)o.hip_z_ref, (double)(o.kappa / WM_DEG), (double)o.i_thigh, (double)o.i_hip,
                     (double)o.v_thigh, (double)o.v_hip);
+        if (view && i % 5 == 0)
+            view_row(view, pm, (double)(t - t_last), 100.0 * (double)((t - t_last) / period), y, &o);
         if ((i - 1000 * (strides - 1)) % 20 == 0 && next < N_GRID) {
             r.knee[next] = (double)(o.kappa / WM_DEG);
             r.thigh[next] = (double)(o.thigh / WM_DEG);
@@ -240,7 +260,7 @@ static int run_actuated(const wm_swing_leg_t *p, const wm_knee_t *knee, knee_mod
     wm_real rk[N_GRID], sk[N_GRID], rt[N_GRID], st[N_GRID];
     wm_error_stats ek, et;
     double mae_knee[3], mae_thigh[3], hip_err[3];
-    FILE *csv = NULL;
+    FILE *csv = NULL, *view = NULL;
     int c, i;
     pm = wm_platform_default();
     pm.leg = p->leg;
@@ -257,10 +277,22 @@ static int run_actuated(const wm_swing_leg_t *p, const wm_knee_t *knee, knee_mod
         if (c == 0 && (csv = sibling_out(out, "_actuated")) != NULL)
             fprintf(csv, "t_s,thigh_deg,thigh_ref_deg,hip_z_m,hip_z_ref_m,knee_flexion_deg,"
                          "i_thigh_A,i_hip_A,v_thigh_V,v_hip_V\n");
-        r[c] = simulate_platform(&pm, knee, 3, csv);
+        if (c == 0 && (view = sibling_out(out, "_view")) != NULL)
+            fprintf(view, "# walkmech view\n# title: Haider's test platform, FORCE: the motors drive the thigh "
+                          "and the carriage, the last of 3 strides\n# points: carriage hip knee foot\n"
+                          "# segments: carriage-hip hip-knee knee-foot\n# trunk: carriage\n"
+                          "# prosthetic: knee foot\n# prosthetic_side: R\n# centre: hip\n# ground: none\n"
+                          "# weight: 784.8\n# forces: load@load\n# joints: hip_R knee_R\n"
+                          "t,pct_stride,carriage_x,carriage_z,hip_x,hip_z,knee_x,knee_z,foot_x,foot_z,"
+                          "load_x,load_z,Fload_x,Fload_z,hip_R,knee_R\n");
+        r[c] = simulate_platform(&pm, knee, 3, csv, view);
         if (csv) {
             cli_close_out(csv, "the _actuated.csv beside the output");
             csv = NULL;
+        }
+        if (view) {
+            cli_close_out(view, "the _view.csv beside the output");
+            view = NULL;
         }
         if (!r[c].ok) {
             printf("%s: simulation failed\n", names[c]);
@@ -297,7 +329,7 @@ static int run_actuated(const wm_swing_leg_t *p, const wm_knee_t *knee, knee_mod
     /* the same FORCE run with the servos' feedback alone (no inverse-dynamics feed-forward) */
     pm.condition = WM_PLATFORM_FORCE;
     pm.feed_forward = 0;
-    r[1] = simulate_platform(&pm, knee, 3, NULL);
+    r[1] = simulate_platform(&pm, knee, 3, NULL, NULL);
     if (!r[1].ok) return 1;
     for (i = 0; i < N_GRID; ++i) st[i] = (wm_real)r[1].thigh[i];
     (void)wm_gait_error(rt, st, N_GRID, &et);

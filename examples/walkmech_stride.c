@@ -46,6 +46,40 @@ static wm_real fmax_(wm_real a, wm_real b) { return a > b ? a : b; }
 static wm_real fmin_(wm_real a, wm_real b) { return a < b ? a : b; }
 
 static double simulated_s; /* the simulated time of every run, s (the summary's last line) */
+static FILE *view;         /* the stride's frames for examples/view/view.py (out_view.csv) */
+
+/* One frame of the device for the view: the hip, knee, ankle, the heel's and toe's lowest
+   points, C2's two ends (its top on the thigh, the slider on the foot's rail), the ground's
+   force at its centre of pressure on the ground. */
+static void view_row(const wm_walkmech_leg_t *m, double t, double pct, const wm_real *y,
+                     const wm_walkmech_leg_out *o)
+{
+    wm_hip_t hip;
+    wm_vec2 p[8], cop;
+    const wm_real *q = y + WM_WL_THIGH;
+    const wm_vec2 down_h = wm_vec2_make(WM_R(0.0), -m->dev.heel.r), down_t = wm_vec2_make(WM_R(0.0), -m->dev.toe.r);
+    int i;
+    hip.p = wm_vec2_make(y[WM_WL_X], y[WM_WL_Z]);
+    hip.v = hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    p[0] = hip.p;
+    p[1] = wm_leg_joint(&m->leg, &hip, q, 1);
+    p[2] = wm_leg_joint(&m->leg, &hip, q, 2);
+    /* the circles' centres r above their attachments in the foot frame (wm_contact_circle) */
+    p[3] = wm_vec2_add(wm_leg_point(&m->leg, &hip, q, NULL, 2, wm_vec2_sub(m->dev.heel.attach, down_h), NULL), down_h);
+    p[4] = wm_vec2_add(wm_leg_point(&m->leg, &hip, q, NULL, 2, wm_vec2_sub(m->dev.toe.attach, down_t), NULL), down_t);
+    p[5] = wm_leg_point(&m->leg, &hip, q, NULL, 0, m->c2_top, NULL);
+    p[6] = wm_leg_point(&m->leg, &hip, q, NULL, 2, wm_vec2_make(y[WM_WL_SLIDER], m->rail_z), NULL);
+    /* the moment about the ankle M = (x - ankle.x) Fz - (ground_z - ankle.z) Fx at the CoP x */
+    cop = p[2];
+    if (o->ground.force.z > WM_R(1.0))
+        cop = wm_vec2_make(p[2].x + (o->ground.moment + (m->ground_z - p[2].z) * o->ground.force.x) / o->ground.force.z,
+                           m->ground_z);
+    p[7] = cop;
+    fprintf(view, "%.4f,%.2f", t, pct);
+    for (i = 0; i < 8; ++i) fprintf(view, ",%.4f,%.4f", (double)p[i].x, (double)p[i].z);
+    fprintf(view, ",%.2f,%.2f,%.3f,%.3f,%.3f\n", (double)o->ground.force.x, (double)o->ground.force.z,
+            (double)(y[WM_WL_THIGH] / WM_DEG), (double)(o->knee / WM_DEG), (double)(o->ankle / WM_DEG));
+}
 
 typedef struct inputs {
     wm_fourier_t thigh;          /* of time, rad */
@@ -194,6 +228,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
                         (double)(o.tau_ankle * o.ankle_rate), (double)o.c2_energy, (double)o.c3_energy,
                         (double)o.cl_energy, (double)y[WM_WL_SLIDER], (double)o.ground.heel_n,
                         (double)o.ground.toe_n);
+                if (view) view_row(m, (double)t, 100.0 * ph, y, &o);
                 next_out += 0.005;
             }
         }
@@ -267,8 +302,20 @@ int main(int argc, char **argv)
         fprintf(csv, "t_s,pct_stride,thigh_deg,knee_deg,ankle_deg,winter_hip_deg,winter_knee_deg,"
                      "winter_ankle_deg,tau_knee_Nm,tau_ankle_Nm,p_knee_W,p_ankle_W,E_C2_J,E_C3_J,E_CL_J,"
                      "slider_m,heel_N,toe_N\n");
+    if ((view = sibling_out(argv[1], "_view")) != NULL) {
+        fprintf(view, "# walkmech view\n# title: WalkMECH (Unal et al. 2010): one stride on Winter's hip motion, RK4 at 20 us\n"
+                      "# points: hip knee ankle heel toe c2_top slider\n"
+                      "# segments: hip-knee knee-ankle ankle-heel heel-toe toe-ankle c2_top-slider\n"
+                      "# prosthetic: knee ankle heel toe c2_top slider\n# prosthetic_side: R\n"
+                      "# centre: hip\n# weight: %.3f\n# forces: ground@cop\n# joints: hip_R knee_R ankle_R\n",
+                (double)(m.leg.gravity * (m.m_hip + m.leg.seg[0].mass + m.leg.seg[1].mass + m.leg.seg[2].mass)));
+        fprintf(view, "t,pct_stride,hip_x,hip_z,knee_x,knee_z,ankle_x,ankle_z,heel_x,heel_z,toe_x,toe_z,"
+                      "c2_top_x,c2_top_z,slider_x,slider_z,cop_x,cop_z,Fground_x,Fground_z,hip_R,knee_R,ankle_R\n");
+    }
     r = run(&m, &in, 1, csv, &w, 0, WM_R(2e-5), WM_R(0.0));
     cli_close_out(csv, argv[1]);
+    cli_close_out(view, "the _view.csv beside the output");
+    view = NULL;
     check = m;
     check.dev.ground_hc.lambda = WM_R(0.0); /* the check run: no contact damping */
     rc = run(&check, &in, 1, NULL, &w, 0, WM_R(2e-5), WM_R(0.0));
