@@ -26,7 +26,7 @@ M4F      := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 M4F_LINK := --specs=rdimon.specs -nostartfiles -T tests/m4f/mps2_an386.ld
 DEPS     := $(HEADERS) tests/check.h examples/walker_params.h
 
-.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots qemu-test headers-check install uninstall consumer-test mujoco-example arduino-test python-test clean
+.PHONY: all test examples run cross size bench shared static fuzz fuzz-replay coverage plots view qemu-test headers-check install uninstall consumer-test mujoco-example arduino-test python-test clean
 .SUFFIXES:
 
 all: examples $(addprefix build/gcc-double/,$(TESTS))
@@ -200,8 +200,30 @@ plots: $(addprefix build/examples/,$(PLOTTED))
 	for e in $(PLOTTED); do ./build/examples/$$e build/examples/$$e.csv > /dev/null || exit 1; done; \
 	./build/examples/reflex_walker --amputee build/examples/reflex_walker_amputee.csv > /dev/null || exit 1; \
 	./build/examples/reflex_walker --published build/examples/reflex_walker_published.csv > /dev/null || exit 1; \
+	./build/examples/reflex_walker --cmg build/examples/reflex_walker_cmg.csv > /dev/null || exit 1; \
 	./build/examples/reflex_walker --cmg --trip 7 build/examples/reflex_walker_trip.csv > /dev/null || exit 1; \
-	gnuplot tests/plots/plots.gp && ls build/plots/*.png
+	gnuplot tests/plots/plots.gp && \
+	for v in build/examples/*_view.csv; do \
+	  python3 examples/view/view.py filmstrip $$v build/plots/$$(basename $$v _view.csv)_filmstrip.png || exit 1; \
+	done; ls build/plots/*.png
+
+# One self-contained web page per whole-body run (examples/view/view.html; README "Viewing a
+# run"): each run's CSV and its _view.csv in build/view, the page beside them.
+VIEW_REF := data/winter1991_natural_2pct.csv
+view: examples
+	@mkdir -p build/view; set -e; \
+	run() { name=$$1; shift; echo "  $$name: $$*"; "$$@" build/view/$$name.csv > build/view/$$name.log; }; \
+	run reflex_walker ./build/examples/reflex_walker; \
+	run reflex_walker_amputee ./build/examples/reflex_walker --amputee; \
+	run reflex_walker_cmg ./build/examples/reflex_walker --cmg; \
+	run reflex_walker_published ./build/examples/reflex_walker --published; \
+	run reflex_walker_trip ./build/examples/reflex_walker --cmg --trip 7; \
+	run biped_swing ./build/examples/biped_swing; \
+	run walkmech_stride ./build/examples/walkmech_stride; \
+	run test_platform ./build/examples/test_platform; \
+	for v in build/view/*_view.csv; do \
+	  python3 examples/view/view.py page $$v $${v%_view.csv}.html --reference $(VIEW_REF); \
+	done; ls build/view/*.html
 
 # make install / uninstall: the headers in include/walkmech/, a CMake package and walkmech.pc
 # (arch-independent, under share/), LICENSE. The same layout as `cmake --install`.

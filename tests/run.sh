@@ -232,6 +232,42 @@ if want plots; then
     fi
 fi
 
+# The run pages in a real browser (tests/view/check_pages.py): `make view` writes a page per
+# whole-body run; each, opened headless with no network, draws the body, steps, logs no error
+# and requests nothing. Two broken copies of a page (one asks for an image on the network, one
+# throws) must fail the same check; view.py names the file and line of a malformed view CSV.
+if want view; then
+    browser=
+    for b in chromium-headless-shell chromium; do if have $b; then browser=$b; break; fi; done
+    if [ -z "$browser" ]; then
+        skip view "chromium-headless-shell or chromium" chromium-headless-shell
+    elif $MAKE -s view >build/view.build.log 2>&1; then
+        timeout 900 python3 tests/view/check_pages.py $browser build/view/*.html >build/view.log 2>&1
+        rc=$?
+        page=build/view/walkmech_stride.html
+        sed 's|<pre id="selftest"></pre>|<pre id="selftest"></pre><img src="http://example.com/x.png">|' $page >build/view/broken_network.html.test
+        sed 's|^if (RUN) init();|undefinedFunction(); if (RUN) init();|' $page >build/view/broken_script.html.test
+        for b in network script; do
+            cp build/view/broken_$b.html.test build/view/broken_$b.test.html
+            if python3 tests/view/check_pages.py $browser build/view/broken_$b.test.html >build/view.broken.log 2>&1; then
+                echo "view: the broken page ($b) passed the browser check"; total_fail=$((total_fail + 1))
+            fi
+            rm -f build/view/broken_$b.test.html build/view/broken_$b.html.test
+        done
+        printf '# walkmech view\n# points: hip\nt,hip_x,hip_z\n0,0,1\n0.1,0,abc\n' >build/view/bad_view.csv
+        if python3 examples/view/view.py page build/view/bad_view.csv build/view/bad.html 2>build/view.bad.log ||
+            ! grep -q 'bad_view.csv:5' build/view.bad.log; then
+            echo "view: a malformed view CSV was not refused naming its line"; total_fail=$((total_fail + 1))
+        fi
+        rm -f build/view/bad_view.csv build/view/bad.html
+        tally view build/view.log $rc
+    else
+        echo "view: FAILED (make view)"
+        tail -n 20 build/view.build.log
+        total_fail=$((total_fail + 1))
+    fi
+fi
+
 # The MuJoCo route: the knee trajectories of MuJoCo with walkmech's knees in mjcb_passive and of
 # the library's swing leg agree (3R60 within 0.01 deg; the All-Terrain knee within 0.1 deg: its
 # stops are events in the library and kinks inside MuJoCo's steps).

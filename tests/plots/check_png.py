@@ -8,7 +8,8 @@ import sys
 import zlib
 
 
-def coloured_pixels(path):
+def rgb_rows(path):
+    """The image's rows, each a bytearray of R, G, B (, A) bytes: (width, bytes per pixel, rows)."""
     data = open(path, "rb").read()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         raise ValueError("not a PNG")
@@ -25,7 +26,7 @@ def coloured_pixels(path):
             idat += body
         pos += 12 + n
     raw, stride = zlib.decompress(idat), width * bpp
-    prev, count, i = bytearray(stride), 0, 0
+    prev, i, rows = bytearray(stride), 0, []
     for _ in range(height):
         f, line = raw[i], bytearray(raw[i + 1:i + 1 + stride])
         i += 1 + stride
@@ -43,11 +44,19 @@ def coloured_pixels(path):
                 p = a + b - c
                 pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
                 line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        for x in range(0, stride, bpp):
+        rows.append(line)
+        prev = line
+    return width, bpp, rows
+
+
+def coloured_pixels(path):
+    width, bpp, rows = rgb_rows(path)
+    count = 0
+    for line in rows:
+        for x in range(0, width * bpp, bpp):
             r, g, bl = line[x], line[x + 1], line[x + 2]
             if max(r, g, bl) - min(r, g, bl) > 80:
                 count += 1
-        prev = line
     return count
 
 
