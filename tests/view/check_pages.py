@@ -2,8 +2,9 @@
 real, headless Chromium with every host name unresolvable and a proxy that refuses, and
 
 - the page's own self test (#selftest) passes: every point of the body drawn in the first
-  frame (ink under each), a step of a tenth of the run that changes the figure's pixels, no
-  error and no console error, no resource requested (performance's resource entries);
+  frame (ink under each), a step of a tenth of the run that changes the figure's pixels, the
+  animation's clock at the run's own pace (frame times fed by hand at 1x and 0.2x), no error
+  and no console error, no resource requested (performance's resource entries);
 - no console error or uncaught exception reaches the browser's log;
 - a screenshot of the page shows the figure: pixels of the body's colours (the legs' blues,
   the prosthetic orange) in the body's canvas, at least 300.
