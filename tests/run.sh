@@ -233,10 +233,14 @@ if want plots; then
 fi
 
 # The run pages in a real browser (tests/view/check_pages.py): `make view` writes a page per
-# whole-body run; each, opened headless with no network, draws the body, steps, logs no error
-# and requests nothing. Two broken copies of a page (one asks for an image on the network, one
-# throws) must fail the same check; view.py names the file and line of a malformed view CSV.
+# whole-body run; each, opened headless with no network, draws the body, steps, plays at the
+# run's pace, logs no error and requests nothing. Two broken copies of a page (one asks for an
+# image on the network, one throws) must fail the same check. Before it, view.py as a program
+# (tests/view/test_view_py.py: a good file, each malformed one refused naming file and line).
 if want view; then
+    mkdir -p build/view
+    timeout 300 python3 tests/view/test_view_py.py >build/view.py.log 2>&1
+    tally view.py build/view.py.log $?
     browser=
     for b in chromium-headless-shell chromium; do if have $b; then browser=$b; break; fi; done
     if [ -z "$browser" ]; then
@@ -254,12 +258,6 @@ if want view; then
             fi
             rm -f build/view/broken_$b.test.html build/view/broken_$b.html.test
         done
-        printf '# walkmech view\n# points: hip\nt,hip_x,hip_z\n0,0,1\n0.1,0,abc\n' >build/view/bad_view.csv
-        if python3 examples/view/view.py page build/view/bad_view.csv build/view/bad.html 2>build/view.bad.log ||
-            ! grep -q 'bad_view.csv:5' build/view.bad.log; then
-            echo "view: a malformed view CSV was not refused naming its line"; total_fail=$((total_fail + 1))
-        fi
-        rm -f build/view/bad_view.csv build/view/bad.html
         tally view build/view.log $rc
     else
         echo "view: FAILED (make view)"

@@ -32,7 +32,7 @@ def read_view(path):
         lines = open(path, encoding="utf-8").read().splitlines()
     except OSError as e:
         raise ViewError(f"{path}: cannot read ({e.strerror})")
-    head, columns, rows = {}, None, []
+    head, columns, rows, row_lines = {}, None, [], []
     for no, line in enumerate(lines, 1):
         if not line.strip():
             continue
@@ -48,16 +48,20 @@ def read_view(path):
         if len(cells) != len(columns):
             raise ViewError(f"{path}:{no}: {len(cells)} values, the header names {len(columns)}")
         try:
-            rows.append([float(c) for c in cells])
+            row = [float(c) for c in cells]
         except ValueError:
             raise ViewError(f"{path}:{no}: not a number in {line[:60]!r}")
+        if not all(math.isfinite(v) for v in row):
+            raise ViewError(f"{path}:{no}: a value that is not finite in {line[:60]!r}")
+        rows.append(row)
+        row_lines.append(no)
     if columns is None or not rows:
         raise ViewError(f"{path}: no data rows")
     if columns[0] != "t":
         raise ViewError(f"{path}: the first column must be t (s), not {columns[0]!r}")
-    for a, b in zip(rows, rows[1:]):
-        if not b[0] > a[0]:
-            raise ViewError(f"{path}: the times do not increase ({a[0]} then {b[0]})")
+    for k in range(1, len(rows)):
+        if not rows[k][0] > rows[k - 1][0]:
+            raise ViewError(f"{path}:{row_lines[k]}: the times do not increase ({rows[k - 1][0]} then {rows[k][0]})")
     return {"path": path, "head": head, "columns": columns, "rows": rows}
 
 
