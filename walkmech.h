@@ -84,6 +84,8 @@
                                         Rosenbrock method ROS2 (stiff models, long steps)
      wm_ros2_error, wm_ros2_refresh     its embedded error estimate, for a step controller; a
                                         fresh Jacobian when one serves several steps
+     wm_integrate_controlled,           error-controlled steps for either method (RK4 with an
+     wm_step_control_*                  embedded third-order pair), events inside steps
      wm_spring_*                        linear (free length, preload, tension/compression only),
                                         torsional, progressive N-stage (printed and continuous)
      wm_damper_*                        linear, asymmetric, Coulomb + viscous (Timmers B-1)
@@ -501,6 +503,49 @@ WM_API wm_status wm_rk4_integrate_guards(const wm_rk4 *s, wm_real t0, wm_real t1
 WM_API wm_status wm_rk4_advance(const wm_rk4 *s, wm_time *t, wm_real duration, wm_real h,
                                 wm_real *y, wm_observer_fn observe, const wm_guard_fn *guards,
                                 int n_guards, wm_real event_tol, int *which);
+
+/* Error control, for both steppers: steps whose size follows the local error.
+   Each trial step's error is estimated by the method's embedded pair: ROS2's
+   (wm_ros2_error: (K2 - K1) / 2, O(h^2)), and for RK4 the third-order solution of the same
+   four stages and one more evaluation at the step's end, y* = y + h (k1 + 2 k2 + 2 k3 +
+   f(t + h, y_new)) / 6 (weights 1/6 1/3 1/3 0 1/6 satisfy the four third-order conditions,
+   Butcher 2016, Numerical Methods for ODEs, sec 31), so y_new - y* = h (k4 - f(t + h, y_new)) / 6,
+   O(h^4). The error norm is the root-mean-square of e_i / (atol + rtol |y_new_i|); a step with
+   err <= 1 is accepted, else taken again shorter. The next size is h 0.9 err^(-1/p) (p = 2 for
+   ROS2, 4 for RK4; Hairer, Norsett & Wanner 1993, Solving ODEs I, sec II.4), within 0.2 .. 5
+   times h and h_min .. h_max; a growth under 1.5 times is not taken, so that ROS2's Jacobian
+   and factor keep serving (jac_reuse) while the size holds, and a rejected ROS2 step refreshes
+   them (CVODE's rule: Hindmarsh et al. 2005, ACM TOMS 31(3), sec 2.1). A trial the right-hand
+   side refuses or that overflows (WM_ENONFINITE, WM_ERANGE, WM_ESINGULAR) counts as rejected
+   and is retried at a quarter of its size. Guards are located as wm_rk4_advance does, inside
+   the accepted step (which is taken again with location when a guard changes sign over it, or
+   always with guard_samples > 1). */
+typedef struct wm_step_control {
+    wm_real atol, rtol;   /* error weights atol + rtol |y_i|: each >= 0 and finite, not both 0 */
+    wm_real h_min, h_max; /* the step's bounds, s: 0 < h_min <= h_max, finite */
+    long max_steps;       /* trial steps per call (accepted and rejected), 1 .. WM_RK4_MAX_STEPS */
+} wm_step_control;
+typedef struct wm_step_stats {
+    long accepted, rejected; /* trial steps of the call */
+    wm_real err_last;        /* the last accepted step's error norm (<= 1) */
+} wm_step_stats;
+#define WM_STEP_CONTROL_WORK_LEN(n) (2u * WM_CAST(size_t, n)) /* the caller's scratch */
+/* atol 1e-6, rtol 1e-6 (our choice, CVODE's usual order), h_min 1e-9 s, h_max 0.01 s (our
+   choice: under a 100 Hz controller's period), max_steps 1,000,000. */
+WM_API wm_step_control wm_step_control_default(void);
+WM_API wm_status wm_step_control_check(const wm_step_control *c); /* EINVAL, ENONFINITE, EDOMAIN */
+/* Integrates from the clock *t to t_end > *t with error-controlled steps starting at *h (the
+   proposed first size, clamped into h_min .. h_max; on return the size proposed for the next
+   call), updating y, *t and *stats (may be NULL). scratch: WM_STEP_CONTROL_WORK_LEN(n) reals.
+   Returns WM_OK at t_end, WM_EVENT at a guard's crossing (*which its index, -1 otherwise),
+   WM_ENOCONVERGE when a step of h_min still has an error above 1, the step's own status when
+   its evaluation still fails at h_min (y and *t at the last accepted step, both), WM_ERANGE when max_steps trials do not reach
+   t_end (y and *t where they got), the argument statuses of wm_rk4_advance and
+   wm_step_control_check, WM_EINVAL for a NULL h or scratch. */
+WM_API wm_status wm_integrate_controlled(const wm_rk4 *s, wm_time *t, wm_real t_end, wm_real *h,
+                                         wm_real *y, const wm_step_control *c,
+                                         const wm_guard_fn *guards, int n_guards, wm_real event_tol,
+                                         int *which, wm_step_stats *stats, wm_real *scratch);
 
 /* ---------------------------------------------------------------------------------------------
    Planar multibody: a tree of rigid bodies on a fixed, prescribed or floating base
@@ -1776,6 +1821,127 @@ WM_API wm_status wm_rk4_integrate(const wm_rk4 *s, wm_real t0, wm_real t1, wm_re
 {
     return wm_rk4_integrate_guards(s, t0, t1, h, y, observe, guard ? &guard : NULL, guard ? 1 : 0,
                                    event_tol, t_end, NULL);
+}
+
+/* ---- error control ---- */
+WM_API wm_step_control wm_step_control_default(void)
+{
+    wm_step_control c;
+    c.atol = WM_R(1e-6);
+    c.rtol = WM_R(1e-6);
+    c.h_min = WM_R(1e-9);
+    c.h_max = WM_R(0.01);
+    c.max_steps = 1000000L;
+    return c;
+}
+
+WM_API wm_status wm_step_control_check(const wm_step_control *c)
+{
+    if (!c) return WM_EINVAL;
+    if (!wm_isfinite(c->atol) || !wm_isfinite(c->rtol) || !wm_isfinite(c->h_min) || !wm_isfinite(c->h_max))
+        return WM_ENONFINITE;
+    if (c->atol < WM_R(0.0) || c->rtol < WM_R(0.0) || !(c->atol + c->rtol > WM_R(0.0)) ||
+        !(c->h_min > WM_R(0.0)) || !(c->h_max >= c->h_min) || c->max_steps < 1 ||
+        c->max_steps > WM_RK4_MAX_STEPS)
+        return WM_EDOMAIN;
+    return WM_OK;
+}
+
+/* The trial step's error norm by the method's embedded pair (see the declaration); k5 is
+   scratch for RK4's evaluation at the step's end. -1 when that evaluation fails. */
+static inline wm_real wm_step_error_(const wm_rk4 *s, wm_time t1, wm_real h, const wm_real *y_new,
+                                     const wm_step_control *c, wm_real *k5)
+{
+    const wm_real *k4 = s->work + 3 * s->n;
+    wm_real sum = WM_R(0.0);
+    size_t i;
+    if (s->method == WM_METHOD_ROS2) return wm_ros2_error(s, y_new, c->atol, c->rtol);
+    if (s->rhs(wm_time_value(t1), y_new, k5, s->ctx) != WM_OK) return WM_R(-1.0);
+    for (i = 0; i < s->n; ++i) {
+        const wm_real e = h / WM_R(6.0) * (k4[i] - k5[i]) / (c->atol + c->rtol * wm_fabs(y_new[i]));
+        sum += e * e;
+    }
+    sum = wm_sqrt(sum / WM_CAST(wm_real, s->n));
+    return wm_isfinite(sum) ? sum : WM_R(-1.0);
+}
+
+WM_API wm_status wm_integrate_controlled(const wm_rk4 *s, wm_time *t, wm_real t_end, wm_real *h,
+                                         wm_real *y, const wm_step_control *c,
+                                         const wm_guard_fn *guards, int n_guards, wm_real event_tol,
+                                         int *which, wm_step_stats *stats, wm_real *scratch)
+{
+    wm_step_stats local;
+    wm_real *y_try, hh, p_inv;
+    long trials;
+    int gi;
+    wm_status st = wm_rk4_args_(s, y);
+    if (which) *which = -1;
+    if (!stats) stats = &local;
+    stats->accepted = stats->rejected = 0;
+    stats->err_last = WM_R(0.0);
+    if (st != WM_OK || !t || !h || !scratch || n_guards < 0 || n_guards > WM_RK4_MAX_GUARDS ||
+        (n_guards > 0 && !guards))
+        return WM_EINVAL;
+    for (gi = 0; gi < n_guards; ++gi)
+        if (!guards[gi]) return WM_EINVAL;
+    if ((st = wm_step_control_check(c)) != WM_OK) return st;
+    if (!wm_isfinite(t->hi + t->lo) || !wm_isfinite(t_end) || !wm_isfinite(*h) || !wm_all_finite_(y, s->n))
+        return WM_ENONFINITE;
+    if (!(t_end > wm_time_value(*t)) || s->guard_samples < 0 || s->guard_samples > WM_RK4_MAX_GUARD_SAMPLES ||
+        (n_guards > 0 && !(event_tol > WM_R(0.0))))
+        return WM_EDOMAIN;
+    y_try = scratch;
+    p_inv = s->method == WM_METHOD_ROS2 ? WM_R(0.5) : WM_R(0.25);
+    hh = *h > c->h_max ? c->h_max : *h < c->h_min ? c->h_min : *h;
+    for (trials = 0; trials < c->max_steps; ++trials) {
+        const wm_real left = t_end - wm_time_value(*t);
+        const int last = hh >= left;
+        const wm_real step = last ? left : hh;
+        const wm_time t1 = last ? wm_time_make(t_end) : wm_time_add(*t, step);
+        wm_real err = WM_R(-1.0), fac;
+        int crossed = s->guard_samples > 1;
+        st = wm_rk4_step_raw_(s, *t, step, y, y_try, s->work);
+        if (st == WM_EINVAL) return st;
+        if (st == WM_OK) err = wm_step_error_(s, t1, step, y_try, c, scratch + s->n);
+        if (!(err >= WM_R(0.0)) || err > WM_R(1.0)) { /* rejected: again, shorter */
+            ++stats->rejected;
+            if (step <= c->h_min) return st != WM_OK ? st : WM_ENOCONVERGE;
+            /* err > 1: 0.9 err^(-1/p) < 0.9; a failed evaluation: a quarter */
+            fac = err > WM_R(1.0) ? WM_R(0.9) * wm_pow(err, -p_inv) : WM_R(0.25);
+            hh = step * (fac < WM_R(0.2) ? WM_R(0.2) : fac);
+            if (hh < c->h_min) hh = c->h_min;
+            wm_ros2_refresh(s);
+            continue;
+        }
+        ++stats->accepted;
+        stats->err_last = err;
+        for (gi = 0; gi < n_guards && !crossed; ++gi) {
+            const wm_real g0 = guards[gi](wm_time_value(*t), y, s->ctx);
+            const wm_real g1 = guards[gi](wm_time_value(t1), y_try, s->ctx);
+            crossed = !wm_isfinite(g0 + g1) || (g0 < WM_R(0.0)) != (g1 < WM_R(0.0)) ||
+                      (g0 > WM_R(0.0)) != (g1 > WM_R(0.0));
+        }
+        if (crossed) { /* the step again, its events located (wm_rk4_advance's rules) */
+            st = wm_rk4_advance(s, t, step, step, y, NULL, guards, n_guards, event_tol, which);
+            if (st == WM_EVENT || st < 0) return st;
+        } else {
+            wm_copy_(y, y_try, s->n);
+            *t = t1;
+        }
+        /* the next size: grow only by 1.5 or more (so a Jacobian serves), shrink at once (an
+           accepted err <= 1 gives fac >= 0.9) */
+        fac = err > WM_R(0.0) ? WM_R(0.9) * wm_pow(err, -p_inv) : WM_R(5.0);
+        if (fac > WM_R(5.0)) fac = WM_R(5.0);
+        if (!last && (fac >= WM_R(1.5) || fac < WM_R(1.0))) hh = step * fac;
+        if (hh > c->h_max) hh = c->h_max;
+        if (hh < c->h_min) hh = c->h_min;
+        if (last) {
+            *h = hh;
+            return WM_OK;
+        }
+    }
+    *h = hh;
+    return WM_ERANGE;
 }
 
 /* ---- planar multibody ---- */

@@ -659,6 +659,291 @@ static void test_walkmech_jacobian(void)
     CHECK_EQ_INT(wm_walkmech_leg_jacobian(WM_R(0.2), y, J, NULL, &sim), WM_ENONFINITE);
 }
 
+/* ---- error-controlled steps (wm_integrate_controlled) ---- */
+static wm_real nan_guard(wm_real t, const wm_real *y, void *ctx)
+{
+    (void)y;
+    (void)ctx;
+    return t > WM_R(0.05) ? WM_R(NAN) : WM_R(1.0);
+}
+static wm_status always_failing(wm_real t, const wm_real *y, wm_real *dy, void *ctx)
+{
+    (void)t;
+    (void)y;
+    (void)ctx;
+    dy[0] = WM_R(0.0);
+    return WM_ERANGE;
+}
+
+/* y' = -y from 0 to 5 at tolerance tol (atol, rtol 0): the error at 5 and the steps taken */
+static double controlled_decay(int ros2, double tol, long *steps)
+{
+    static wm_real work[WM_ROS2_WORK_LEN(1)], scratch[WM_STEP_CONTROL_WORK_LEN(1)];
+    wm_real lambda = WM_R(-1.0), y[1] = {WM_R(1.0)}, h = WM_R(0.01);
+    const wm_rk4 s = ros2 ? wm_ros2_make(1, decay, decay_jac, &lambda, work) : wm_rk4_make(1, decay, &lambda, work);
+    wm_step_control c = wm_step_control_default();
+    wm_step_stats st;
+    wm_time t = wm_time_make(WM_R(0.0));
+    c.atol = (wm_real)tol;
+    c.rtol = WM_R(0.0);
+    c.h_max = WM_R(1.0);
+    CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(5.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+    CHECK_NEAR(wm_time_value(t), 5.0, 0.0);
+    CHECK(st.err_last <= WM_R(1.0));
+    *steps = st.accepted;
+    return fabs((double)y[0] - exp(-5.0));
+}
+
+static void test_controlled(void)
+{
+    static wm_real work[WM_ROS2_WORK_LEN(2)], scratch[WM_STEP_CONTROL_WORK_LEN(2)];
+    wm_step_control c = wm_step_control_default();
+    wm_step_stats st;
+    wm_time t;
+    wm_real y[2], h, lambda = WM_R(-1.0);
+    long n_lo, n_hi;
+    double e_lo, e_hi;
+    int which;
+    SECTION("error control: RK4's embedded pair by hand, tolerance and step counts, stiffness, events, statuses");
+    /* RK4's estimate on y' = lambda y, one step of z = h lambda = -0.1 from y = 1, by hand:
+       k4 - f(y_new) = lambda (z^3 / 4 - z^3 / 6 - z^4 / 24), so the error is
+       (z / 6)(z^3 / 12 - z^4 / 24) = 1.4583e-6; weighted by atol 1e-6 (rtol 0): 1.4583 -> one
+       rejection, then accepted at a smaller step */
+    {
+        wm_real y1[1] = {WM_R(1.0)}, w1[WM_RK4_WORK_LEN(1)], sc[WM_STEP_CONTROL_WORK_LEN(1)];
+        const wm_rk4 s = wm_rk4_make(1, decay, &lambda, w1);
+        const double z = -0.1, est = (z / 6.0) * (z * z * z / 12.0 - z * z * z * z / 24.0);
+        CHECK_NEAR(est, 1.4583333e-6, 1e-12);
+        c.atol = WM_R(1e-6);
+        c.rtol = WM_R(0.0);
+        c.h_min = c.h_max = WM_R(0.1); /* one step of 0.1 only: its error stays above 1 */
+        t = wm_time_make(WM_R(0.0));
+        h = WM_R(0.1);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(0.1), &h, y1, &c, NULL, 0, WM_R(0.0), NULL, &st, sc),
+                     WM_ENOCONVERGE);
+        CHECK_EQ_INT(st.rejected, 1);
+        CHECK_NEAR(y1[0], 1.0, 0.0); /* the state kept */
+        c.atol = WM_R(2e-6); /* est / 2e-6 = 0.729: accepted, its norm reported */
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(0.1), &h, y1, &c, NULL, 0, WM_R(0.0), NULL, &st, sc), WM_OK);
+        CHECK_NEAR(st.err_last, est / 2e-6, TOL(1e-6, 1e-2));
+        CHECK_NEAR(y1[0], 1.0 - 0.1 + 0.005 - 0.1 * 0.1 * 0.1 / 6.0 + 1e-4 / 24.0, TOL(1e-15, 1e-7));
+        /* on from 0.1: the same error norm asks 0.9 * 0.729^(-1/4) = 0.974 of the step, below
+           h_min: held at h_min, two more steps of 0.1 */
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(0.3), &h, y1, &c, NULL, 0, WM_R(0.0), NULL, &st, sc), WM_OK);
+        if (sizeof(wm_real) == sizeof(double)) CHECK_EQ_INT(st.accepted, 2); /* float: a remainder step too */
+        CHECK_NEAR(h, c.h_min, 0.0);
+    }
+    /* the error follows the tolerance, and the step count its 1/p power (p = 4 for RK4,
+       2 for ROS2): a tolerance 10^4 tighter takes 10 times (RK4) and 100 times (ROS2) the
+       steps, within 30 % */
+    if (sizeof(wm_real) == sizeof(double)) {
+        e_lo = controlled_decay(0, 1e-5, &n_lo);
+        e_hi = controlled_decay(0, 1e-9, &n_hi);
+        printf("     RK4 on y' = -y to t = 5: tol 1e-5: %ld steps, error %.2g; tol 1e-9: %ld steps, error %.2g\n",
+               n_lo, e_lo, n_hi, e_hi);
+        CHECK(e_lo < 1e-5 && e_hi < 1e-9);
+        CHECK((double)n_hi / (double)n_lo > 10.0 / 1.3 && (double)n_hi / (double)n_lo < 10.0 * 1.3);
+        e_lo = controlled_decay(1, 1e-4, &n_lo);
+        e_hi = controlled_decay(1, 1e-8, &n_hi);
+        printf("     ROS2 on y' = -y to t = 5: tol 1e-4: %ld steps, error %.2g; tol 1e-8: %ld steps, error %.2g\n",
+               n_lo, e_lo, n_hi, e_hi);
+        CHECK(e_lo < 10.0 * 1e-4 && e_hi < 10.0 * 1e-8);
+        CHECK((double)n_hi / (double)n_lo > 100.0 / 1.3 && (double)n_hi / (double)n_lo < 100.0 * 1.3);
+    }
+    /* stiffness: the eigenvalues -1 and -1e4 from (1, 0) to t = 2: ROS2 steps the slow mode
+       once the fast one has decayed; RK4 stays under its stability bound 2.8e-4 s */
+    {
+        const wm_rk4 r = wm_ros2_make(2, stiff, stiff_jac, NULL, work), k = wm_rk4_make(2, stiff, NULL, work);
+        long ros2_steps;
+        const double exact0 = 0.5 * (exp(L1 * 2.0) + exp(L2 * 2.0));
+        c = wm_step_control_default();
+        c.atol = c.rtol = WM_R(1e-4);
+        c.h_max = WM_R(1.0);
+        t = wm_time_make(WM_R(0.0));
+        y[0] = WM_R(1.0);
+        y[1] = WM_R(0.0);
+        h = WM_R(1e-6);
+        CHECK_EQ_INT(wm_integrate_controlled(&r, &t, WM_R(2.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+        ros2_steps = st.accepted;
+        CHECK_NEAR(y[0], exact0, TOL(1e-3, 2e-3));
+        t = wm_time_make(WM_R(0.0));
+        y[0] = WM_R(1.0);
+        y[1] = WM_R(0.0);
+        h = WM_R(1e-6);
+        CHECK_EQ_INT(wm_integrate_controlled(&k, &t, WM_R(2.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+        printf("     stiff (-1, -1e4) to t = 2: ROS2 %ld steps, RK4 %ld steps (%ld rejected)\n", ros2_steps,
+               st.accepted, st.rejected);
+        CHECK_NEAR(y[0], exact0, TOL(1e-4, 1e-3));
+        CHECK(st.accepted > 2.0 / 2.8e-4 * 0.9); /* RK4 held by stability, not accuracy */
+        CHECK(ros2_steps * 20 < st.accepted);
+    }
+    /* an event inside a step: the ball from 1 m lands at sqrt(2 / 9.81) s */
+    {
+        const wm_rk4 s = wm_rk4_make(2, ball, NULL, work);
+        const wm_guard_fn g[1] = {ground};
+        c = wm_step_control_default();
+        c.h_max = WM_R(1.0);
+        t = wm_time_make(WM_R(0.0));
+        y[0] = WM_R(1.0);
+        y[1] = WM_R(0.0);
+        h = WM_R(0.1);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(5.0), &h, y, &c, g, 1, WM_R(1e-9), &which, &st, scratch),
+                     WM_EVENT);
+        CHECK_EQ_INT(which, 0);
+        CHECK_NEAR(wm_time_value(t), sqrt(2.0 / 9.81), TOL(1e-8, 1e-5));
+        CHECK((double)y[0] <= 0.0 && (double)y[0] > -1e-6);
+    }
+    /* statuses */
+    {
+        const wm_rk4 s = wm_rk4_make(1, decay, &lambda, work), bad = wm_rk4_make(1, always_failing, NULL, work);
+        wm_step_control v;
+        wm_real *fields[4];
+        int f;
+        c = wm_step_control_default();
+        CHECK_EQ_INT(wm_step_control_check(&c), WM_OK);
+        CHECK_EQ_INT(wm_step_control_check(NULL), WM_EINVAL);
+        fields[0] = &v.atol;
+        fields[1] = &v.rtol;
+        fields[2] = &v.h_min;
+        fields[3] = &v.h_max;
+        for (f = 0; f < 4; ++f) {
+            v = c;
+            *fields[f] = WM_R(NAN);
+            CHECK_EQ_INT(wm_step_control_check(&v), WM_ENONFINITE);
+            v = c;
+            *fields[f] = -WM_R(1.0);
+            CHECK_EQ_INT(wm_step_control_check(&v), WM_EDOMAIN);
+        }
+        v = c;
+        v.atol = v.rtol = WM_R(0.0);
+        CHECK_EQ_INT(wm_step_control_check(&v), WM_EDOMAIN);
+        v = c;
+        v.h_max = v.h_min / WM_R(2.0);
+        CHECK_EQ_INT(wm_step_control_check(&v), WM_EDOMAIN);
+        v = c;
+        v.max_steps = 0;
+        CHECK_EQ_INT(wm_step_control_check(&v), WM_EDOMAIN);
+        v.max_steps = WM_RK4_MAX_STEPS + 1;
+        CHECK_EQ_INT(wm_step_control_check(&v), WM_EDOMAIN);
+        t = wm_time_make(WM_R(0.0));
+        y[0] = WM_R(1.0);
+        h = WM_R(0.01);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), NULL, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, NULL), WM_EINVAL);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, NULL, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 1, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, NULL, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(0.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EDOMAIN);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(NAN), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_ENONFINITE);
+        {
+            const wm_guard_fn g[1] = {ground};
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, g, 1, WM_R(0.0), NULL, NULL, scratch), WM_EDOMAIN);
+        }
+        /* too few trials: WM_ERANGE where it got, short of the end */
+        c.max_steps = 3;
+        c.h_max = WM_R(0.01);
+        CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_ERANGE);
+        CHECK_EQ_INT(st.accepted + st.rejected, 3);
+        CHECK((double)wm_time_value(t) > 0.0 && (double)wm_time_value(t) < 0.05);
+        /* arguments: a NULL guard, guard counts and samples out of range, non-finite clock,
+           step and state, a ROS2 solver without its step */
+        {
+            const wm_guard_fn g2[2] = {ground, NULL};
+            wm_rk4 r2 = s;
+            wm_time tn = wm_time_make(WM_R(INFINITY));
+            c = wm_step_control_default();
+            t = wm_time_make(WM_R(0.0));
+            y[0] = WM_R(1.0);
+            h = WM_R(0.01);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, g2, 2, WM_R(1e-9), NULL, NULL, scratch), WM_EINVAL);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, g2, -1, WM_R(1e-9), NULL, NULL, scratch), WM_EINVAL);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, g2, WM_RK4_MAX_GUARDS + 1, WM_R(1e-9), NULL, NULL, scratch), WM_EINVAL);
+            CHECK_EQ_INT(wm_integrate_controlled(NULL, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &tn, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_ENONFINITE);
+            h = WM_R(NAN);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_ENONFINITE);
+            h = WM_R(0.01);
+            y[0] = WM_R(NAN);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_ENONFINITE);
+            y[0] = WM_R(1.0);
+            r2.guard_samples = WM_RK4_MAX_GUARD_SAMPLES + 1;
+            CHECK_EQ_INT(wm_integrate_controlled(&r2, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EDOMAIN);
+            r2.guard_samples = -1;
+            CHECK_EQ_INT(wm_integrate_controlled(&r2, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EDOMAIN);
+            r2 = s;
+            r2.method = WM_METHOD_ROS2; /* by hand, without wm_ros2_make's step */
+            CHECK_EQ_INT(wm_integrate_controlled(&r2, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, NULL, scratch), WM_EINVAL);
+            /* a first step above h_max or below h_min is clamped into the bounds */
+            c.h_min = WM_R(1e-3);
+            c.h_max = WM_R(0.02);
+            h = WM_R(5.0);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(0.5), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+            CHECK((double)h <= 0.02 && (double)h >= 1e-3);
+            h = WM_R(1e-12);
+            CHECK_EQ_INT(wm_integrate_controlled(&s, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+            CHECK_NEAR(y[0], exp(-1.0), TOL(1e-6, 1e-4));
+        }
+        /* RK4's end evaluation failing or NaN (the 5th call): the trial rejected, retried */
+        {
+            failing_t fc;
+            int how;
+            const wm_rk4 fr = wm_rk4_make(1, failing_rhs, &fc, work);
+            for (how = 0; how < 2; ++how) {
+                fc.calls = 0;
+                fc.fail_at = 5;
+                fc.how = how;
+                c = wm_step_control_default();
+                t = wm_time_make(WM_R(0.0));
+                y[0] = WM_R(1.0);
+                h = WM_R(0.01);
+                CHECK_EQ_INT(wm_integrate_controlled(&fr, &t, WM_R(0.1), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+                CHECK_EQ_INT(st.rejected, 1);
+                CHECK_NEAR(y[0], exp(-0.1), TOL(1e-8, 1e-5));
+            }
+        }
+        /* the step after a rejection: 0.9 err^(-1/4) kept within 0.2 .. 0.9 of the trial (a
+           huge error shrinks by 5, one just above 1 by 0.9) */
+        {
+            wm_real big = WM_R(-40.0);
+            const wm_rk4 sb = wm_rk4_make(1, decay, &big, work);
+            c = wm_step_control_default();
+            c.h_max = WM_R(1.0);
+            c.atol = WM_R(1e-12); /* rtol 1e-6 sets the weight: errors of about 1e-7 */
+            t = wm_time_make(WM_R(0.0));
+            y[0] = WM_R(1.0);
+            h = WM_R(1.0); /* z = -40: the estimate is enormous */
+            CHECK_EQ_INT(wm_integrate_controlled(&sb, &t, WM_R(0.01), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_OK);
+            CHECK(st.rejected >= 1);
+            CHECK_NEAR(y[0], exp(-0.4), TOL(1e-6, 1e-5));
+        }
+        /* guards: sampled inside steps (guard_samples 2: every accepted step taken again with
+           location, none firing here), a guard that turns NaN (refused by the location) */
+        {
+            wm_rk4 sg = wm_rk4_make(2, ball, NULL, work);
+            const wm_guard_fn g[1] = {ground}, gn[1] = {nan_guard};
+            c = wm_step_control_default();
+            c.h_max = WM_R(0.1);
+            sg.guard_samples = 2;
+            t = wm_time_make(WM_R(0.0));
+            y[0] = WM_R(10.0);
+            y[1] = WM_R(0.0);
+            h = WM_R(0.1);
+            CHECK_EQ_INT(wm_integrate_controlled(&sg, &t, WM_R(0.5), &h, y, &c, g, 1, WM_R(1e-9), &which, &st, scratch), WM_OK);
+            CHECK_EQ_INT(which, -1);
+            CHECK_NEAR(y[0], 10.0 - 0.5 * 9.81 * 0.25, TOL(1e-9, 1e-4));
+            sg.guard_samples = 1;
+            t = wm_time_make(WM_R(0.0));
+            CHECK(wm_integrate_controlled(&sg, &t, WM_R(0.5), &h, y, &c, gn, 1, WM_R(1e-9), &which, &st, scratch) < 0);
+        }
+        /* a right-hand side that always refuses: retried down to h_min, then its status */
+        c = wm_step_control_default();
+        t = wm_time_make(WM_R(0.0));
+        CHECK_EQ_INT(wm_integrate_controlled(&bad, &t, WM_R(1.0), &h, y, &c, NULL, 0, WM_R(0.0), NULL, &st, scratch), WM_ERANGE);
+        CHECK(st.rejected > 1 && st.accepted == 0);
+        CHECK_NEAR(wm_time_value(t), 0.0, 0.0);
+    }
+}
+
 int main(void)
 {
     test_pivoting();
@@ -670,5 +955,6 @@ int main(void)
     test_statuses();
     test_3r60_stance();
     test_walkmech_jacobian();
+    test_controlled();
     return CHECK_DONE();
 }

@@ -58,7 +58,7 @@ static void fuzz_rk4(fz_t *f)
     wm_rk4 r;
     wm_status st;
     wm_time clk;
-    int i, j, ng, which = -1, op = fz_int(f, 0, 4);
+    int i, j, ng, which = -1, op = fz_int(f, 0, 5);
     s.n = fz_int(f, 1, 4);
     /* a stable-ish system of physical size: |A| <= 10, so RK4 with h <= 0.1 stays bounded */
     for (i = 0; i < 16; ++i) s.A[i] = fz_range(f, -10.0, 10.0);
@@ -110,6 +110,23 @@ static void fuzz_rk4(fz_t *f)
         st = wm_rk4_integrate_guards(&r, t0, t0 + dur, h, y, (f->n & 1) ? sys_observe : NULL,
                                      ng >= 0 ? guards : NULL, ng, tol, &t_end, &which);
         goto check;
+    case 5: { /* error-controlled: any control, kept to a bounded number of trials */
+        wm_step_control c;
+        wm_step_stats stats;
+        wm_real scratch[WM_STEP_CONTROL_WORK_LEN(4)], h0 = h;
+        c.atol = fz_real(f);
+        c.rtol = fz_real(f);
+        c.h_min = fz_real(f);
+        c.h_max = fz_real(f);
+        c.max_steps = fz_int(f, -1, 2000);
+        clk = wm_time_make(t0);
+        st = wm_integrate_controlled(&r, &clk, t0 + dur, &h0, y, &c, ng >= 0 ? guards : NULL, ng, tol,
+                                     &which, &stats, scratch);
+        t_end = wm_time_value(clk);
+        FZ_MUST(stats.accepted >= 0 && stats.rejected >= 0 && stats.accepted + stats.rejected <= 2000);
+        if (st == WM_OK) FZ_MUST(fz_finite(h0) && h0 > 0 && !(stats.err_last > WM_R(1.0)));
+        goto check;
+    }
     default:
         clk = wm_time_make(t0);
         st = wm_rk4_advance(&r, &clk, dur, h, y, (f->n & 1) ? sys_observe : NULL,
