@@ -1871,9 +1871,9 @@ WM_API wm_status wm_integrate_controlled(const wm_rk4 *s, wm_time *t, wm_real t_
                                          int *which, wm_step_stats *stats, wm_real *scratch)
 {
     wm_step_stats local;
-    wm_real *y_try, hh, p_inv;
+    wm_real *y_try, hh, p_inv, g_at[WM_RK4_MAX_GUARDS], g_end[WM_RK4_MAX_GUARDS];
     long trials;
-    int gi;
+    int gi, fresh = 1; /* fresh: g_at is to be evaluated at (*t, y) */
     wm_status st = wm_rk4_args_(s, y);
     if (which) *which = -1;
     if (!stats) stats = &local;
@@ -1915,18 +1915,21 @@ WM_API wm_status wm_integrate_controlled(const wm_rk4 *s, wm_time *t, wm_real t_
         }
         ++stats->accepted;
         stats->err_last = err;
+        /* the guards at the step's start are the last accepted step's end values */
         for (gi = 0; gi < n_guards && !crossed; ++gi) {
-            const wm_real g0 = guards[gi](wm_time_value(*t), y, s->ctx);
-            const wm_real g1 = guards[gi](wm_time_value(t1), y_try, s->ctx);
-            crossed = !wm_isfinite(g0 + g1) || (g0 < WM_R(0.0)) != (g1 < WM_R(0.0)) ||
-                      (g0 > WM_R(0.0)) != (g1 > WM_R(0.0));
+            if (fresh) g_at[gi] = guards[gi](wm_time_value(*t), y, s->ctx);
+            g_end[gi] = guards[gi](wm_time_value(t1), y_try, s->ctx);
+            crossed = !wm_isfinite(g_at[gi] + g_end[gi]) || wm_sign_(g_at[gi]) != wm_sign_(g_end[gi]);
         }
         if (crossed) { /* the step again, its events located (wm_rk4_advance's rules) */
             st = wm_rk4_advance(s, t, step, step, y, NULL, guards, n_guards, event_tol, which);
             if (st == WM_EVENT || st < 0) return st;
+            fresh = 1;
         } else {
             wm_copy_(y, y_try, s->n);
             *t = t1;
+            for (gi = 0; gi < n_guards; ++gi) g_at[gi] = g_end[gi];
+            fresh = 0;
         }
         /* the next size: grow only by 1.5 or more (so a Jacobian serves), shrink at once (an
            accepted err <= 1 gives fac >= 0.9) */
