@@ -662,7 +662,17 @@ typedef struct wm_walker_t {
                                       force over the HAT's weight, clipped to 1 (our departure,
                                       which the shipped optimised sets were found with) */
     wm_real control_dt;            /* s (1 ms) */
-    wm_real h;                     /* RK4 step, s */
+    wm_real h;                     /* the step, s (RK4's, or ROS2's with ros2 1) */
+    int ros2;                      /* the stepper: 0 RK4 at h (Geyer's configuration: his
+                                      ground needs h under about 50 us); 1 the core's linearly
+                                      implicit ROS2 at h on the model's positions and rates
+                                      (wm_ros2_make_mechanical), its Jacobian by differences,
+                                      kept for jac_reuse steps and formed again at every change
+                                      of a contact point's state or of the 3R60's element (our
+                                      departure, for searches: at 0.2 ms the published gait
+                                      within 0.5 % of RK4's at 20 us in speed, about 5x as fast;
+                                      docs/readings.md) */
+    int jac_reuse;                 /* ROS2: steps one Jacobian serves, 1..1000 (16) */
     wm_real fall_height;           /* the run ends when the hips drop below this, m */
     wm_real fly_height;            /* or rise above this (a launched walker), m */
     wm_real v_ref;                 /* target speed of the cost, m/s */
@@ -682,7 +692,7 @@ typedef struct wm_walker_result {
     wm_real metabolic;             /* J (Umberger, all 14 muscles) */
     wm_real stop_torque;           /* integral of |limit torques|, N m s */
     wm_real peak_force_bw;         /* the largest vertical ground force of one foot, in BW, at
-                                      every RK4 step (the integrator's resolution) */
+                                      every step (the integrator's resolution) */
     /* the gait's quality, over the strides after the first four touchdowns (the whole run
        when there are fewer): means of each control sample, each lift-off, each swing */
     wm_real trunk_lean_mean;       /* the HAT's forward lean, rad */
@@ -690,7 +700,7 @@ typedef struct wm_walker_result {
     wm_real swing_knee_peak;       /* each swing's largest knee flexion, rad */
     wm_real stance_ankle_work;     /* each stance's positive ankle work (push-off), J */
     wm_real stance_peak_force_mean; /* each stance's largest vertical force of its foot, in BW
-                                      (at every RK4 step), averaged over the stances */
+                                      (at every step), averaged over the stances */
     int quality_samples, quality_toe_offs, quality_swings; /* what the means are over */
     int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
     wm_real td[2][WM_WALKER_MAX_EVENTS], lo[2][WM_WALKER_MAX_EVENTS]; /* their times, s */
@@ -736,7 +746,7 @@ typedef struct wm_walker_3r60 {
     int loaded;               /* the foot on the ground: the stance element acts */
 } wm_walker_3r60;
 
-/* Scratch of one run (about 6 KB in double: keep it off a small stack). */
+/* Scratch of one run (about 60 KB in double: keep it off a small stack). */
 typedef struct wm_walker_work {
     wm_biped_work eval;
     wm_biped_sim sim;
@@ -746,6 +756,7 @@ typedef struct wm_walker_work {
     wm_muscle_rate rate[2][WM_WALKER_MUSCLES]; /* each muscle's at the last evaluation */
     wm_real stim[2][WM_WALKER_MUSCLES];
     wm_real rk[WM_RK4_WORK_LEN(WM_WALKER_STATES)];
+    wm_real ros2[WM_ROS2_MECH_WORK_LEN(WM_WALKER_STATES)]; /* ROS2's (ros2 1) */
     wm_real y[WM_WALKER_STATES];       /* the state of the run */
     wm_biped_out out;                  /* the biped's outputs at the last control sample */
     wm_biped_out step_out;             /* and at the last RK4 step */
@@ -802,13 +813,15 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p);
    (or not one of this walker's). The options are not in the vector (wm_walker_option_*). */
 WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v);
 /* The model's options that a parameter file may set by name beside the parameters: "h" (the
-   RK4 step, s, in [1e-6, control_dt]: wm_walker_check), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
-   "seeded_delays", "rolling_start", "anchored_stick" (flags: 1 for any value but 0;
+   step, s, in [1e-6, control_dt]: wm_walker_check), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
+   "seeded_delays", "rolling_start", "anchored_stick", "ros2" (flags: 1 for any value but 0;
    anchored_stick 1 puts the biped's anchored law with its default spring and damper in place
-   of Geyer's two-state law, 0 puts his back). Geyer's configuration (wm_walker_default) is
-   h 2e-5, load_grf 0, trailing_mix 1, seeded_delays 0, rolling_start 0, anchored_stick 0;
-   the shipped optimised sets name the options they were found with. */
-#define WM_WALKER_OPTIONS 6
+   of Geyer's two-state law, 0 puts his back), "jac_reuse" (ROS2's Jacobian reuse, a count:
+   the value rounded, NaN and values outside 1..1000 left for wm_walker_check to refuse as
+   0). Geyer's configuration (wm_walker_default) is h 2e-5, load_grf 0, trailing_mix 1,
+   seeded_delays 0, rolling_start 0, anchored_stick 0, ros2 0 (jac_reuse 16, unused); the
+   shipped optimised sets name the options they were found with. */
+#define WM_WALKER_OPTIONS 8
 WM_API const char *wm_walker_option_name(int i); /* "?" out of range */
 WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i); /* 0 for NULL or out of range */
 /* The body's mass, kg (0 for NULL). */
@@ -828,7 +841,7 @@ WM_API wm_status wm_walker_init(const wm_walker_t *w, wm_real *y);
    events and the metrics of each stance in *res. Ends early when the walker falls (res->fell)
    or a status stops it (res->status, also returned). WM_EINVAL (NULL w, k or res), the
    check's status, WM_EDOMAIN (a negative or non-finite duration), WM_ERANGE (over 1e9 control
-   samples), WM_ENONFINITE (a non-finite y0). k is the caller's scratch (about 9 KB in double). */
+   samples), WM_ENONFINITE (a non-finite y0). k is the caller's scratch (about 60 KB in double). */
 WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real duration,
                                wm_walker_work *k, wm_walker_result *res, wm_walker_observer obs,
                                void *obs_ctx);
@@ -2715,6 +2728,8 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
        below about 50 us. At 0.1 ms the stance foot chattered on and off the ground every
        millisecond; from 30 us down the runs agree (docs/readings.md) */
     w->h = WM_R(2e-5);
+    w->ros2 = 0;                   /* RK4 (Geyer's configuration) */
+    w->jac_reuse = 16;             /* our choice: measured, docs/readings.md */
     w->load_grf = 0;
     w->seeded_delays = 0;
     w->rolling_start = 0;
@@ -2885,7 +2900,8 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
     if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_INTERFACE)) return WM_EDOMAIN;
     if ((st = wm_knee_check(&w->knee)) != WM_OK) return st;
     if ((w->load_grf != 0 && w->load_grf != 1) || (w->geyer_torque != 0 && w->geyer_torque != 1) ||
-        (w->seeded_delays != 0 && w->seeded_delays != 1) || (w->rolling_start != 0 && w->rolling_start != 1))
+        (w->seeded_delays != 0 && w->seeded_delays != 1) || (w->rolling_start != 0 && w->rolling_start != 1) ||
+        (w->ros2 != 0 && w->ros2 != 1) || w->jac_reuse < 1 || w->jac_reuse > 1000)
         return WM_EDOMAIN;
     if (w->knee_kind == WM_WALKER_KNEE_3R60 && w->knee.kind != WM_KNEE_3R60) return WM_EDOMAIN;
     if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
@@ -3018,7 +3034,8 @@ static inline int wm_walker_same_(const char *a, const char *b)
 WM_API const char *wm_walker_option_name(int i)
 {
     static const char *const names[WM_WALKER_OPTIONS] = {"h", "load_grf", "trailing_mix", "seeded_delays",
-                                                         "rolling_start", "anchored_stick"};
+                                                         "rolling_start", "anchored_stick", "ros2",
+                                                         "jac_reuse"};
     return i >= 0 && i < WM_WALKER_OPTIONS ? names[i] : "?";
 }
 
@@ -3032,6 +3049,8 @@ WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i)
     case 3: return WM_CAST(wm_real, w->seeded_delays);
     case 4: return WM_CAST(wm_real, w->rolling_start);
     case 5: return w->body.friction == WM_BIPED_FRICTION_ANCHOR ? WM_R(1.0) : WM_R(0.0);
+    case 6: return WM_CAST(wm_real, w->ros2);
+    case 7: return WM_CAST(wm_real, w->jac_reuse);
     default: return WM_R(0.0);
     }
 }
@@ -3056,6 +3075,9 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
         w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = wm_walker_flag_(v);
     else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = wm_walker_flag_(v);
     else if (wm_walker_same_("rolling_start", name)) w->rolling_start = wm_walker_flag_(v);
+    else if (wm_walker_same_("ros2", name)) w->ros2 = wm_walker_flag_(v);
+    else if (wm_walker_same_("jac_reuse", name))
+        w->jac_reuse = v >= WM_R(0.5) && v < WM_R(1000.5) ? WM_CAST(int, v + WM_R(0.5)) : 0;
     else if (wm_walker_same_("anchored_stick", name)) {
         const int on = wm_walker_flag_(v);
         w->body.friction = on ? WM_BIPED_FRICTION_ANCHOR : WM_BIPED_FRICTION_GEYER;
@@ -3630,10 +3652,24 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
 /* One run of `duration` s from the model's initial state (y0 NULL) or y0: RK4 at h, the
    contact and knee states updated every step, the controller every control_dt. Records the
    gait events and the metrics of each stance. */
+/* The discrete state ROS2's kept Jacobian depends on: each contact point's stick state, the
+   points in contact of each foot, the 3R60's element (a change forms a new Jacobian). */
+static inline unsigned long wm_walker_discrete_(const wm_walker_work *k, const wm_biped_out *o)
+{
+    unsigned long sig = WM_CAST(unsigned long, o->contacts[0]) | (WM_CAST(unsigned long, o->contacts[1]) << 4) |
+                        (WM_CAST(unsigned long, k->r3r60.loaded != 0) << 8);
+    int leg, c;
+    for (leg = 0; leg < 2; ++leg)
+        for (c = 0; c < WM_BIPED_CONTACTS; ++c)
+            if (k->sim.contact.anchored[leg][c]) sig |= 1UL << (9 + leg * WM_BIPED_CONTACTS + c);
+    return sig;
+}
+
 WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real duration,
                                wm_walker_work *k, wm_walker_result *res, wm_walker_observer obs,
                                void *obs_ctx)
 {
+    unsigned long discrete = 0;
     wm_real t = WM_R(0.0), x0, mass, dtc, n_real;
     wm_walker_books_ b;
     wm_rk4 rk;
@@ -3658,7 +3694,12 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
         return res->status = st;
     }
     if ((st = wm_walker_start_(w, k, &b, res)) != WM_OK) return res->status = st;
-    rk = wm_rk4_make(WM_WALKER_STATES, wm_walker_rhs_, k, k->rk);
+    if (w->ros2) { /* the biped's positions, then their rates, lead the state */
+        rk = wm_ros2_make_mechanical(WM_WALKER_STATES, WM_BIPED_DOF, WM_BIPED_DOF, wm_walker_rhs_, NULL, k, k->ros2);
+        rk.jac_reuse = w->jac_reuse;
+    } else {
+        rk = wm_rk4_make(WM_WALKER_STATES, wm_walker_rhs_, k, k->rk);
+    }
     x0 = k->y[0];
     for (step = 0; step < n_steps; ++step) {
         wm_real p_met = WM_R(0.0);
@@ -3687,6 +3728,10 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
             if (!k->in[0].contact) k->r3r60.loaded = 0;
             else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
         }
+        if (wm_walker_discrete_(k, &k->step_out) != discrete) { /* the knee's element switched */
+            wm_ros2_refresh(&rk);
+            discrete = wm_walker_discrete_(k, &k->step_out);
+        }
         /* RK4 over the control period */
         for (i = 0; i < steps_per_control && st == WM_OK; ++i) {
             if (w->cmg.on && (st = wm_walker_gimbal_step_(k, k->y, w->h)) != WM_OK) break;
@@ -3694,7 +3739,10 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
             ++taken;
             t = WM_CAST(wm_real, taken) * w->h; /* by count: no drift in float */
             if (st == WM_OK) { /* the discrete state, and the feet's force at every step */
+                unsigned long now;
                 wm_biped_update_out(&k->sim, t, k->y, &k->step_out);
+                if ((now = wm_walker_discrete_(k, &k->step_out)) != discrete) wm_ros2_refresh(&rk);
+                discrete = now;
                 for (leg = 0; leg < 2; ++leg) {
                     const wm_real f = k->step_out.grf[leg].z / (mass * w->body.gravity);
                     if (f > k->grf_peak[leg]) k->grf_peak[leg] = f;

@@ -119,7 +119,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
 {
     log_ctx *c = (log_ctx *)ctx;
     int i;
-    for (i = 0; i < 2; ++i) /* the RK4 steps' peak (wm_walker_work.grf_peak) */
+    for (i = 0; i < 2; ++i) /* the steps' peak (wm_walker_work.grf_peak) */
         if ((double)work.grf_peak[i] > c->peak[i]) c->peak[i] = (double)work.grf_peak[i];
     if (c->n % 1000 == 0 && c->n > 0)
         printf("t %5.1f s  hips x %6.2f m  z %.3f m  trunk %5.1f deg\n", (double)t, (double)y[0],
@@ -661,7 +661,7 @@ int main(int argc, char **argv)
         printf("cost_of_transport = %.4f J/(kg m)\n",
                (double)result.metabolic / (mass * (double)result.distance));
     printf("cost_eq3 = %.6g\n", (double)wm_walker_cost(&w, &result, (wm_real)duration, 0));
-    printf("peak_grf_bw = %.3f BW (at every RK4 step; the CSV's fz_peak columns)\n", (double)result.peak_force_bw);
+    printf("peak_grf_bw = %.3f BW (at every integrator step; the CSV's fz_peak columns)\n", (double)result.peak_force_bw);
     printf("stance_peak_grf_bw = %.3f BW (each stance's peak, mean of %d stances)\n",
            (double)result.stance_peak_force_mean, result.quality_toe_offs);
     printf("trunk_lean_mean_deg = %.2f deg (forward, from the 4th step on)\n",

@@ -138,7 +138,8 @@ static void test_cost_and_params(void)
     CHECK_NEAR(wm_walker_option_get(&v, 1), 1.0, 0.0);
     CHECK_NEAR(wm_walker_option_get(&v, 2), 0.0, 0.0);
     CHECK_EQ_INT(v.reflex[0].trailing_mix, 0);
-    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(6), "?"));
+    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(8), "?"));
+    CHECK(!strcmp(wm_walker_option_name(6), "ros2") && !strcmp(wm_walker_option_name(7), "jac_reuse"));
     CHECK_NEAR(wm_walker_option_get(&v, 3), 0.0, 0.0); /* Geyer's TransportDelay start */
     CHECK_NEAR(wm_walker_option_get(&v, 4), 0.0, 0.0); /* and his translating start */
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "seeded_delays", WM_R(1.0)), 1);
@@ -154,7 +155,23 @@ static void test_cost_and_params(void)
     CHECK_NEAR(wm_walker_option_get(&v, 5), 1.0, 0.0);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "anchored_stick", WM_R(0.0)), 1);
     CHECK_NEAR(v.body.k_tangent, 80.0 * 9.81 / 0.1, TOL(1e-9, 1e-2));
+    /* the stepper: RK4 in Geyer's configuration; ROS2 by name, its reuse a rounded count */
     CHECK_NEAR(wm_walker_option_get(&v, 6), 0.0, 0.0);
+    CHECK_NEAR(wm_walker_option_get(&v, 7), 16.0, 0.0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "ros2", WM_R(1.0)), 1);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "jac_reuse", WM_R(7.6)), 1);
+    CHECK_EQ_INT(v.ros2, 1);
+    CHECK_EQ_INT(v.jac_reuse, 8);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_OK);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "jac_reuse", WM_R(NAN)), 1);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "jac_reuse", WM_R(1e6)), 1);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "jac_reuse", WM_R(1000.0)), 1);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_OK);
+    v.ros2 = 2;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v.ros2 = 0;
     CHECK_NEAR(wm_walker_option_get(NULL, 0), 0.0, 0.0);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "hh", WM_R(1.0)), 0);
     v.load_grf = 2;
@@ -209,6 +226,60 @@ static void test_rerun(void)
     CHECK(res_a.distance > WM_R(0.4) && res_a.distance < WM_R(0.8));
     CHECK_EQ_INT(res_a.n_td[0], 1);
     CHECK(res_a.metabolic > WM_R(0.0));
+}
+
+/* The joint angles at each control sample of a run (its observer). */
+#define ROS2_SAMPLES 2001
+typedef struct angles_rec {
+    int n;
+    wm_real q[ROS2_SAMPLES][6];
+} angles_rec;
+static angles_rec rec_rk4, rec_ros2;
+static void record_angles(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
+                          const wm_real stim[2][WM_WALKER_MUSCLES])
+{
+    angles_rec *r = (angles_rec *)ctx;
+    int j;
+    (void)t, (void)y, (void)stim;
+    if (r->n >= ROS2_SAMPLES) return;
+    for (j = 0; j < 6; ++j) r->q[r->n][j] = o->joint[j];
+    ++r->n;
+}
+
+static void test_ros2(void)
+{
+    wm_walker_t w = published(), v = published();
+    double sq = 0.0, rms_deg;
+    int i, j, n;
+    SECTION("walker on ROS2 at 0.2 ms beside RK4 at 20 us (the published set, 2 s)");
+    v.ros2 = 1;
+    v.h = WM_R(2e-4);
+    rec_rk4.n = rec_ros2.n = 0;
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(2.0), &work_a, &res_a, record_angles, &rec_rk4), WM_OK);
+    CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(2.0), &work_b, &res_b, record_angles, &rec_ros2), WM_OK);
+    /* the same outcome: no fall, the same touchdowns each within 5 ms, the same distance within
+       1 %, and the six joint angles over the 2 s within 0.5 deg RMS (the criterion of a faithful
+       stepper that we hold the whole bodies to; measured 0.04 deg: docs/readings.md) */
+    CHECK_EQ_INT(res_a.fell + res_b.fell, 0);
+    CHECK_EQ_INT(res_a.n_td[0], res_b.n_td[0]);
+    CHECK_EQ_INT(res_a.n_td[1], res_b.n_td[1]);
+    for (j = 0; j < 2; ++j)
+        for (i = 0; i < res_a.n_td[j] && i < res_b.n_td[j]; ++i)
+            CHECK((double)wm_fabs(res_a.td[j][i] - res_b.td[j][i]) <= TOL(0.005, 0.01));
+    CHECK(wm_fabs(res_b.distance / res_a.distance - WM_R(1.0)) < WM_R(0.01));
+    n = rec_rk4.n < rec_ros2.n ? rec_rk4.n : rec_ros2.n;
+    CHECK(n >= 1990);
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < 6; ++j) {
+            const double d = (double)(rec_rk4.q[i][j] - rec_ros2.q[i][j]);
+            sq += d * d;
+        }
+    rms_deg = sqrt(sq / (6.0 * (double)(n > 0 ? n : 1))) * 180.0 / 3.14159265358979;
+    printf("     joint angles RMS %.3f deg over %d samples; distance %.4f / %.4f m\n", rms_deg, n,
+           (double)res_b.distance, (double)res_a.distance);
+    /* in float the Jacobian's differences step sqrt(eps) = 3e-4 of each state, and the touchdowns
+       and angles agree less (measured: 0.52 deg, a touchdown 6 ms apart) */
+    CHECK(rms_deg < TOL(0.5, 1.0));
 }
 
 static void test_amputee(void)
@@ -534,6 +605,7 @@ int main(void)
     test_torque_and_stops();
     test_cost_and_params();
     test_rerun();
+    test_ros2();
     test_amputee();
     test_cmg();
     test_standing();

@@ -17,7 +17,7 @@ per kind), so sigma0 is a relative step. Stages of growing run length (a curricu
 
 Usage: python3 examples/python/reflex_optimize.py [--pool N] [--seed K] [--quick] [--free]
            [--by-distance] [--amputee | --cmg] [--terrains N] [--start FILE] [--sigma S]
-           [--stages 5:80,10:40,20:30] [--out FILE]
+           [--stages 5:80,10:40,20:30] [--option NAME=VALUE ...] [--out FILE]
   (needs build/libwalkmech.so: `make shared`; writes the best parameters with a header saying
   how they were found to FILE, by default build/<walker|amputee|amputee_cmg>_params.txt (the
   shipped files under data/ are replaced only when --out names one), and
@@ -41,8 +41,8 @@ ANGLES = {"phi_off", "theta_ref", "stance_hip", "stance_knee", "stance_ankle", "
           "swing_knee", "swing_ankle", "trunk", "p_phi_off", "p_theta_ref"}
 
 
-def published(amputee, cmg):
-    c = optimize.WalkerCost(None, amputee=amputee, cmg=cmg)
+def published(amputee, cmg, options=None):
+    c = optimize.WalkerCost(options, amputee=amputee, cmg=cmg)
     return c.names(), np.array(c.start())
 
 
@@ -75,7 +75,7 @@ class ScaledCost(object):
 
     def __init__(self, p0, scale, duration, a, terrains=1):
         self.p0, self.scale = p0, scale
-        self.walker = optimize.WalkerCost(None, amputee=a.amputee, cmg=a.cmg, duration=duration,
+        self.walker = optimize.WalkerCost(a.options, amputee=a.amputee, cmg=a.cmg, duration=duration,
                                           by_distance=a.by_distance, terrains=terrains,
                                           quality=a.quality)
 
@@ -107,7 +107,19 @@ def main():
     ap.add_argument("--quality", type=float, default=0.0,
                     help="weight of the gait-quality term (walkmech.optimize.gait_penalty) in the "
                          "search's cost (0: Timmers eq 3 alone)")
+    ap.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                    help="a model option for every run (wm_walker_option_name: e.g. ros2=1, "
+                         "h=0.0002 for the implicit stepper); repeatable, written to the output")
     a = ap.parse_args()
+    a.options = []
+    for o in a.option:
+        name, eq, value = o.partition("=")
+        try:
+            a.options.append((name, float(value)))
+        except ValueError:
+            ap.error("--option takes NAME=VALUE, not %r" % o)
+        if not eq:
+            ap.error("--option takes NAME=VALUE, not %r" % o)
     if not 1 <= a.terrains <= 4:
         ap.error("--terrains takes 1..4")
     a.amputee = a.amputee or a.cmg
@@ -117,8 +129,9 @@ def main():
     if a.out is None:
         a.out = os.path.join(ROOT, "build", kind + "_params.txt")
     body = ["--cmg"] if a.cmg else ["--amputee"] if a.amputee else []
-    flags = body + (["--terrains", str(a.terrains)] if a.terrains > 1 else [])
-    names, p0 = published(a.amputee, a.cmg)
+    flags = body + (["--terrains", str(a.terrains)] if a.terrains > 1 else []) + \
+        ["--option %s=%g" % o for o in a.options]
+    names, p0 = published(a.amputee, a.cmg, a.options)
     scale = scales(names, p0)
     x = np.zeros(len(names))
     if a.start:
