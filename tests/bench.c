@@ -447,6 +447,20 @@ static double b_walker_step(long n)
     return (double)r.y[0];
 }
 
+/* n ROS2 steps of 0.2 ms of the same walker (wm_walker_t.ros2 = 1, its Jacobian by differences
+   kept for 16 steps and formed again at each contact change), the controller every 5 steps */
+static double b_walker_ros2_step(long n)
+{
+    static wm_walker_work w;
+    static wm_walker_result r;
+    static wm_walker_t m;
+    (void)wm_walker_default(&m);
+    m.ros2 = 1;
+    m.h = WM_R(2e-4);
+    (void)wm_walker_run(&m, NULL, m.h * (wm_real)n, &w, &r, NULL, NULL);
+    return (double)r.y[0];
+}
+
 typedef struct {
     const char *name;
     double (*fn)(long);
@@ -465,7 +479,7 @@ static const bench_t benches[] = {
     {"walkmech_ros2_mech_step", b_walkmech_ros2_mech_step},
     {"biped_rk4_step", b_biped_step},
     {"platform_rk4_step", b_platform_step}, {"reflex_step", b_reflex_step},
-    {"walker_rk4_step", b_walker_step}};
+    {"walker_rk4_step", b_walker_step}, {"walker_ros2_step", b_walker_ros2_step}};
 
 int main(int argc, char **argv)
 {

@@ -112,6 +112,7 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
     $1 == "platform_rk4_step" { ps = $4; psi = $2 }
     $1 == "reflex_step" { rs = $4; rsi = $2; rsf = $3 }
     $1 == "walker_rk4_step" { ks = $4; ksi = $2 }
+    $1 == "walker_ros2_step" { kr = $4; kri = $2 }
     $1 == "library" && $2 == "swing_leg2_multibody_1s" { mb = $3; mbi = $4 }
     $1 == "library" && $2 == "swing_leg2_generic_1s" { lg = $3; lgi = $4 }
     $1 == "library" && $2 == "swing_leg2_handwritten_1s" { hw = $3; hwi = $4 }
@@ -149,6 +150,8 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
         printf "reflex_step_instructions = %s (double; float %s): one leg'"'"'s Geyer-Herr controller at 1 kHz, %d ns a sample here\n", rsi, rsf, rs
         printf "walker_rk4_step_instructions = %s (the reflex walker: biped, 14 muscles, both legs'"'"' reflexes every 50 steps)\n", ksi
         printf "walker_realtime_factor = %.1f (RK4 at 20 us, the step Geyer'"'"'s ground law needs; goal 300; Hyfydy publishes about 150 for its reflex gait models)\n", 1e9 / (50000 * ks)
+        printf "walker_ros2_step_instructions = %s (ROS2 at 0.2 ms, wm_walker_t.ros2: the Jacobian by differences, kept 16 steps)\n", kri
+        printf "walker_ros2_realtime_factor = %.1f (ROS2 at 0.2 ms; goal 300)\n", 1e9 / (5000 * kr)
     }'
 rm -f $d/rows.txt $d/peers.txt
 
