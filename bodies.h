@@ -814,14 +814,15 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p);
 WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v);
 /* The model's options that a parameter file may set by name beside the parameters: "h" (the
    step, s, in [1e-6, control_dt]: wm_walker_check), "load_grf", "trailing_mix" (both legs' wm_reflex_t.trailing_mix),
-   "seeded_delays", "rolling_start", "anchored_stick", "ros2" (flags: 1 for any value but 0;
+   "seeded_delays", "rolling_start", "anchored_stick", "ros2", "lean_at_takeoff" (both legs'
+   wm_reflex_t.lean_at_takeoff) (flags: 1 for any value but 0;
    anchored_stick 1 puts the biped's anchored law with its default spring and damper in place
    of Geyer's two-state law, 0 puts his back), "jac_reuse" (ROS2's Jacobian reuse, a count:
    the value rounded, NaN and values outside 1..1000 left for wm_walker_check to refuse as
    0). Geyer's configuration (wm_walker_default) is h 2e-5, load_grf 0, trailing_mix 1,
-   seeded_delays 0, rolling_start 0, anchored_stick 0, ros2 0 (jac_reuse 16, unused); the
-   shipped optimised sets name the options they were found with. */
-#define WM_WALKER_OPTIONS 8
+   seeded_delays 0, rolling_start 0, anchored_stick 0, ros2 0 (jac_reuse 16, unused),
+   lean_at_takeoff 0; the shipped optimised sets name the options they were found with. */
+#define WM_WALKER_OPTIONS 9
 WM_API const char *wm_walker_option_name(int i); /* "?" out of range */
 WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i); /* 0 for NULL or out of range */
 /* The body's mass, kg (0 for NULL). */
@@ -3035,7 +3036,7 @@ WM_API const char *wm_walker_option_name(int i)
 {
     static const char *const names[WM_WALKER_OPTIONS] = {"h", "load_grf", "trailing_mix", "seeded_delays",
                                                          "rolling_start", "anchored_stick", "ros2",
-                                                         "jac_reuse"};
+                                                         "jac_reuse", "lean_at_takeoff"};
     return i >= 0 && i < WM_WALKER_OPTIONS ? names[i] : "?";
 }
 
@@ -3051,6 +3052,7 @@ WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i)
     case 5: return w->body.friction == WM_BIPED_FRICTION_ANCHOR ? WM_R(1.0) : WM_R(0.0);
     case 6: return WM_CAST(wm_real, w->ros2);
     case 7: return WM_CAST(wm_real, w->jac_reuse);
+    case 8: return WM_CAST(wm_real, w->reflex[1].lean_at_takeoff);
     default: return WM_R(0.0);
     }
 }
@@ -3076,6 +3078,8 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
     else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = wm_walker_flag_(v);
     else if (wm_walker_same_("rolling_start", name)) w->rolling_start = wm_walker_flag_(v);
     else if (wm_walker_same_("ros2", name)) w->ros2 = wm_walker_flag_(v);
+    else if (wm_walker_same_("lean_at_takeoff", name))
+        w->reflex[0].lean_at_takeoff = w->reflex[1].lean_at_takeoff = wm_walker_flag_(v);
     else if (wm_walker_same_("jac_reuse", name))
         w->jac_reuse = v >= WM_R(0.5) && v < WM_R(1000.5) ? WM_CAST(int, v + WM_R(0.5)) : 0;
     else if (wm_walker_same_("anchored_stick", name)) {

@@ -291,7 +291,10 @@ WM_API wm_metabolic wm_muscle_metabolic_total(const wm_metabolic *rates, size_t 
      HAM = S0 + G_HAM F_HAM;  GLU = S0 + G_GLU F_GLU;  TA = S0 + G_TA [l_TA - loff_TA]+;
      SOL = GAS = VAS = S0
    Forces are F_MTU / F_max, lengths l_CE / l_opt, kappa the knee's flexion (the library's
-   convention), theta the trunk's pitch (+ forward lean); every stimulation is clipped to
+   convention), theta the trunk's pitch (+ forward lean: in the swing HFL law the current
+   one, as Timmers's "Swing Phase G&H" block and SCONE's GH2010 controller have it, or with
+   lean_at_takeoff its value at this leg's take-off, held through the swing: our reading of
+   Geyer's file); every stimulation is clipped to
    [0.01, 1]. Where the published implementations differ (docs/readings.md) the defaults say
    whose value they take. */
 #ifndef WM_DELAY_MAX_SAMPLES
@@ -326,6 +329,13 @@ typedef struct wm_reflex_t {
     wm_real g_hfl, loff_hfl, g_hamhfl, loff_ham, k_lean;
     wm_real g_ham, g_glu;                /* swing force feedback */
     wm_real delay_long, delay_mid, delay_short; /* s */
+    int lean_at_takeoff;                 /* the swing hip flexor's lean term: 0 the current lean
+                                            (Timmers's "Swing Phase G&H" block, SCONE's GH2010);
+                                            1 the lean at this leg's take-off, held through the
+                                            swing (our reading of Geyer's nms_model_ControlInit,
+                                            "balance offset shift (Delta Theta at take-off)",
+                                            GainDeltaTheta 2 %/deg = 1.146/rad, as a stimulation
+                                            offset; his Simulink model is not public) */
     int trailing_mix;                    /* 1: the trailing leg of a double support gets
                                             lambda S_stance + (1 - lambda) S_swing, lambda its
                                             load clipped to [0, 1] (the Geyer-lab Simulink
@@ -350,6 +360,7 @@ typedef struct wm_reflex_state {
     wm_delay_t f_sol, f_gas, f_vas, f_ham, f_glu, l_ta, l_hfl, l_ham;
     wm_delay_t knee, knee_rate, trunk, trunk_rate, load;
     int was_down, contra_was_down, trailing;
+    wm_real lean_takeoff;                /* the delayed trunk lean at the last stance sample, rad */
 } wm_reflex_state;
 
 /* Geyer's published parameter files for Geyer & Herr 2010 (nms_model_ControlInit.m): S0 0.01,
@@ -357,8 +368,8 @@ typedef struct wm_reflex_state {
    phi_off 10 deg of flexion, kp 1.91/rad, kd 0.2 s, S0_BAL 0.05, theta_ref 6 deg, dS 0.25,
    G_HFL 0.5, loff_HFL 0.65, G_HAMHFL 4, loff_HAM 0.85, G_HAM 0.65, G_GLU 0.5 (printed there);
    K_GLU 1 (the file has no such factor; Thatte's and Timmers' 0.7 is theirs); k_lean 1.15
-   (Timmers' and SCONE's GH2010 controller: Geyer's file shifts loff_HFL with the lean
-   instead); delays 20, 10 and 5 ms; the trailing leg's mixing on (trailing_mix 1: the
+   (the file's GainDeltaTheta = 2/100 180/pi = 1.146, the paper's Table 1 as SCONE quotes it) on
+   the current lean (lean_at_takeoff 0, Timmers's and SCONE's form); delays 20, 10 and 5 ms; the trailing leg's mixing on (trailing_mix 1: the
    Geyer-lab Simulink library's "Stimulation Mixing", Thatte's and Timmers's models; Geyer's
    files hold parameters only). Expect to re-optimise them for another body. */
 WM_API wm_reflex_t wm_reflex_default(void);
@@ -963,6 +974,7 @@ WM_API wm_reflex_t wm_reflex_default(void)
     r.delay_long = WM_R(0.02);
     r.delay_mid = WM_R(0.01);
     r.delay_short = WM_R(0.005);
+    r.lean_at_takeoff = 0;
     r.trailing_mix = 1;
     return r;
 }
@@ -997,6 +1009,7 @@ WM_API wm_status wm_reflex_check(const wm_reflex_t *r)
             if (!wm_isfinite(v[i])) return WM_ENONFINITE;
     }
     if (r->trailing_mix != 0 && r->trailing_mix != 1) return WM_EDOMAIN;
+    if (r->lean_at_takeoff != 0 && r->lean_at_takeoff != 1) return WM_EDOMAIN;
     if (r->s0 < WM_R(0.0) || r->s0_vas < WM_R(0.0) || r->s0_bal < WM_R(0.0) ||
         r->delay_long < WM_R(0.0) || r->delay_mid < WM_R(0.0) || r->delay_short < WM_R(0.0))
         return WM_EDOMAIN;
@@ -1035,6 +1048,7 @@ WM_API wm_status wm_reflex_init(const wm_reflex_t *r, wm_real dt, const wm_refle
     s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
     s->trailing = 0;
+    s->lean_takeoff = in->trunk; /* a leg that starts in swing: the delay's start value (our reading) */
     return WM_OK;
 }
 
@@ -1074,6 +1088,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
     s->was_down = in->contact != 0;
     s->contra_was_down = in->contact_contra != 0;
     mix = in->contact && s->trailing && r->trailing_mix; /* both laws only for the mixing */
+    if (in->contact) s->lean_takeoff = th; /* held from the take-off on */
     if (in->contact) { /* stance (Geyer & Herr 2010) */
         const wm_real pd = r->kp * (th - r->theta_ref) + r->kd * th_rate;
         const wm_real e = wm_clip01_((r->s0_bal + wm_pos_(pd)) * load);
@@ -1094,7 +1109,7 @@ WM_API wm_status wm_reflex_step(const wm_reflex_t *r, wm_reflex_state *s, const 
         sw[WM_REFLEX_TA] = r->s0 + r->g_ta * wm_pos_(l_ta - r->loff_ta);
         sw[WM_REFLEX_HFL] = r->s0 + r->g_hfl * wm_pos_(l_hfl - r->loff_hfl) -
                             r->g_hamhfl * wm_pos_(l_ham - r->loff_ham) +
-                            r->k_lean * (th - r->theta_ref);
+                            r->k_lean * ((r->lean_at_takeoff ? s->lean_takeoff : th) - r->theta_ref);
         sw[WM_REFLEX_HAM] = r->s0 + r->g_ham * f_ham;
         sw[WM_REFLEX_GLU] = r->s0 + r->g_glu * f_glu;
     }

@@ -444,6 +444,38 @@ if want reproducible; then
     STANCE=3.39 GRF_TOL=0.3 walker_gait data/walker_geyer_params.txt "--params data/walker_geyer_params.txt" 1.165 3.70 9.36 6.88 71.6
 fi
 
+# The README's table of departures, one at a time on the published set: each row's walked time
+# (and, for the 20 s walks, the speed within 0.01 m/s and the run's peak force within 0.1 BW).
+# walker_option "OPTION LINES" WALKED [SPEED PEAK]
+walker_option() {
+    printf "$1" >build/walker_option.txt
+    out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
+        ./build/examples/reflex_walker --published --params build/walker_option.txt --duration 20)
+    if echo "$out" | awk -v w="$2" -v v="${3:-}" -v g="${4:-}" '
+        function near(x, want, tol) { return x >= want - tol && x <= want + tol }
+        $1 == "walked_s" { n++; if (!near($3, w, 0.05)) bad = 1 }
+        $1 == "speed" && v != "" { n++; if (!near($3, v, 0.01)) bad = 1 }
+        $1 == "peak_grf_bw" && g != "" { n++; if (!near($3, g, 0.1)) bad = 1 }
+        END { exit !(n == (v != "" ? 3 : 1) && !bad) }'; then
+        echo "walker option $(echo "$1" | tr '\n' ' '): walks ${2} s as the README's table says"
+        total_pass=$((total_pass + 1))
+    else
+        echo "walker option $(echo "$1" | tr '\n' ' '): FAILED"
+        echo "$out" | grep -E '^(walked_s|speed|peak_grf_bw) '
+        total_fail=$((total_fail + 1))
+    fi
+}
+if want reproducible; then
+    walker_option 'h 0.0001\n' 1.9
+    walker_option 'trailing_mix 0\n' 1.3
+    walker_option 'load_grf 1\n' 20 0.984 5.74
+    walker_option 'seeded_delays 1\n' 20 1.001 4.63
+    walker_option 'rolling_start 1\n' 20 0.998 4.15
+    walker_option 'anchored_stick 1\n' 20 1.041 4.89
+    walker_option 'ros2 1\nh 0.0002\n' 20 0.996 4.83
+    walker_option 'lean_at_takeoff 1\n' 3.1
+fi
+
 # ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
 if want reproducible; then
     if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror -DWM_FLOAT tests/walker_digest.c -o build/walker_published_float -lm &&

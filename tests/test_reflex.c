@@ -159,6 +159,26 @@ static void test_double_support_and_swing(void)
     CHECK_NEAR(stim[WM_REFLEX_GLU], 0.01 + 0.5 * 0.3, TOL(1e-12, 1e-6));
     CHECK_NEAR(stim[WM_REFLEX_SOL], 0.01, TOL(0.0, 1e-9));
     CHECK_NEAR(stim[WM_REFLEX_VAS], 0.01, TOL(0.0, 1e-9));
+    /* the lean held from take-off (lean_at_takeoff 1): a stance at theta_ref + 0.02, then a
+       swing in which the trunk leans 0.05 past theta_ref; the law sees the 0.02 it had when
+       the foot left (after the 5 ms delay of the hip loop, 10 samples on) */
+    {
+        wm_reflex_t held = wm_reflex_default();
+        static wm_reflex_state hs;
+        wm_reflex_in h_in = in;
+        held.lean_at_takeoff = 1;
+        CHECK_EQ_INT(wm_reflex_check(&held), WM_OK);
+        h_in.contact = 1;
+        h_in.trunk = r.theta_ref + WM_R(0.02);
+        CHECK_EQ_INT(wm_reflex_init(&held, WM_R(0.001), &h_in, &hs), WM_OK);
+        for (k = 0; k < 10; ++k) (void)wm_reflex_step(&held, &hs, &h_in, stim);
+        h_in.contact = 0;
+        h_in.trunk = r.theta_ref + WM_R(0.05);
+        for (k = 0; k < 10; ++k) (void)wm_reflex_step(&held, &hs, &h_in, stim);
+        CHECK_NEAR(stim[WM_REFLEX_HFL], 0.01 + 0.5 * 0.10 - 4.0 * 0.01 + 1.15 * 0.02, TOL(1e-12, 1e-6));
+        held.lean_at_takeoff = 2;
+        CHECK_EQ_INT(wm_reflex_check(&held), WM_EDOMAIN);
+    }
     /* statuses: a NaN sensor gives S0 and leaves the state alone */
     {
         const int head = s.f_sol.head;

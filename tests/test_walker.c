@@ -138,7 +138,7 @@ static void test_cost_and_params(void)
     CHECK_NEAR(wm_walker_option_get(&v, 1), 1.0, 0.0);
     CHECK_NEAR(wm_walker_option_get(&v, 2), 0.0, 0.0);
     CHECK_EQ_INT(v.reflex[0].trailing_mix, 0);
-    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(8), "?"));
+    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(9), "?"));
     CHECK(!strcmp(wm_walker_option_name(6), "ros2") && !strcmp(wm_walker_option_name(7), "jac_reuse"));
     CHECK_NEAR(wm_walker_option_get(&v, 3), 0.0, 0.0); /* Geyer's TransportDelay start */
     CHECK_NEAR(wm_walker_option_get(&v, 4), 0.0, 0.0); /* and his translating start */
@@ -172,6 +172,14 @@ static void test_cost_and_params(void)
     v.ros2 = 2;
     CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
     v.ros2 = 0;
+    /* the swing HFL's lean: the current one (Timmers's block), or held from take-off */
+    CHECK_NEAR(wm_walker_option_get(&v, 8), 0.0, 0.0);
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "lean_at_takeoff", WM_R(1.0)), 1);
+    CHECK_EQ_INT(v.reflex[0].lean_at_takeoff + v.reflex[1].lean_at_takeoff, 2);
+    CHECK_NEAR(wm_walker_option_get(&v, 8), 1.0, 0.0);
+    v.reflex[0].lean_at_takeoff = 2;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v.reflex[0].lean_at_takeoff = 0;
     CHECK_NEAR(wm_walker_option_get(NULL, 0), 0.0, 0.0);
     CHECK_EQ_INT(wm_walker_param_set_named(&v, "hh", WM_R(1.0)), 0);
     v.load_grf = 2;
