@@ -409,6 +409,12 @@ typedef struct wm_biped_problem {
     const wm_biped_hip_path *hip_path;  /* NULL: the hips free; else driven on it (the run starts
                                            with y0's hip position and rates replaced by the
                                            path's at t = 0) */
+    int ros2;                           /* the stepper: 0 RK4 at h; 1 ROS2 at h on the positions
+                                           and rates (wm_ros2_make_mechanical), its Jacobian by
+                                           differences kept for jac_reuse steps and formed again
+                                           at every change of the contacts' state (a stiff ground
+                                           at steps RK4 cannot take: docs/readings.md) */
+    int jac_reuse;                      /* ROS2: steps a Jacobian serves, 0..1000 (0 reads as 1) */
 } wm_biped_problem;
 
 /* The scratch of one run (caller-owned, about 3.5 KB in double: keep it off a small stack). */
@@ -417,6 +423,7 @@ typedef struct wm_biped_run_work {
     wm_biped_tracking tracking;
     wm_biped_sim sim;
     wm_real rk[WM_RK4_WORK_LEN(WM_BIPED_STATES)];
+    wm_real ros2[WM_ROS2_MECH_WORK_LEN(WM_BIPED_STATES)]; /* ROS2's (ros2 1) */
     wm_real y[WM_BIPED_STATES];
 } wm_biped_run_work;
 
@@ -1838,6 +1845,7 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
     static const wm_real period = WM_R(1e-3); /* the discrete state's update */
     wm_biped_tracking *tr;
     wm_biped_sim *s;
+    wm_biped_contact_state before;
     wm_real *y, t = WM_R(0.0), sum = WM_R(0.0), stand;
     wm_rk4 r;
     long steps, k;
@@ -1847,7 +1855,8 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
         (p->knee && wm_knee_check(p->knee) != WM_OK) ||
         (p->hip_path && wm_biped_hip_path_check(p->hip_path) != WM_OK) || !wm_isfinite(p->duration) ||
         !wm_isfinite(p->h) || !(p->duration > WM_R(0.0)) || !(p->h > WM_R(0.0)) ||
-        p->h > period || p->n_samples < 1)
+        p->h > period || p->n_samples < 1 || (p->ros2 != 0 && p->ros2 != 1) || p->jac_reuse < 0 ||
+        p->jac_reuse > 1000)
         return WM_R(-1.0);
     /* a bounded run, and (h <= period) a period count that converts to a long below */
     if (!(p->duration / p->h <= WM_CAST(wm_real, WM_RK4_MAX_STEPS))) return WM_R(-1.0);
@@ -1880,7 +1889,12 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
     s->contact = wm_biped_contact_init();
     s->work = &work->eval;
     stand = -(p->model->thigh[0].distal.z + p->model->shank[0].distal.z);
-    r = wm_rk4_make(WM_BIPED_STATES, wm_biped_rhs, s, work->rk);
+    if (p->ros2) { /* the positions, then their rates, are the state */
+        r = wm_ros2_make_mechanical(WM_BIPED_STATES, WM_BIPED_DOF, WM_BIPED_DOF, wm_biped_rhs, NULL, s, work->ros2);
+        r.jac_reuse = p->jac_reuse;
+    } else {
+        r = wm_rk4_make(WM_BIPED_STATES, wm_biped_rhs, s, work->rk);
+    }
     steps = WM_CAST(long, p->duration / period + WM_R(0.5));
     if (steps < 1) steps = 1;
     for (k = 1; k <= steps; ++k) {
@@ -1889,7 +1903,14 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
             !(y[1] > WM_R(0.5) * stand))
             return WM_R(1000.0) + WM_R(1.0) - t / p->duration; /* failed: how far it got */
         t = t1;
+        before = s->contact;
         wm_biped_update(s, t, y);
+        for (g = 0; g < 2 * WM_BIPED_CONTACTS; ++g) /* a stick or slide began: a new Jacobian */
+            if (before.anchored[g / WM_BIPED_CONTACTS][g % WM_BIPED_CONTACTS] !=
+                s->contact.anchored[g / WM_BIPED_CONTACTS][g % WM_BIPED_CONTACTS]) {
+                wm_ros2_refresh(&r);
+                break;
+            }
         /* the samples that fall in this period */
         while (sample < p->n_samples &&
                p->duration * WM_CAST(wm_real, sample + 1) / WM_CAST(wm_real, p->n_samples) <=

@@ -452,6 +452,38 @@ int main(int argc, char **argv)
            "toe-off to heel contact, not whole strides)\n");
     printf("realtime_factor = %.1f (every run at RK4 0.025 ms, all included)\n",
            simulated_s / ((double)(clock() - wall) / CLOCKS_PER_SEC));
+    { /* Table 7-1's run at the natural cadence again on ROS2 at 1 ms (wm_biped_problem.ros2) */
+        static wm_real rk4_rec[N_SAMPLES * WM_BIPED_GENERATORS];
+        double sq = 0.0, cpu_rk4, cpu_ros2;
+        clock_t t0;
+        if (setup(1, &m, &p) != 0) return 1;
+        for (g = 0; g < 7; ++g) {
+            p.tracking.pd[g].kp = (wm_real)prm.kp[1][g];
+            p.tracking.pd[g].kd = (wm_real)prm.kd[1][g];
+        }
+        p.tracking.pd[WM_BIPED_KNEE_R].kp = p.tracking.pd[WM_BIPED_KNEE_R].kd = WM_R(0.0);
+        knee.atk = wm_atk_tuned(&atk, WM_R(1.0), atk.assist.k);
+        p.knee = &knee;
+        t0 = clock();
+        if (run(&p, &w, rk4_rec, NULL) < 0.0) return 1;
+        cpu_rk4 = (double)(clock() - t0) / CLOCKS_PER_SEC;
+        p.ros2 = 1;
+        p.h = WM_R(1e-3);
+        p.jac_reuse = 4;
+        t0 = clock();
+        if (run(&p, &w, record, NULL) < 0.0) return 1;
+        cpu_ros2 = (double)(clock() - t0) / CLOCKS_PER_SEC;
+        for (i = 0; i < N_SAMPLES; ++i)
+            for (g = 0; g < 6; ++g) {
+                const double d = (double)(record[i * WM_BIPED_GENERATORS + g] - rk4_rec[i * WM_BIPED_GENERATORS + g]);
+                sq += d * d;
+            }
+        printf("ros2_rms_vs_rk4_deg = %.4f deg (Table 7-1's run, natural cadence: ROS2 at 1 ms, its Jacobian "
+               "by differences kept 4 steps, beside RK4 at 0.025 ms; six joints)\n",
+               sqrt(sq / (6.0 * N_SAMPLES)) / 0.017453292519943295);
+        printf("ros2_speedup_vs_rk4 = %.0f (CPU time of the two runs)\n",
+               cpu_ros2 > 0.0 ? cpu_rk4 / cpu_ros2 : 0.0);
+    }
     printf("simulated_s = %.4f s\n", simulated_s);
     return 0;
 }

@@ -370,7 +370,7 @@ if want reproducible; then
         knee_rate_rmse_hips_driven_deg_s_fast=151.7:0.5 \
         joint_rmse_deg_slow_ankle_R=0.36:0.05 joint_rate_rmse_deg_s_slow_ankle_R=10.3:0.5 \
         knee_rmse_within_thesis_slow=0 knee_rmse_within_thesis_natural=0 knee_rmse_within_thesis_fast=1 \
-        paper_joints_rmse_reproduced=1
+        paper_joints_rmse_reproduced=1 ros2_rms_vs_rk4_deg=0.012:0.012
 fi
 
 if want reproducible; then

@@ -432,6 +432,50 @@ static void test_problem_rates(void)
     CHECK_NEAR(wm_biped_problem_run(&p, params, 2, &problem_work, NULL, NULL), c0, 0.0);
 }
 
+/* The problem on ROS2 (wm_biped_problem.ros2): the Toronto biped on its damped ground (RK4
+   needs 25-30 us on it), standing while its left hip swings a 1 Hz, 0.4 rad reference, 0.5 s;
+   ROS2 at 1 ms (its Jacobian kept 4 steps) against RK4 at 25 us: the coordinates' RMS over the
+   samples under 0.05 deg (measured 0.0009 deg in double), the costs within 1 %; and its
+   refusals. */
+static void test_problem_ros2(void)
+{
+    static wm_biped_problem p;
+    static wm_real rk4[50 * WM_BIPED_GENERATORS], ros2[50 * WM_BIPED_GENERATORS];
+    const wm_biped_t m = wm_biped_toronto();
+    wm_real params[2] = {WM_R(400.0), WM_R(40.0)};
+    double ca, cb, sq = 0.0, rms_deg;
+    int i;
+    SECTION("biped problem on ROS2 at 1 ms beside RK4 at 25 us");
+    problem_init(&p, &m);
+    p.tracking.ref[WM_BIPED_HIP_L].w = WM_R(2.0) * WM_PI;
+    p.tracking.ref[WM_BIPED_HIP_L].n = 1;
+    p.tracking.ref[WM_BIPED_HIP_L].b[0] = WM_R(0.4);
+    p.duration = WM_R(0.5);
+    p.n_samples = 50;
+    p.h = WM_R(2.5e-5);
+    ca = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, rk4);
+    p.ros2 = 1;
+    p.h = WM_R(1e-3);
+    p.jac_reuse = 4;
+    cb = (double)wm_biped_problem_cost(&p, params, 2, &problem_work, ros2);
+    for (i = 0; i < 50 * WM_BIPED_GENERATORS; ++i) {
+        const double d = (double)(rk4[i] - ros2[i]);
+        sq += d * d;
+    }
+    rms_deg = sqrt(sq / (50.0 * WM_BIPED_GENERATORS)) * 180.0 / 3.14159265358979;
+    printf("     coordinates RMS %.4f deg; cost %.6f / %.6f\n", rms_deg, cb, ca);
+    CHECK(ca > 0.0 && ca < 1.0);
+    CHECK(rms_deg < 0.05);
+    CHECK(fabs(cb / ca - 1.0) < 0.01);
+    p.ros2 = 2;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.ros2 = 1;
+    p.jac_reuse = 1001;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+    p.jac_reuse = -1;
+    CHECK_NEAR(wm_biped_problem_cost(&p, params, 2, &problem_work, NULL), -1.0, 0.0);
+}
+
 /* The biped standing, its hips where and as fast as the path has them at t = 0. */
 static void stand_on_path(const wm_biped_t *m, const wm_biped_hip_path *hp, wm_real *y)
 {
@@ -853,6 +897,7 @@ int main(void)
     test_geyer_friction();
     test_problem();
     test_problem_rates();
+    test_problem_ros2();
     test_hip_path();
     test_error_paths();
     return CHECK_DONE();
