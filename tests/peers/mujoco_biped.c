@@ -47,9 +47,10 @@
                               turn, the least of each contender's ROUNDS
      mujoco_biped accuracy    2 s of each and of the references (the library and MuJoCo at RK4
                               10 us): the RMS of the seven generator coordinates' difference
-                              from the library's reference over 2 s (every 2 ms), the hip height
-                              and HAT pitch at 1 s and 2 s, the standing height (the mean hip
-                              height over 1-2 s); about 15 s
+                              from the library's reference over 2 s (every 2 ms; MuJoCo's also
+                              from MuJoCo's), the hip height and HAT pitch at 1 s and 2 s, the
+                              standing height (the mean hip height over 1-2 s), MuJoCo with the
+                              library's sinkage, the PD explicit at Euler 2 ms; about 17 s
    Build (make bench does): gcc -std=c99 -O2 -I. tests/peers/mujoco_biped.c -lmujoco -lm */
 #include <math.h>
 #include <stdarg.h>
@@ -318,16 +319,23 @@ static double mean_late(const double *z) /* the mean over the second second */
     return s / (N_SAMPLES - N_SAMPLES / 2);
 }
 
+/* A run's hip height and HAT pitch at 1 s and 2 s. */
+static void at_1s_2s(char *buf, size_t n, const double *rec, const double *z)
+{
+    const int s1 = N_SAMPLES / 2 - 1, s2 = N_SAMPLES - 1; /* the samples at 1 s and 2 s */
+    (void)snprintf(buf, n, "hip z %.6f m at 1 s, %.6f m at 2 s; HAT pitch %.2e rad at 1 s, %.2e rad at 2 s", z[s1],
+                   z[s2], rec[7 * s1 + 6], rec[7 * s2 + 6]);
+}
+
 /* A contender's summary line: its RMS against the library's reference (and MuJoCo's), and its
    hip height and HAT pitch at 1 s and 2 s. */
 static void report(const char *name, const double *rec, const double *z, const double *ref, const double *mj_ref)
 {
-    const int s1 = N_SAMPLES / 2 - 1, s2 = N_SAMPLES - 1; /* the samples at 1 s and 2 s */
-    char mj[80] = "";
+    char mj[80] = "", at[160];
     if (mj_ref) (void)snprintf(mj, sizeof mj, ", %.1e against MuJoCo at RK4 10 us", rms_diff(rec, mj_ref));
+    at_1s_2s(at, sizeof at, rec, z);
     printf("biped_accuracy_%s = %.1e rad (RMS of the 7 generator coordinates against the library at RK4 10 us "
-           "over 2 s%s; hip z %.6f m at 1 s, %.6f m at 2 s; HAT pitch %.2e rad at 1 s, %.2e rad at 2 s)\n",
-           name, rms_diff(rec, ref), mj, z[s1], z[s2], rec[7 * s1 + 6], rec[7 * s2 + 6]);
+           "over 2 s%s; %s)\n", name, rms_diff(rec, ref), mj, at);
 }
 
 static int accuracy(void)
@@ -336,14 +344,18 @@ static int accuracy(void)
     static double mj_ref[7 * N_SAMPLES], mj_ref_z[N_SAMPLES];
     static const char *const matched = "0.036 1"; /* see below */
     double rk4_matched, euler_matched, z_matched;
+    char at[160];
     wm_real y0[WM_BIPED_STATES];
     if (wm_biped_stand(&lib_model, WM_R(0.0), y0) != WM_OK) return 1;
     /* the references: the library at 10 us (its discrete state every 1 ms, 100 steps, as the
        bench's every 10 steps of 0.1 ms) and MuJoCo at RK4 10 us, the PD and contact as above */
     if (lib_run(200000, WM_R(1e-5), 100, 200, ref, ref_z)) return 1;
-    report("library_rk4_10us", ref, ref_z, ref, NULL);
+    at_1s_2s(at, sizeof at, ref, ref_z);
+    printf("biped_reference_library_rk4_10us = %s\n", at);
     if (peer_build("RK4", 1e-5, 1) || peer_run(200000, 200, mj_ref, mj_ref_z)) return 1;
-    report("mujoco_rk4_10us", mj_ref, mj_ref_z, ref, mj_ref);
+    at_1s_2s(at, sizeof at, mj_ref, mj_ref_z);
+    printf("biped_reference_mujoco_rk4_10us = %.1e rad (RMS against the library at RK4 10 us over 2 s: the models' "
+           "difference, integration error out; %s)\n", rms_diff(mj_ref, ref), at);
     /* the contenders */
     if (lib_run(20000, WM_R(1e-4), 10, 20, rec, z)) return 1;
     report("library_rk4_100us", rec, z, ref, NULL);
@@ -352,7 +364,7 @@ static int accuracy(void)
     if (peer_build("Euler", 2e-3, 1) || peer_run(1000, 1, rec, z)) return 1;
     report("mujoco_euler_2ms", rec, z, ref, mj_ref);
     printf("biped_standing_hip_z = %.6f m library, %.6f m MuJoCo (the mean over 1-2 s at RK4 10 us; "
-           "unloaded %.3f m: the library's contact sinks %.2f mm, MuJoCo's default %.2f mm)\n",
+           "unloaded %.3f m: the hips stand %.2f mm lower on the library's contact, %.2f mm on MuJoCo's default)\n",
            mean_late(ref_z), mean_late(mj_ref_z), (double)y0[1], 1e3 * ((double)y0[1] - mean_late(ref_z)),
            1e3 * ((double)y0[1] - mean_late(mj_ref_z)));
     /* MuJoCo's contact softened until it stands as deep as the library's: solref's time
