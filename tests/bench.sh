@@ -11,10 +11,12 @@ gsl_def= gsl_lib=
 if [ -f /usr/include/gsl/gsl_odeiv2.h ]; then gsl_def=-DWM_BENCH_GSL; gsl_lib="-lgsl -lgslcblas"
 else echo "SKIP GSL peer: libgsl-dev not installed (apt-get install libgsl-dev)"; fi
 $GCC -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror $gsl_def tests/bench.c -o $d/bench_double $gsl_lib -lm
-have_mj=0
+have_mj=0 have_mjb=0
 if [ -f /usr/include/mujoco/mujoco.h ]; then
     $GCC -std=c99 -O2 -Wall -Wextra tests/peers/mujoco_leg2.c -o $d/bench_mujoco -lmujoco -lm && have_mj=1
-else echo "SKIP MuJoCo peer: libmujoco-dev not installed (apt-get install libmujoco-dev)"; fi
+    $GCC -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -I. tests/peers/mujoco_biped.c -o $d/bench_mujoco_biped \
+        -lmujoco -lm && have_mjb=1
+else echo "SKIP MuJoCo peers (swing leg, biped): libmujoco-dev not installed (apt-get install libmujoco-dev)"; fi
 py=/usr/bin/python3
 have_np=0; have_sp=0
 if $py -c 'import numpy' 2>/dev/null; then have_np=1
@@ -100,8 +102,27 @@ for p in numpy scipy; do
     peer_row "$name" "$(echo "$out" | awk '$1 == "us_per_simulated_s" { print $3 }')" - "$(maxdiff "$(echo "$out" | sed -n 2p)")"
 done
 rm -f $d/times.txt
+
+# The seven-segment biped standing (biped_rk4_step's scenario: wm_biped_default set down from
+# wm_biped_stand, PD generators kp 3000 kd 100, RK4 at 0.1 ms, contacts updated every 10 steps)
+# beside MuJoCo 2.2's model of it with MuJoCo's own soft contact (tests/peers/mujoco_biped.c), at
+# MuJoCo's default Euler at 2 ms and at RK4 at 0.1 ms, one simulated second per run from the
+# stand. Time: CPU time per simulated second in the peer's process (clock(), the model build
+# excluded), seven rounds each running MuJoCo at both steps and the library's loop
+# (b_biped_step's, compiled into the peer) once in turn, the least of each. Instructions per
+# simulated second: MuJoCo's by callgrind, the difference of 4 and 2 runs over 2 as for the swing
+# leg (start-up and the model build cancel), the library's the biped_rk4_step row's per step
+# times 10,000. Accuracy: 2 s of each against the library at RK4 10 us (the peer's `accuracy`
+# mode prints those lines itself, in about 15 s).
+rm -f $d/biped.txt
+if [ $have_mjb = 1 ]; then
+    ./$d/bench_mujoco_biped time 7 | awk '{ print "time", $1, $3 }' >>$d/biped.txt
+    for b in biped_mujoco_euler_2ms biped_mujoco_rk4_100us; do echo "instr $b $(instr mujoco_biped $b)" >>$d/biped.txt; done
+    ./$d/bench_mujoco_biped accuracy >>$d/biped.txt || echo "biped_mujoco_accuracy = - (the peer failed)" >>$d/biped.txt
+fi
 gsl_evals=$(./$d/bench_double swing_leg2_gsl_rk4_1s 1 print 2>/dev/null | awk '$1 == "gsl_rhs_calls_per_step" { print $3 }')
-cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
+touch $d/biped.txt
+cat $d/rows.txt $d/peers.txt $d/biped.txt | awk -v ge="${gsl_evals:-0}" '
     function ratio(a, b) { return (a > 0 && b > 0) ? sprintf("%.2f", a / b) : "-" }
     $1 == "muscle_derivative" { md = $2 }
     $1 == "walkmech_rk4_step" { ws = $4; wsi = $2 }
@@ -120,12 +141,23 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
     $1 == "mujoco_2.2_rk4" { mj = $2; mji = $3 }
     $1 == "numpy_rk4" { np = $2 }
     $1 == "scipy_solve_ivp_rk45" { sp = $2 }
+    $1 == "time" { bt[$2] = $3 }
+    $1 == "instr" { bi[$2] = $3 }
+    $1 ~ /^biped_(accuracy|reference|standing|mujoco)_/ { bacc = bacc $0 "\n" }
     END {
         printf "leg2_multibody_us_per_simulated_s = %.0f us\n", mb
         printf "leg2_handwritten_us_per_simulated_s = %.0f us\n", hw
         printf "leg2_generic_vs_handwritten = %s (instructions; time: %s; through wm_leg_forward_dynamics: %s and %s)\n", ratio(mbi, hwi), ratio(mb, hw), ratio(lgi, hwi), ratio(lg, hw)
         if (mj) printf "leg2_speedup_vs_mujoco = %s (time; instructions: %s)\n", ratio(mj, mb), ratio(mji, mbi)
         else print "leg2_speedup_vs_mujoco = - (libmujoco-dev missing)"
+        lt = bt["biped_library_rk4_100us"]; li = bsi * 10000
+        if (lt) {
+            printf "biped_speedup_vs_mujoco_euler_2ms = %s (time; instructions: %s; MuJoCo'"'"'s own soft contact, its default Euler at 2 ms, against the library'"'"'s RK4 at 0.1 ms)\n", ratio(bt["biped_mujoco_euler_2ms"], lt), ratio(bi["biped_mujoco_euler_2ms"], li)
+            printf "biped_speedup_vs_mujoco_rk4_100us = %s (time; instructions: %s; both RK4 at 0.1 ms)\n", ratio(bt["biped_mujoco_rk4_100us"], lt), ratio(bi["biped_mujoco_rk4_100us"], li)
+            printf "biped_peer_us_per_simulated_s = %d library, %d MuJoCo Euler 2 ms, %d MuJoCo RK4 0.1 ms (CPU time, the least of 7 rounds, model build excluded)\n", lt, bt["biped_mujoco_euler_2ms"], bt["biped_mujoco_rk4_100us"]
+            printf "biped_peer_instructions_per_simulated_s = %.0f library, %s MuJoCo Euler 2 ms, %s MuJoCo RK4 0.1 ms\n", li, bi["biped_mujoco_euler_2ms"], bi["biped_mujoco_rk4_100us"]
+            printf "%s", bacc
+        } else print "biped_speedup_vs_mujoco_euler_2ms = - (libmujoco-dev missing)"
         if (np) printf "leg2_speedup_vs_numpy = %.0f\n", np / mb
         if (sp) printf "leg2_speedup_vs_scipy = %.0f\n", sp / mb
         if (gsl) printf "rk4_speedup_vs_gsl = %s (time; instructions: %s; GSL rk4 makes %s evaluations a step by step doubling, the library 4)\n", ratio(gsl, hw), ratio(gsli, hwi), ge
@@ -153,7 +185,7 @@ cat $d/rows.txt $d/peers.txt | awk -v ge="${gsl_evals:-0}" '
         printf "walker_ros2_step_instructions = %s (ROS2 at 0.2 ms, wm_walker_t.ros2: the Jacobian by differences, kept 16 steps)\n", kri
         printf "walker_ros2_realtime_factor = %.1f (ROS2 at 0.2 ms; goal 300)\n", 1e9 / (5000 * kr)
     }'
-rm -f $d/rows.txt $d/peers.txt
+rm -f $d/rows.txt $d/peers.txt $d/biped.txt
 
 # Every example, whole (wall time of one run, output to /dev/null; it prints its simulated time as
 # `simulated_s = X s`, all its runs included): real-time factor = simulated / wall.
