@@ -109,7 +109,8 @@ rm -f $d/times.txt
 # MuJoCo's default Euler at 2 ms and at RK4 at 0.1 ms, one simulated second per run from the
 # stand. Time: CPU time per simulated second in the peer's process (clock(), the model build
 # excluded), seven rounds each running MuJoCo at both steps and the library's loop
-# (b_biped_step's, compiled into the peer) once in turn, the least of each. Instructions per
+# (b_biped_step's, compiled into the peer; and the same on ROS2 at 2 ms) once in turn, the least
+# of each. Instructions per
 # simulated second: MuJoCo's by callgrind, the difference of 4 and 2 runs over 2 as for the swing
 # leg (start-up and the model build cancel), the library's the biped_rk4_step row's per step
 # times 10,000. Accuracy: 2 s of each against the library at RK4 10 us (the peer's `accuracy`
@@ -117,7 +118,7 @@ rm -f $d/times.txt
 rm -f $d/biped.txt
 if [ $have_mjb = 1 ]; then
     ./$d/bench_mujoco_biped time 7 | awk '{ print "time", $1, $3 }' >>$d/biped.txt
-    for b in biped_mujoco_euler_2ms biped_mujoco_rk4_100us; do echo "instr $b $(instr mujoco_biped $b)" >>$d/biped.txt; done
+    for b in biped_mujoco_euler_2ms biped_mujoco_rk4_100us biped_library_ros2_2ms; do echo "instr $b $(instr mujoco_biped $b)" >>$d/biped.txt; done
     ./$d/bench_mujoco_biped accuracy >>$d/biped.txt || echo "biped_mujoco_accuracy = - (the peer failed)" >>$d/biped.txt
 fi
 gsl_evals=$(./$d/bench_double swing_leg2_gsl_rk4_1s 1 print 2>/dev/null | awk '$1 == "gsl_rhs_calls_per_step" { print $3 }')
@@ -154,8 +155,9 @@ cat $d/rows.txt $d/peers.txt $d/biped.txt | awk -v ge="${gsl_evals:-0}" '
         if (lt) {
             printf "biped_speedup_vs_mujoco_euler_2ms = %s (time; instructions: %s; MuJoCo'"'"'s own soft contact, its default Euler at 2 ms, against the library'"'"'s RK4 at 0.1 ms)\n", ratio(bt["biped_mujoco_euler_2ms"], lt), ratio(bi["biped_mujoco_euler_2ms"], li)
             printf "biped_speedup_vs_mujoco_rk4_100us = %s (time; instructions: %s; both RK4 at 0.1 ms)\n", ratio(bt["biped_mujoco_rk4_100us"], lt), ratio(bi["biped_mujoco_rk4_100us"], li)
-            printf "biped_peer_us_per_simulated_s = %d library, %d MuJoCo Euler 2 ms, %d MuJoCo RK4 0.1 ms (CPU time, the least of 7 rounds, model build excluded)\n", lt, bt["biped_mujoco_euler_2ms"], bt["biped_mujoco_rk4_100us"]
-            printf "biped_peer_instructions_per_simulated_s = %.0f library, %s MuJoCo Euler 2 ms, %s MuJoCo RK4 0.1 ms\n", li, bi["biped_mujoco_euler_2ms"], bi["biped_mujoco_rk4_100us"]
+            printf "biped_ros2_speedup_vs_mujoco_euler_2ms = %s (time; instructions: %s; the library on ROS2 at 2 ms, its Jacobian by differences kept 8 steps, against MuJoCo'"'"'s Euler at the same step)\n", ratio(bt["biped_mujoco_euler_2ms"], bt["biped_library_ros2_2ms"]), ratio(bi["biped_mujoco_euler_2ms"], bi["biped_library_ros2_2ms"])
+            printf "biped_peer_us_per_simulated_s = %d library RK4 0.1 ms, %d library ROS2 2 ms, %d MuJoCo Euler 2 ms, %d MuJoCo RK4 0.1 ms (CPU time, the least of 7 rounds, model build excluded)\n", lt, bt["biped_library_ros2_2ms"], bt["biped_mujoco_euler_2ms"], bt["biped_mujoco_rk4_100us"]
+            printf "biped_peer_instructions_per_simulated_s = %.0f library RK4 0.1 ms, %s library ROS2 2 ms, %s MuJoCo Euler 2 ms, %s MuJoCo RK4 0.1 ms\n", li, bi["biped_library_ros2_2ms"], bi["biped_mujoco_euler_2ms"], bi["biped_mujoco_rk4_100us"]
             printf "%s", bacc
         } else print "biped_speedup_vs_mujoco_euler_2ms = - (libmujoco-dev missing)"
         if (np) printf "leg2_speedup_vs_numpy = %.0f\n", np / mb

@@ -39,6 +39,9 @@
      biped_mujoco_rk4_100us   MuJoCo's RK4 at 0.1 ms
      biped_library_rk4_100us  the library as tests/bench.c's b_biped_step: wm_rk4 at 0.1 ms,
                               wm_biped_update every 10 steps
+     biped_library_ros2_2ms   the library on the core's ROS2 at 2 ms (wm_ros2_make_mechanical,
+                              its Jacobian by differences kept 8 steps and formed again when a
+                              contact's stick state changes), wm_biped_update every step
    usage (from the repository's root: the model is written to build/bench/mujoco_biped.xml):
      mujoco_biped NAME RUNS   RUNS simulated seconds of NAME, nothing printed (make bench counts
                               instructions as the difference of two RUNS under callgrind)
@@ -68,15 +71,17 @@
 #define KD 100.0
 #define SPHERE_R 0.005      /* the contact spheres' radius, m (our choice, see above) */
 
-typedef enum { MJ_EULER_2MS = 0, MJ_RK4_100US, LIB_RK4_100US, N_CONTENDERS } contender;
+typedef enum { MJ_EULER_2MS = 0, MJ_RK4_100US, LIB_RK4_100US, LIB_ROS2_2MS, N_CONTENDERS } contender;
 static const char *const names[N_CONTENDERS] = {"biped_mujoco_euler_2ms", "biped_mujoco_rk4_100us",
-                                               "biped_library_rk4_100us"};
+                                               "biped_library_rk4_100us", "biped_library_ros2_2ms"};
 
 /* ---- the library's side ---- */
 static wm_biped_t lib_model;
 static wm_biped_tracking lib_tracking;
 static wm_biped_work lib_work;
 static wm_real lib_rk_work[WM_RK4_WORK_LEN(WM_BIPED_STATES)];
+static wm_real lib_ros2_work[WM_ROS2_MECH_WORK_LEN(WM_BIPED_STATES)];
+static int lib_ros2; /* lib_run's stepper: 0 RK4, 1 ROS2 (the Jacobian kept 8 steps) */
 
 static void lib_setup(wm_biped_sim *sim, wm_real *y)
 {
@@ -108,10 +113,19 @@ static int lib_run(long steps, wm_real h, long per, long every, double *rec, dou
     long k;
     int g;
     lib_setup(&sim, y);
-    s = wm_rk4_make(WM_BIPED_STATES, wm_biped_rhs, &sim, lib_rk_work);
+    if (lib_ros2) {
+        s = wm_ros2_make_mechanical(WM_BIPED_STATES, WM_BIPED_DOF, WM_BIPED_DOF, wm_biped_rhs, NULL, &sim, lib_ros2_work);
+        s.jac_reuse = 8;
+    } else {
+        s = wm_rk4_make(WM_BIPED_STATES, wm_biped_rhs, &sim, lib_rk_work);
+    }
     for (k = 0; k < steps; ++k) {
         if (wm_rk4_step(&s, h * (wm_real)k, h, y, y) != WM_OK) return 1;
-        if (k % per == per - 1) wm_biped_update(&sim, h * (wm_real)(k + 1), y);
+        if (k % per == per - 1) {
+            const wm_biped_contact_state before = sim.contact;
+            wm_biped_update(&sim, h * (wm_real)(k + 1), y);
+            if (memcmp(before.anchored, sim.contact.anchored, sizeof before.anchored)) wm_ros2_refresh(&s);
+        }
         if (every && (k + 1) % every == 0) {
             const long i = (k + 1) / every - 1;
             wm_biped_out o;
@@ -276,6 +290,8 @@ static int run_1s(contender c)
 {
     if (c == MJ_EULER_2MS) return peer_run(500, 0, NULL, NULL);
     if (c == MJ_RK4_100US) return peer_run(10000, 0, NULL, NULL);
+    lib_ros2 = c == LIB_ROS2_2MS;
+    if (lib_ros2) return lib_run(500, WM_R(2e-3), 1, 0, NULL, NULL);
     return lib_run(10000, WM_R(1e-4), 10, 0, NULL, NULL);
 }
 
@@ -359,6 +375,10 @@ static int accuracy(void)
     /* the contenders */
     if (lib_run(20000, WM_R(1e-4), 10, 20, rec, z)) return 1;
     report("library_rk4_100us", rec, z, ref, NULL);
+    lib_ros2 = 1;
+    if (lib_run(1000, WM_R(2e-3), 1, 1, rec, z)) return 1;
+    lib_ros2 = 0;
+    report("library_ros2_2ms", rec, z, ref, NULL);
     if (peer_build("RK4", 1e-4, 1) || peer_run(20000, 20, rec, z)) return 1;
     report("mujoco_rk4_100us", rec, z, ref, mj_ref);
     if (peer_build("Euler", 2e-3, 1) || peer_run(1000, 1, rec, z)) return 1;
