@@ -708,6 +708,7 @@ typedef struct wm_walker_result {
     wm_real stance_ankle_work;     /* each stance's positive ankle work (push-off), J */
     wm_real stance_peak_force_mean; /* each stance's largest vertical force of its foot, in BW
                                       (at every step), averaged over the stances */
+    wm_real stance_peak_force_max; /* and the largest of them: the per-stride peak, BW */
     int quality_samples, quality_toe_offs, quality_swings; /* what the means are over */
     int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
     wm_real td[2][WM_WALKER_MAX_EVENTS], lo[2][WM_WALKER_MAX_EVENTS]; /* their times, s */
@@ -3592,6 +3593,7 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
                 res->toe_off_ankle += b->ankle_at_change[leg];
                 res->stance_ankle_work += b->ankle_work[leg];
                 res->stance_peak_force_mean += b->force_peak[leg];
+                if (b->force_peak[leg] > res->stance_peak_force_max) res->stance_peak_force_max = b->force_peak[leg];
                 ++res->quality_toe_offs;
             }
             if (b->down[leg]) b->ankle_work[leg] = WM_R(0.0);

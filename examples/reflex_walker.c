@@ -664,6 +664,8 @@ int main(int argc, char **argv)
     printf("peak_grf_bw = %.3f BW (at every integrator step; the CSV's fz_peak columns)\n", (double)result.peak_force_bw);
     printf("stance_peak_grf_bw = %.3f BW (each stance's peak, mean of %d stances)\n",
            (double)result.stance_peak_force_mean, result.quality_toe_offs);
+    printf("stride_peak_grf_bw = %.3f BW (the largest of those stances' peaks: the per-stride peak)\n",
+           (double)result.stance_peak_force_max);
     printf("trunk_lean_mean_deg = %.2f deg (forward, from the 4th step on)\n",
            (double)(result.trunk_lean_mean / WM_DEG));
     printf("toe_off_plantarflexion_deg = %.2f deg (mean of %d lift-offs)\n",

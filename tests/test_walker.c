@@ -604,6 +604,9 @@ static void test_walk_books(void)
     CHECK(res_a.quality_toe_offs >= 1 && res_a.quality_swings >= 1);
     CHECK((double)res_a.stance_peak_force_mean >= 0.8);
     CHECK(res_a.stance_peak_force_mean <= res_a.peak_force_bw);
+    /* the per-stride peak: the largest stance's, between their mean and the whole run's peak */
+    CHECK(res_a.stance_peak_force_max >= res_a.stance_peak_force_mean);
+    CHECK(res_a.stance_peak_force_max <= res_a.peak_force_bw);
     CHECK((double)res_a.swing_knee_peak > 0.3 && (double)res_a.swing_knee_peak < 1.6); /* rad */
 }
 

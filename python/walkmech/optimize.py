@@ -367,20 +367,21 @@ def gait_penalty(res):
     """The gait-quality term of a walker run (wm_walker_result), our choice for the searches
     that ask for a human gait (docs/readings.md): the squared excess of each measure over its
     band, each in its own scale,
-      ((peak vertical GRF - 1.5 BW)+ / 0.5 BW)^2 + ((stance peak - 1.5 BW)+ / 0.5 BW)^2
+      ((per-stride peak vertical GRF - 1.5 BW)+ / 0.5 BW)^2 + ((stance peak - 1.5 BW)+ / 0.5 BW)^2
       + ((lean - 10 deg)+ / 5)^2 + ((-lean)+ / 5)^2
       + ((10 deg - toe-off plantarflexion)+ / 5)^2 + ((knee - 75 deg)+ / 10)^2
       + ((50 deg - knee)+ / 10)^2,
-    the peak over the whole run (the band), the stance peak each stance's own averaged (a term
+    the per-stride peak the largest of the measured stances' (the band; the whole run's when
+    no stance was measured), the stance peak each stance's own averaged (a term
     that falls with every softened landing, where the run's peak moves only with the worst),
     lean the mean trunk lean, knee the mean swing knee peak; a run with no measured stride
     (fewer than four steps) gets the lean, toe-off and knee terms at their worst (1 each) plus
     its GRF term. 0 inside every band."""
     deg = 180.0 / math.pi
     pos = lambda x: x if x > 0.0 else 0.0
-    p = (pos(res.peak_force_bw - 1.5) / 0.5) ** 2
     if res.quality_samples == 0 or res.quality_toe_offs == 0 or res.quality_swings == 0:
-        return p + 3.0
+        return (pos(res.peak_force_bw - 1.5) / 0.5) ** 2 + 3.0
+    p = (pos(res.stance_peak_force_max - 1.5) / 0.5) ** 2
     lean, toe, knee = res.trunk_lean_mean * deg, -res.toe_off_ankle * deg, res.swing_knee_peak * deg
     p += (pos(res.stance_peak_force_mean - 1.5) / 0.5) ** 2
     return (p + (pos(lean - 10.0) / 5.0) ** 2 + (pos(-lean) / 5.0) ** 2 + (pos(10.0 - toe) / 5.0) ** 2

@@ -154,21 +154,24 @@ else:
     print("SKIP WalkerCost against reflex_walker --cost: make build/examples/reflex_walker")
 check(inproc.answer([float("nan")] * 44)[0] == 1e7, "a vector the check refuses costs 1e7")
 
-# the gait-quality term by hand: 2.5 BW, a 12 deg lean, 4 deg of toe-off plantarflexion, a
+# the gait-quality term by hand: a per-stride peak of 2.5 BW (the whole run's 9: a start's
+# landing, not a stride's, is not charged), a 12 deg lean, 4 deg of toe-off plantarflexion, a
 # 45 deg swing knee, stances peaking at 2 BW on average: ((2.5 - 1.5) / 0.5)^2 + ((2 - 1.5) /
 # 0.5)^2 + (2 / 5)^2 + (6 / 5)^2 + (5 / 10)^2 = 4 + 1 + 0.16 + 1.44 + 0.25; inside every band 0;
-# no measured stride: the GRF term + 3
+# no measured stride: the whole run's GRF term + 3
 wm = walkmech.load()
 r = wm.wm_walker_result()
 deg = math.pi / 180.0
-r.peak_force_bw, r.trunk_lean_mean, r.toe_off_ankle, r.swing_knee_peak = 2.5, 12 * deg, -4 * deg, 45 * deg
-r.stance_peak_force_mean = 2.0
+r.peak_force_bw, r.trunk_lean_mean, r.toe_off_ankle, r.swing_knee_peak = 9.0, 12 * deg, -4 * deg, 45 * deg
+r.stance_peak_force_mean, r.stance_peak_force_max = 2.0, 2.5
 r.quality_samples = r.quality_toe_offs = r.quality_swings = 1
 check(abs(optimize.gait_penalty(r) - 6.85) < 1e-12, "gait_penalty by hand: %r" % optimize.gait_penalty(r))
 r.peak_force_bw, r.trunk_lean_mean, r.toe_off_ankle, r.swing_knee_peak = 1.2, 5 * deg, -15 * deg, 60 * deg
-r.stance_peak_force_mean = 1.1
+r.stance_peak_force_mean, r.stance_peak_force_max = 1.1, 1.4
 check(optimize.gait_penalty(r) == 0.0, "gait_penalty inside the bands")
 r.quality_swings = 0
 check(optimize.gait_penalty(r) == 3.0, "gait_penalty of a run with no measured stride")
+r.peak_force_bw = 2.0
+check(abs(optimize.gait_penalty(r) - 4.0) < 1e-12, "and its whole-run GRF term: (0.5 / 0.5)^2 + 3")
 
 done()
