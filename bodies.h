@@ -3107,7 +3107,9 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
     else if (wm_walker_same_("anchored_stick", name)) {
         const int on = wm_walker_flag_(v);
         w->body.friction = on ? WM_BIPED_FRICTION_ANCHOR : WM_BIPED_FRICTION_GEYER;
-        w->body.k_tangent = on ? WM_BIPED_K_TANGENT : wm_walker_mass(w) * w->body.gravity / WM_R(0.1);
+        /* Geyer's BW per 10 cm, his 80 kg model's BW as wm_walker_default has it (an amputee's
+           lighter body keeps it: the option undoes only itself) */
+        w->body.k_tangent = on ? WM_BIPED_K_TANGENT : WM_R(80.0) * w->body.gravity / WM_R(0.1);
         w->body.c_tangent = WM_BIPED_C_TANGENT;
     }
     else return 0;

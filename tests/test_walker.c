@@ -308,6 +308,12 @@ static void test_amputee(void)
     CHECK_NEAR(w.reflex[1].kp, 1.91, TOL(1e-15, 1e-6));
     wm_walker_params_get(&w, p);
     CHECK_NEAR(p[31], 3.0, 0.0);
+    /* Geyer's stick spring is his 80 kg model's BW per 10 cm: naming the option that is already
+       in force (anchored_stick 0) leaves the amputee's lighter body with it, a round trip */
+    CHECK_NEAR(w.body.k_tangent, 80.0 * 9.81 / 0.1, TOL(1e-9, 1e-2));
+    v = w;
+    CHECK_EQ_INT(wm_walker_param_set_named(&v, "anchored_stick", WM_R(0.0)), 1);
+    CHECK(!memcmp(&v.body.k_tangent, &w.body.k_tangent, sizeof w.body.k_tangent));
     /* an intact gain set by name reaches the prosthetic leg's unused laws too */
     CHECK_EQ_INT(wm_walker_param_set_named(&w, "g_sol", WM_R(1.5)), 1);
     CHECK_NEAR(w.reflex[0].g_sol, 1.5, 0.0);
@@ -532,9 +538,9 @@ static void test_standing(void)
     wm_walker_t w = published();
     int i, n;
     SECTION("walker standing");
-    n = walker_params_read("data/walker_params.txt", &w);
+    n = walker_params_read("tests/data/walker_standing_params.txt", &w);
     if (n < 0) { /* the emulated Cortex-M4F has no file system */
-        printf("     data/walker_params.txt not readable here: the standing test runs on the host builds\n");
+        printf("     tests/data/walker_standing_params.txt not readable here: the standing test runs on the host builds\n");
         return;
     }
     CHECK_EQ_INT(n, WM_WALKER_PARAMS + 6); /* its 31 parameters and the 6 options it was found with */
