@@ -1,10 +1,11 @@
 /* reflex_walker.c - Geyer & Herr 2010's muscle-reflex walker on the library's biped (Timmers's
    healthy model, Tables II-III at 1.2 m/s), from parameters kept in the repository.
 
-   The walker (examples/walker.h) is the seven-segment biped with seven Geyer muscles a leg
+   The walker (bodies.h wm_walker_*) is the seven-segment biped with seven Geyer muscles a leg
    and the library's reflex controller at 1 kHz. It walks from the parameters in
-   data/walker_params.txt (CMA-ES from Geyer's published set: examples/python/reflex_optimize.py
-   writes them; its header says how), or from the published set itself (--published).
+   data/walker_params.txt (CMA-ES from Geyer's published set with the gait-quality term:
+   examples/python/reflex_optimize.py writes them; its header says how), or from the published
+   set itself (--published).
    Prints a line per simulated second, then the gait beside Timmers's healthy model M_H at
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
@@ -13,8 +14,8 @@
                         (K: 0 flat, 1-3 Timmers's rough terrains; --published: Geyer & Herr
                         2010's model and gains as Geyer's files have them, --published-table1 the
                         paper's Table 1 gains as SCONE quotes them; --params FILE: parameters and
-                        model options by name over the published set, by default the shipped
-                        the shipped data/ file of the walker when no --published flag is given)
+                        model options by name over the published set; by default the shipped
+                        data/ file of the walker when no --published flag is given)
           reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]
                         [--trip-threshold A] [--y-right] [out.csv]
                         the CMG case study (Timmers sec II-E): an obstacle trips the intact

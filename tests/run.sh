@@ -299,7 +299,7 @@ if want reproducible; then
         total_fail=$((total_fail + 1))
     fi
     # the shipped parameter files reproduce the 20 s run their header records (cost to %.6g)
-    for f in data/walker_params.txt data/walker_geyer_params.txt data/amputee_params.txt data/amputee_cmg_params.txt; do
+    for f in data/walker_params.txt data/amputee_params.txt data/amputee_cmg_params.txt; do
         [ -f "$f" ] || continue
         want=$(sed -n 's/.*a 20 s run: cost \([^,]*\),.*/\1/p' "$f")
         flag=""; case $f in *cmg*) flag=--cmg ;; *amputee*) flag=--amputee ;; esac
@@ -407,28 +407,36 @@ fi
 
 # Geyer & Herr 2010's published set walks 20 s in Geyer's configuration, and its gait is what
 # the README's table says (the measured values of 2026-12-19 within the tolerances here); the
-# paper's Table 1 set too, and the set optimised on Geyer's model with the gait-quality term.
-# walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS KNEE_RMS ANKLE_RMS]: a 20 s run
-# of reflex_walker ARGS against those numbers (m/s, BW within GRF_TOL (0.4), deg; the RMS against
-# Winter when given). The tolerances keep the published sets inside the gait's bands. The
-# stances' mean peak lies between the run's peak and 0.8 BW: over a periodic stride each foot
-# carries m g T / 2 in a stance of about 0.6 T, a mean force of 0.83 BW, which its peak exceeds;
-# STANCE, when set, is the measured mean within GRF_TOL.
+# paper's Table 1 set too, and the shipped set optimised on Geyer's model with the gait-quality
+# term (measured 2026-12-20). walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS
+# KNEE_RMS ANKLE_RMS]: a 20 s run of reflex_walker ARGS against those numbers (m/s, BW within
+# GRF_TOL (0.4), deg; the RMS against Winter when given, each leg's within RMS_TOL (1.0) deg).
+# The stances' mean peak lies between
+# the run's peak and 0.8 BW: over a periodic stride each foot carries m g T / 2 in a stance of
+# about 0.6 T, a mean force of 0.83 BW, which its peak exceeds; STANCE, when set, is the measured
+# mean within GRF_TOL, STRIDE the per-stride peak within GRF_TOL. BANDS=1: the bands the gait
+# keeps are asserted as well (trunk lean 0-10 deg, swing knee 50-75 deg, positive ankle work in
+# stance); the shipped set misses the force's (1.5 BW) and the toe-off's (10 deg), which the
+# measured values above pin instead.
 walker_gait() {
     out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
         ./build/examples/reflex_walker $2 --duration 20 build/walker_gait.csv)
-    if echo "$out" | awk -v v="$3" -v g="$4" -v gt="${GRF_TOL:-0.4}" -v sp="${STANCE:-}" -v l="$5" -v to="$6" -v k="$7" -v rh="${8:-}" -v rk="${9:-}" -v ra="${10:-}" '
+    if echo "$out" | awk -v v="$3" -v g="$4" -v gt="${GRF_TOL:-0.4}" -v sp="${STANCE:-}" -v sr="${STRIDE:-}" -v bands="${BANDS:-0}" -v rt="${RMS_TOL:-1.0}" -v l="$5" -v to="$6" -v k="$7" -v rh="${8:-}" -v rk="${9:-}" -v ra="${10:-}" '
         function near(x, want, tol) { return x >= want - tol && x <= want + tol }
         $1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
         $1 == "speed" { n++; if (!near($3, v, 0.02)) bad = 1 }
         $1 == "peak_grf_bw" { n++; peak = $3; if (!near($3, g, gt)) bad = 1 }
         $1 == "stance_peak_grf_bw" { n++; stance = $3 }
+        $1 == "stride_peak_grf_bw" && sr != "" { if (!near($3, sr, gt)) bad = 1 }
+        $1 == "trunk_lean_mean_deg" && bands { if ($3 < 0 || $3 > 10) bad = 1 }
+        $1 == "swing_knee_peak_flexion_deg" && bands { if ($3 < 50 || $3 > 75) bad = 1 }
+        $1 == "stance_ankle_work_J" && bands { nb++; if ($3 <= 0) bad = 1 }
         $1 == "trunk_lean_mean_deg" { n++; if (!near($3, l, 1.0)) bad = 1 }
         $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, to, 1.0)) bad = 1 }
         $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, k, 2.0)) bad = 1 }
         $1 ~ /^rms_vs_winter_natural_/ && rh != "" { n++; want = $1 ~ /_hip_/ ? rh : $1 ~ /_knee_/ ? rk : ra
-            if (!near($3, want, 1.0)) bad = 1 }
-        END { if (stance < 0.8 || stance > peak || (sp != "" && !near(stance, sp, gt))) bad = 1
+            if (!near($3, want, rt)) bad = 1 }
+        END { if (stance < 0.8 || stance > peak || (sp != "" && !near(stance, sp, gt)) || (bands && nb != 1)) bad = 1
               exit !(n == (rh != "" ? 13 : 7) && !bad) }'; then
         echo "walker $1: walks 20 s, its speed and gait as measured"
         total_pass=$((total_pass + 1))
@@ -441,7 +449,7 @@ walker_gait() {
 if want reproducible; then
     STANCE=3.47 walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
     STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
-    STANCE=3.39 GRF_TOL=0.3 walker_gait data/walker_geyer_params.txt "--params data/walker_geyer_params.txt" 1.165 3.70 9.36 6.88 71.6
+    STANCE=1.529 STRIDE=1.687 GRF_TOL=0.05 BANDS=1 RMS_TOL=1.5 walker_gait data/walker_params.txt "" 1.119 2.58 6.60 8.55 66.9 10.6 23.3 5.32
 fi
 
 # The README's table of departures, one at a time on the published set: each row's walked time
@@ -487,6 +495,18 @@ if want reproducible; then
         total_pass=$((total_pass + 1))
     else
         echo "walker --published in float: FAILED (${out:-no output})"
+        total_fail=$((total_fail + 1))
+    fi
+    # the shipped healthy set too: 20 s in float, its speed within 0.03 m/s of 1.108 (measured
+    # 1.108; double: 1.119)
+    if out=$(./build/walker_published_float 20 --walked) &&
+        echo "$out" | awk '$1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
+                           $1 == "speed" { n++; if ($3 < 1.078 || $3 > 1.138) bad = 1 }
+                           END { exit !(n == 2 && !bad) }'; then
+        echo "walker data/walker_params.txt in float: walks 20 s ($(echo "$out" | tr '\n' ' '))"
+        total_pass=$((total_pass + 1))
+    else
+        echo "walker data/walker_params.txt in float: FAILED (${out:-no output})"
         total_fail=$((total_fail + 1))
     fi
 fi

@@ -3,7 +3,8 @@
    must print the same digits (Timmers found his gait numerically sensitive across computers;
    ours is bitwise the same across optimisation levels and reruns). Runs the parameters of
    data/walker_params.txt for argv[1] s; with --published after it, Geyer's model, printing the
-   walked time and speed (tests/run.sh runs that in the float build). */
+   walked time and speed (tests/run.sh runs that in the float build), with --walked the shipped
+   file's walked time and speed. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,10 @@ int main(int argc, char **argv)
     }
     if (walker_params_read("data/walker_params.txt", &w) < 0) return 1;
     (void)wm_walker_run(&w, NULL, seconds, &work, &result, NULL, NULL);
+    if (argc > 2 && !strcmp(argv[2], "--walked")) {
+        printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
+        return result.status != WM_OK;
+    }
     for (i = 0; i < sizeof result.y; ++i) {
         h ^= ((const unsigned char *)result.y)[i];
         h *= 1099511628211ull;
