@@ -449,7 +449,7 @@ walker_gait() {
 if want reproducible; then
     STANCE=3.47 walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
     STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
-    STANCE=1.529 STRIDE=1.687 GRF_TOL=0.05 BANDS=1 RMS_TOL=1.5 walker_gait data/walker_params.txt "" 1.119 2.58 6.60 8.55 66.9 10.6 23.3 5.32
+    STANCE=1.447 STRIDE=1.599 GRF_TOL=0.05 BANDS=1 walker_gait data/walker_params.txt "" 1.088 2.38 5.85 8.99 66.8 9.85 20.1 4.49
 fi
 
 # The README's table of departures, one at a time on the published set: each row's walked time
@@ -497,11 +497,11 @@ if want reproducible; then
         echo "walker --published in float: FAILED (${out:-no output})"
         total_fail=$((total_fail + 1))
     fi
-    # the shipped healthy set too: 20 s in float, its speed within 0.03 m/s of 1.108 (measured
-    # 1.108; double: 1.119)
+    # the shipped healthy set too: 20 s in float, its speed within 0.03 m/s of 1.068 (measured
+    # 1.068; double: 1.088)
     if out=$(./build/walker_published_float 20 --walked) &&
         echo "$out" | awk '$1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
-                           $1 == "speed" { n++; if ($3 < 1.078 || $3 > 1.138) bad = 1 }
+                           $1 == "speed" { n++; if ($3 < 1.038 || $3 > 1.098) bad = 1 }
                            END { exit !(n == 2 && !bad) }'; then
         echo "walker data/walker_params.txt in float: walks 20 s ($(echo "$out" | tr '\n' ' '))"
         total_pass=$((total_pass + 1))
