@@ -250,7 +250,7 @@ set terminal pngcairo size 900,560 noenhanced font ",10"
 
 set output "build/plots/reflex_walker.png"
 wcsv = "build/examples/reflex_walker.csv"; wstride = "build/examples/reflex_walker_stride.csv"
-wname = "Reflex walker, the shipped set (data/walker_params.txt, found on the 0.1 ms model): a stride, joints and ground force against Winter 1991, stimulations"
+wname = "Reflex walker, the shipped set (data/walker_params.txt, Geyer's model on ROS2 at 0.2 ms, the gait-quality term): a stride, joints and ground force against Winter 1991, stimulations"
 load "tests/plots/walker_run.gp"
 set output "build/plots/reflex_walker_published.png"
 wcsv = "build/examples/reflex_walker_published.csv"; wstride = "build/examples/reflex_walker_published_stride.csv"
