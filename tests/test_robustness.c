@@ -256,9 +256,9 @@ static void test_checks_core(void)
         const spoil_t sp[] = {R_(wm_reflex_t, s0, -0.1), R_(wm_reflex_t, s0_vas, -0.1),
                               R_(wm_reflex_t, s0_bal, -0.1), R_(wm_reflex_t, delay_long, -0.01),
                               R_(wm_reflex_t, delay_mid, -0.01), R_(wm_reflex_t, delay_short, -0.01),
-                              I_(wm_reflex_t, trailing_mix, 2)};
-        const size_t ints[] = {OFF(wm_reflex_t, trailing_mix)};
-        nonfinite_every_field("reflex", &p, sizeof p, ints, 1, ck_reflex);
+                              I_(wm_reflex_t, trailing_mix, 2), I_(wm_reflex_t, lean_at_takeoff, 2)};
+        const size_t ints[] = {OFF(wm_reflex_t, trailing_mix), OFF(wm_reflex_t, lean_at_takeoff)};
+        nonfinite_every_field("reflex", &p, sizeof p, ints, 2, ck_reflex);
         spoil_fields("reflex", &p, sizeof p, sp, NINTS(sp), ck_reflex);
     }
     {
