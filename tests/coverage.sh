@@ -9,7 +9,8 @@ GCC=${GCC:-gcc}
 HEADERS=${HEADERS:-$(cat headers.txt)}
 dir=build/coverage
 rm -rf "$dir" && mkdir -p "$dir"
-ln -s ../../data "$dir/data" # the tests read the shipped data by its relative path
+ln -s ../../data "$dir/data" # the tests read the shipped data (and tests/data) by relative paths
+ln -s ../../tests "$dir/tests"
 for src in tests/test_*.c; do
     t=$(basename "$src" .c)
     (cd "$dir" && $GCC -std=c99 -O0 --coverage -Wall -Wextra -Werror "../../$src" -o "$t" -lm &&

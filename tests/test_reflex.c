@@ -159,6 +159,24 @@ static void test_double_support_and_swing(void)
     CHECK_NEAR(stim[WM_REFLEX_GLU], 0.01 + 0.5 * 0.3, TOL(1e-12, 1e-6));
     CHECK_NEAR(stim[WM_REFLEX_SOL], 0.01, TOL(0.0, 1e-9));
     CHECK_NEAR(stim[WM_REFLEX_VAS], 0.01, TOL(0.0, 1e-9));
+    /* without the mixing (trailing_mix 0) a trailing leg half loaded takes its stance laws
+       alone: HFL 0.05 x 0.5 + 0.25 (S0_BAL at load 0.5; the shift), where the mixing would
+       give 0.5 of it and 0.5 of its swing law */
+    {
+        wm_reflex_t nomix = wm_reflex_default();
+        static wm_reflex_state ns;
+        wm_reflex_in t_in = quiet();
+        nomix.trailing_mix = 0;
+        t_in.contact = 1;
+        t_in.load = WM_R(0.5);
+        t_in.trunk = r.theta_ref;
+        t_in.knee = WM_R(0.3);
+        CHECK_EQ_INT(wm_reflex_init(&nomix, WM_R(0.001), &t_in, &ns), WM_OK);
+        for (k = 0; k < 10; ++k) (void)wm_reflex_step(&nomix, &ns, &t_in, stim);
+        t_in.contact_contra = 1;
+        (void)wm_reflex_step(&nomix, &ns, &t_in, stim);
+        CHECK_NEAR(stim[WM_REFLEX_HFL], 0.05 * 0.5 + 0.25, TOL(1e-12, 1e-6));
+    }
     /* the lean held from take-off (lean_at_takeoff 1): a stance at theta_ref + 0.02, then a
        swing in which the trunk leans 0.05 past theta_ref; the law sees the 0.02 it had when
        the foot left (after the 5 ms delay of the hip loop, 10 samples on) */
