@@ -3757,9 +3757,10 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
             if (!k->in[0].contact) k->r3r60.loaded = 0;
             else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
         }
-        if (wm_walker_discrete_(k, &k->step_out) != discrete) { /* the knee's element switched */
-            wm_ros2_refresh(&rk);
-            discrete = wm_walker_discrete_(k, &k->step_out);
+        { /* the knee's element switched: a new Jacobian */
+            const unsigned long now = wm_walker_discrete_(k, &k->step_out);
+            if (now != discrete) wm_ros2_refresh(&rk);
+            discrete = now;
         }
         /* RK4 over the control period */
         for (i = 0; i < steps_per_control && st == WM_OK; ++i) {
