@@ -199,6 +199,7 @@ plots: $(addprefix build/examples/,$(PLOTTED))
 	mkdir -p build/plots; \
 	for e in $(PLOTTED); do ./build/examples/$$e build/examples/$$e.csv > /dev/null || exit 1; done; \
 	./build/examples/reflex_walker --amputee build/examples/reflex_walker_amputee.csv > /dev/null || exit 1; \
+	./build/examples/reflex_walker --walkmech build/examples/reflex_walker_walkmech.csv > /dev/null || exit 1; \
 	./build/examples/reflex_walker --published build/examples/reflex_walker_published.csv > /dev/null || exit 1; \
 	./build/examples/reflex_walker --cmg build/examples/reflex_walker_cmg.csv > /dev/null || exit 1; \
 	./build/examples/reflex_walker --cmg --trip 7 build/examples/reflex_walker_trip.csv > /dev/null || exit 1; \

@@ -473,18 +473,37 @@ typedef struct wm_walkmech_leg_t {
     wm_real rail_stop_k;       /* stiffness of the slider's bounds, N/m */
     wm_limit_t knee_stop, ankle_stop;
     wm_pd_t hip_pd;            /* thigh-angle tracking (sec III-F) */
-    wm_real stride_period;     /* s: the stride phase that times CL (0 at heel strike) */
+    wm_real stride_period;     /* s: the stride phase that times CL with dev.cl_by_clock (0 at heel strike) */
     wm_real ground_z;          /* m */
+    /* The sound leg as a regulator (OUR DEPARTURE, 0 in the paper's configuration, whose sound
+       leg is its subject's measured force alone): while the input's vertical force bears a
+       share s = min(f_z / (body weight), 1) of the body, it adds
+         s (sound_kz (z_ref - z) + sound_cz (vz_ref - z'), sound_cx (vx_ref - x'))
+       at the hip, the total vertical force kept >= 0 (a leg pushes), towards the sim's hip path
+       (wm_walkmech_sim.hip_path) or, without one, the constant height sound_z_ref (vz_ref 0)
+       and speed sound_vx_ref. A measured force drives the model consistently for the stride it
+       was measured on; another subject's (Winter's) lifts or drops the body a few cm a stride,
+       which ends a walk of many strides. */
+    wm_real sound_kz, sound_cz;  /* N/m, N s/m, >= 0 */
+    wm_real sound_z_ref;         /* the hip height it holds, m */
+    wm_real sound_cx;            /* N s/m, >= 0 */
+    wm_real sound_vx_ref;        /* the forward speed it holds, m/s */
 } wm_walkmech_leg_t;
 
 typedef struct wm_walkmech_leg_mode {
     wm_walkmech_cl_state cl;
     wm_walkmech_slider_mode slider;
 } wm_walkmech_leg_mode;
+/* The mode of a leg at rest: the linkage released and disarmed, no slider latch (the first
+   wm_walkmech_leg_update_mode sets it from the state). */
+WM_API wm_walkmech_leg_mode wm_walkmech_leg_mode_init(void);
 
 /* Inputs at time t: the thigh angle to track, its rate, and the sound leg's ground reaction. */
 typedef void (*wm_walkmech_input_fn)(void *ctx, wm_real t, wm_real *thigh, wm_real *thigh_rate,
                                      wm_vec2 *f_sound);
+/* The hip's path at time t that the sound leg's regulator holds (wm_walkmech_leg_t.sound_*):
+   its height, vertical rate and forward speed (m, m/s). */
+typedef void (*wm_walkmech_hip_path_fn)(void *ctx, wm_real t, wm_real *z, wm_real *vz, wm_real *vx);
 
 /* Everything the right-hand side needs: the model, its discrete mode, the inputs, and an optional
    knee of the knee interface (section 5) acting at the knee beside the device's own elements
@@ -499,6 +518,8 @@ typedef struct wm_walkmech_sim {
     void *input_ctx;
     const wm_knee_t *knee;      /* NULL: the device's knee alone */
     wm_knee_state knee_state;   /* wm_knee_state_init(); wm_walkmech_leg_update_mode advances it */
+    wm_walkmech_hip_path_fn hip_path; /* NULL: the model's constant sound_z_ref and sound_vx_ref;
+                                         called with input_ctx */
 } wm_walkmech_sim;
 
 typedef struct wm_walkmech_leg_out {
@@ -518,6 +539,22 @@ typedef struct wm_walkmech_leg_out {
 
 WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void);
 WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m);
+/* C2's length at rest by the default's rule (knee straight, foot flat, the slider at the back
+   latch): the c2_rest that gives C2 zero extension there for this geometry, m. 0 for NULL. */
+WM_API wm_real wm_walkmech_leg_c2_rest_length(const wm_walkmech_leg_t *m);
+/* The model's real parameters by name, for parameter files and searches (SI units, angles in
+   rad): the knee's alignment (knee_alignment: the ankle ahead of the knee's axis in the shank
+   frame, m), the stops, C2's geometry and law, C3, CL, the slider's bounds and release angle,
+   the ground, the hip's PD and the sound leg's regulator; wm_walkmech_leg_param_name lists
+   them. set_named also takes the flags "cl_by_clock", "c2_printed" and "contact_printed" (1 for
+   any value but 0). Setting changes no other field (c2_rest stays as set: see
+   wm_walkmech_leg_c2_rest_length); call wm_walkmech_leg_check after. */
+#define WM_WALKMECH_LEG_PARAMS 44
+WM_API const char *wm_walkmech_leg_param_name(int i); /* "?" out of range */
+WM_API wm_real wm_walkmech_leg_param_get(const wm_walkmech_leg_t *m, int i); /* 0 for NULL or out of range */
+/* 1 when set, 0 for NULL, an unknown name or an index out of range. */
+WM_API int wm_walkmech_leg_param_set(wm_walkmech_leg_t *m, int i, wm_real v);
+WM_API int wm_walkmech_leg_param_set_named(wm_walkmech_leg_t *m, const char *name, wm_real v);
 /* State derivative and diagnostics at (t, y); dy or out may be NULL. WM_EINVAL (NULL s, y,
    s->model or s->input), WM_EDOMAIN (a leg of other than 3 segments), WM_ENONFINITE (a NaN or
    Inf state), WM_ERANGE (a result overflows: states or parameters far beyond a leg's),
@@ -541,9 +578,11 @@ WM_API wm_status wm_walkmech_leg_rhs(wm_real t, const wm_real *y, wm_real *dy, v
 WM_API wm_status wm_walkmech_leg_jacobian(wm_real t, const wm_real *y, wm_real *J, wm_real *dfdt,
                                           void *ctx);
 /* The model's guards for wm_rk4_integrate_guards (heel, toe, knee stop, ankle stops, slider
-   bounds, CL window, release angle, C2 tension, the sim knee's stops); returns their number. */
+   bounds, CL's trigger (the ankle at neutral) or window, release angle, C2 tension, the sim
+   knee's stops); returns their number. */
 WM_API int wm_walkmech_leg_guards(const wm_guard_fn **guards);
-/* Sets the discrete mode from the state at t (CL engagement in its window, slider latches, the
+/* Sets the discrete mode from the state at t (CL by its trigger, wm_walkmech_cl_trigger on the
+   heel's and toe's contact and the ankle, or in its clock window; slider latches, the
    sim knee's state by wm_knee_update); returns the energy the switch releases (J, a CL
    release), to be booked as a loss (0 without a sim, its model or the state). */
 WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const wm_real *y);
@@ -576,13 +615,16 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
                the weight of the leg below the sheet), the trailing leg's stimulations mixed by
                its load (wm_reflex_t.trailing_mix, the Geyer-lab Simulink library's);
      steps     RK4 at 20 us (h; Geyer's stiff ground law needs h under about 50 us).
-   y = (biped q, qd: 18; l_CE[leg][muscle]: 14; a[leg][muscle]: 14), leg 0 right, 1 left.
+   y = (biped q, qd: 18; l_CE[leg][muscle]: 14; a[leg][muscle]: 14; WalkMECH's slider: 1), leg 0
+   right, 1 left.
    Limits: Geyer's walking controller has no standing balance: set down on both feet the
    walker does not stand. wm_walker_stand_t adds one (our addition, off by default). */
 #define WM_WALKER_MUSCLES WM_REFLEX_MUSCLES
 #define WM_WALKER_LCE WM_BIPED_STATES                        /* first l_CE in y */
 #define WM_WALKER_ACT (WM_BIPED_STATES + 2 * WM_WALKER_MUSCLES) /* first activation in y */
-#define WM_WALKER_STATES (WM_BIPED_STATES + 4 * WM_WALKER_MUSCLES)
+#define WM_WALKER_SLIDER (WM_BIPED_STATES + 4 * WM_WALKER_MUSCLES) /* WalkMECH's slider, m (0, still,
+                                                                   without it) */
+#define WM_WALKER_STATES (WM_WALKER_SLIDER + 1)
 #define WM_WALKER_MAX_EVENTS 128 /* touchdowns (and lift-offs) a leg recorded */
 #define WM_WALKER_DEBOUNCE 40    /* control samples a contact change must last to be a gait event */
 
@@ -592,8 +634,30 @@ typedef enum wm_walker_knee_kind {
     WM_WALKER_KNEE_3R60,        /* wm_walker_t.knee is a 3R60 (WM_KNEE_3R60) that the walker
                                    switches between its stance and swing elements on the one
                                    knee joint (wm_walker_amputee) */
-    WM_WALKER_KNEE_INTERFACE    /* wm_walker_t.knee acts as it is (any knee of the interface) */
+    WM_WALKER_KNEE_INTERFACE,   /* wm_walker_t.knee acts as it is (any knee of the interface) */
+    WM_WALKER_KNEE_WALKMECH     /* the WalkMECH leg (wm_walker_t.walkmech, wm_walker_use_walkmech) */
 } wm_walker_knee_kind;
+
+/* WalkMECH as the amputee's prosthetic leg (wm_walker_use_walkmech: Unal et al. 2010's device
+   on Timmers's amputee, our combination, which neither paper simulates): its knee the device's
+   hyperextension stop and CL's knee torque; its ankle C3, CL's ankle torque and the device's
+   stop; C2 from a point of the residual thigh to the slider on the foot's rail, the slider a
+   state of the walker (y[WM_WALKER_SLIDER]) moving at the rate its rail's friction lets C2 and
+   the rail's bounds push it (the WalkMECH leg's law). CL's trigger (wm_walkmech_cl_trigger)
+   reads the prosthetic foot's heel and ball contact points; the walker has no stride clock, so
+   dev.cl_by_clock must be 0. The device's stops are its own structure: eq 3's stop term does
+   not charge them (as it does not the 3R60's). */
+typedef struct wm_walker_walkmech_t {
+    int on;                 /* 1: the right leg is WalkMECH (knee_kind WM_WALKER_KNEE_WALKMECH) */
+    wm_walkmech_t dev;      /* C2, C3, CL and the slider's bounds (its contact laws unused: the
+                               walker's ground acts on the foot) */
+    wm_vec2 c2_top;         /* C2's upper point in the thigh frame, m */
+    wm_real rail_z;         /* the slider's rail in the foot frame (origin at the ankle), m */
+    wm_real c2_rest;        /* C2's length at zero extension, m, > 0 */
+    wm_real rail_damping;   /* the rail's friction, N s/m, > 0 */
+    wm_real rail_stop_k;    /* the stiffness of the slider's bounds, N/m, >= 0 */
+    wm_limit_t knee_stop, ankle_stop; /* knee flexion, ankle dorsiflexion, rad */
+} wm_walker_walkmech_t;
 
 /* The initial pose (Geyer's nms_model_MechInit: the left leg in stance). */
 typedef struct wm_walker_pose_t {
@@ -686,6 +750,7 @@ typedef struct wm_walker_t {
     wm_walker_stand_t stand;          /* the standing-balance reflex (off by default: kp 0) */
     wm_walker_cmg_t cmg;              /* the CMG case study (off by default) */
     wm_walker_obstacle_t obstacle;    /* none by default */
+    wm_walker_walkmech_t walkmech;    /* WalkMECH on the prosthetic side (off by default) */
 } wm_walker_t;
 
 /* What a run reports. */
@@ -730,6 +795,14 @@ typedef struct wm_walker_result {
     wm_real trip_peak_walk;        /* the detector's filtered magnitude in the intact leg's
                                       swings before the collision (walking's own), m/s^2 */
     wm_real trip_peak;             /* and its peak in swing over the run */
+    /* WalkMECH (walkmech.on), over the push-offs (heel-off to toe-off: CL engaged) that end
+       after the first four touchdowns: means a push-off */
+    wm_real walkmech_pushoff_g;    /* the prosthetic ankle's positive work, J (Unal Fig 2's G) */
+    wm_real walkmech_from_storage; /* what C2, C3 and CL gave back meanwhile, J */
+    wm_real walkmech_cl_lost;      /* what CL held at its release, J */
+    wm_real walkmech_stance_knee_max; /* the prosthetic knee's largest flexion from touchdown to
+                                      heel-off over those stances, rad */
+    int walkmech_pushoffs;
 } wm_walker_result;
 
 
@@ -777,6 +850,8 @@ typedef struct wm_walker_work {
     wm_walker_gimbal gimbal;              /* the CMG's gimbal, controller and trip detector */
     wm_delay_t stand_delay[2];         /* each leg's standing-balance signal */
     wm_real obstacle_force;            /* |force| of the obstacle at the last evaluation, N */
+    wm_walkmech_leg_mode walkmech_mode; /* WalkMECH's CL and slider latches */
+    wm_real slider_rate;               /* its slider's rate at the last evaluation, m/s */
 } wm_walker_work;
 /* The run's observer: called once per control period with the time, the state, the biped's
    outputs and the stimulations (2 x 7); may be NULL. */
@@ -797,6 +872,16 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w);
 /* The transfemoral amputee of Timmers's model: the right leg prosthetic with the 3R60
    (WM_WALKER_KNEE_3R60), a passive foot, the residual hip's three muscles. WM_EINVAL (NULL). */
 WM_API wm_status wm_walker_amputee(wm_walker_t *w);
+/* Makes an amputee walker's prosthetic leg WalkMECH (wm_walker_walkmech_t) from the WalkMECH
+   leg `leg` (wm_walkmech_leg_default, or a set found for it): its device elements, stops and
+   rail; its shank's and foot's masses and inertias; its knee's alignment (the ankle ahead of
+   the knee's axis by the leg's shank's distal x); C2's upper point at the same place relative
+   to the knee, and its rest length with the same extension at rest (knee straight, foot flat,
+   the slider at the back latch) on the walker's shank. The passive ankle spring goes (C3 and
+   the stop are the ankle's). WM_EINVAL (NULL), WM_EDOMAIN (not an amputee walker, one with the
+   CMG, which rides on the 3R60's shank; a leg whose shank does not hang down), the leg's
+   check. */
+WM_API wm_status wm_walker_use_walkmech(wm_walker_t *w, const wm_walkmech_leg_t *leg);
 /* Timmers's CMG in the prosthetic shank (its mass and inertia join the shank; cmg.on = 1).
    WM_EINVAL (NULL), the CMG's check, WM_ENONFINITE / WM_EDOMAIN (a shank that is not a body). */
 WM_API wm_status wm_walker_add_cmg(wm_walker_t *w);
@@ -1924,10 +2009,32 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
 }
 
 /* ---- the WalkMECH leg ---- */
+/* The WalkMECH device's parts on a leg, one place for their numbers (the WalkMECH leg's and
+   the walker's WalkMECH take them from here): the elements (walkmech.h's, with the constants
+   below), C2's upper point on the thigh (in a 0.44 m thigh's frame), its rail, the stops. */
+static inline void wm_walkmech_device_default_(wm_walkmech_t *dev, wm_vec2 *c2_top, wm_real *rail_z,
+                                               wm_real *rail_damping, wm_real *rail_stop_k,
+                                               wm_limit_t *knee_stop, wm_limit_t *ankle_stop)
+{
+    wm_walkmech_fill_default_(dev);
+    *c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.34)); /* 5 cm behind the thigh, 10 cm above the knee */
+    *rail_z = WM_R(-0.03);
+    *rail_damping = WM_R(200.0);
+    *rail_stop_k = WM_R(1e5);
+    *knee_stop = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
+    knee_stop->hi = WM_R(120.0) * WM_DEG; /* hyperextension stop at 0; WalkMECH flexes freely */
+    knee_stop->k = WM_R(500.0);
+    knee_stop->c = WM_R(5.0);
+    *ankle_stop = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
+    ankle_stop->k = WM_R(500.0);
+    ankle_stop->c = WM_R(5.0);
+}
+
 WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
 {
     wm_walkmech_leg_t m;
-    wm_walkmech_fill_default_(&m.dev);
+    wm_walkmech_device_default_(&m.dev, &m.c2_top, &m.rail_z, &m.rail_damping, &m.rail_stop_k, &m.knee_stop,
+                                &m.ankle_stop);
     m.leg.n = 3;
     m.leg.gravity = WM_R(9.81);
     /* residual thigh with socket (Timmers Table A-1: 7.5 kg, 0.15 kg m^2), 0.44 m */
@@ -1948,25 +2055,105 @@ WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
     m.leg.seg[3].mass = m.leg.seg[3].inertia = WM_R(0.0); /* unused */
     m.leg.seg[3].com = m.leg.seg[3].distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     m.m_hip = WM_R(65.0); /* a 75 kg user */
-    m.c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.34)); /* 5 cm behind the thigh, 10 cm above the knee */
-    m.rail_z = WM_R(-0.03);
-    /* at rest (knee straight, foot flat, slider at the back latch) C2 is at zero extension */
-    m.c2_rest = wm_vec2_norm(wm_vec2_sub(
-        m.c2_top, wm_vec2_make(m.dev.slider_back_inner,
-                               m.leg.seg[0].distal.z + m.leg.seg[1].distal.z + m.rail_z)));
-    m.rail_damping = WM_R(200.0);
-    m.rail_stop_k = WM_R(1e5);
-    m.knee_stop = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
-    m.knee_stop.hi = WM_R(120.0) * WM_DEG; /* hyperextension stop at 0; WalkMECH flexes freely */
-    m.knee_stop.k = WM_R(500.0);
-    m.knee_stop.c = WM_R(5.0);
-    m.ankle_stop = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
-    m.ankle_stop.k = WM_R(500.0);
-    m.ankle_stop.c = WM_R(5.0);
     m.hip_pd = wm_pd_default(); /* ours */
     m.stride_period = WM_R(1.1);
     m.ground_z = WM_R(0.0);
+    m.sound_kz = m.sound_cz = m.sound_cx = WM_R(0.0); /* the paper's open-loop sound leg */
+    m.sound_z_ref = WM_R(0.9);
+    m.sound_vx_ref = WM_R(1.28); /* Unal sec IV-A: 4.6 km/h */
+    /* at rest (knee straight, foot flat, slider at the back latch) C2 is at zero extension */
+    m.c2_rest = wm_walkmech_leg_c2_rest_length(&m);
     return m;
+}
+
+WM_API wm_real wm_walkmech_leg_c2_rest_length(const wm_walkmech_leg_t *m)
+{
+    if (!m) return WM_R(0.0);
+    return wm_vec2_norm(wm_vec2_sub(
+        m->c2_top, wm_vec2_make(m->dev.slider_back_inner,
+                                m->leg.seg[0].distal.z + m->leg.seg[1].distal.z + m->rail_z)));
+}
+
+static inline int wm_same_name_(const char *a, const char *b)
+{
+    int k;
+    for (k = 0; a[k] && a[k] == b[k]; ++k) {}
+    return !a[k] && !b[k];
+}
+
+/* The field of parameter i (the order of wm_walkmech_leg_param_name), NULL out of range. */
+static wm_real *wm_wl_param_(wm_walkmech_leg_t *m, int i)
+{
+    wm_walkmech_t *d = &m->dev;
+    wm_real *const fields[WM_WALKMECH_LEG_PARAMS] = {
+        &m->leg.seg[1].distal.x, &m->knee_stop.lo, &m->knee_stop.k, &m->knee_stop.c,
+        &m->ankle_stop.lo, &m->ankle_stop.hi, &m->ankle_stop.k, &m->ankle_stop.c,
+        &m->c2_top.x, &m->c2_top.z, &m->rail_z, &m->c2_rest, &m->rail_damping, &m->rail_stop_k,
+        &d->c2.k_low, &d->c2.k[0], &d->c2.k[1], &d->c2.k[2], &d->c2.s[1], &d->c2.s[2],
+        &d->c3_k, &d->c3_lever, &d->cl_k, &d->cl_ratio, &d->cl_on, &d->cl_off,
+        &d->slider_back_outer, &d->slider_back_inner, &d->slider_front_inner,
+        &d->slider_front_outer, &d->release_ankle,
+        &d->ground_hc.k, &d->ground_hc.lambda, &d->ground_mu_coulomb,
+        &m->hip_pd.kp, &m->hip_pd.kd, &m->m_hip, &m->stride_period,
+        &m->sound_kz, &m->sound_cz, &m->sound_cx, &m->sound_z_ref, &m->sound_vx_ref, &m->ground_z};
+    return i >= 0 && i < WM_WALKMECH_LEG_PARAMS ? fields[i] : NULL;
+}
+
+WM_API const char *wm_walkmech_leg_param_name(int i)
+{
+    static const char *const names[WM_WALKMECH_LEG_PARAMS] = {
+        "knee_alignment", "knee_stop_lo", "knee_stop_k", "knee_stop_c",
+        "ankle_stop_lo", "ankle_stop_hi", "ankle_stop_k", "ankle_stop_c",
+        "c2_top_x", "c2_top_z", "rail_z", "c2_rest", "rail_damping", "rail_stop_k",
+        "c2_k_low", "c2_k1", "c2_k2", "c2_k3", "c2_s1", "c2_s2",
+        "c3_k", "c3_lever", "cl_k", "cl_ratio", "cl_on", "cl_off",
+        "slider_back_outer", "slider_back_inner", "slider_front_inner",
+        "slider_front_outer", "release_ankle",
+        "ground_k", "ground_lambda", "ground_mu",
+        "hip_kp", "hip_kd", "m_hip", "stride_period",
+        "sound_kz", "sound_cz", "sound_cx", "sound_z_ref", "sound_vx_ref", "ground_z"};
+    return i >= 0 && i < WM_WALKMECH_LEG_PARAMS ? names[i] : "?";
+}
+
+WM_API wm_real wm_walkmech_leg_param_get(const wm_walkmech_leg_t *m, int i)
+{
+    /* the field table takes a writable model; the copy keeps the caller's const */
+    wm_walkmech_leg_t c;
+    const wm_real *f;
+    if (!m) return WM_R(0.0);
+    c = *m;
+    f = wm_wl_param_(&c, i);
+    return f ? *f : WM_R(0.0);
+}
+
+WM_API int wm_walkmech_leg_param_set(wm_walkmech_leg_t *m, int i, wm_real v)
+{
+    wm_real *f = m ? wm_wl_param_(m, i) : NULL;
+    if (!f) return 0;
+    *f = v;
+    return 1;
+}
+
+WM_API int wm_walkmech_leg_param_set_named(wm_walkmech_leg_t *m, const char *name, wm_real v)
+{
+    int i;
+    if (!m || !name) return 0;
+    for (i = 0; i < WM_WALKMECH_LEG_PARAMS; ++i)
+        if (wm_same_name_(wm_walkmech_leg_param_name(i), name)) return wm_walkmech_leg_param_set(m, i, v);
+    if (wm_same_name_("cl_by_clock", name)) m->dev.cl_by_clock = !wm_exactly_(v, WM_R(0.0));
+    else if (wm_same_name_("c2_printed", name)) m->dev.c2_printed = !wm_exactly_(v, WM_R(0.0));
+    else if (wm_same_name_("contact_printed", name)) m->dev.contact_printed = !wm_exactly_(v, WM_R(0.0));
+    else return 0;
+    return 1;
+}
+
+WM_API wm_walkmech_leg_mode wm_walkmech_leg_mode_init(void)
+{
+    wm_walkmech_leg_mode md;
+    md.cl.engaged = md.cl.armed = 0;
+    md.cl.knee_ref = md.cl.ankle_ref = WM_R(0.0);
+    md.slider.front_inner = md.slider.back_inner = 0;
+    return md;
 }
 
 WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m)
@@ -1981,10 +2168,13 @@ WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m)
     if (m->leg.n != 3) return WM_EDOMAIN;
     if (!wm_isfinite(m->m_hip) || !wm_isfinite(m->c2_rest) || !wm_isfinite(m->rail_damping) ||
         !wm_isfinite(m->rail_stop_k) || !wm_isfinite(m->stride_period) || !wm_isfinite(m->rail_z) ||
-        !wm_isfinite(m->c2_top.x) || !wm_isfinite(m->c2_top.z) || !wm_isfinite(m->ground_z))
+        !wm_isfinite(m->c2_top.x) || !wm_isfinite(m->c2_top.z) || !wm_isfinite(m->ground_z) ||
+        !wm_isfinite(m->sound_kz) || !wm_isfinite(m->sound_cz) || !wm_isfinite(m->sound_z_ref) ||
+        !wm_isfinite(m->sound_cx) || !wm_isfinite(m->sound_vx_ref))
         return WM_ENONFINITE;
     if (m->m_hip < WM_R(0.0) || !(m->c2_rest > WM_R(0.0)) || !(m->rail_damping > WM_R(0.0)) ||
-        m->rail_stop_k < WM_R(0.0) || !(m->stride_period > WM_R(0.0)))
+        m->rail_stop_k < WM_R(0.0) || !(m->stride_period > WM_R(0.0)) || m->sound_kz < WM_R(0.0) ||
+        m->sound_cz < WM_R(0.0) || m->sound_cx < WM_R(0.0))
         return WM_EDOMAIN;
     return WM_OK;
 }
@@ -2027,6 +2217,33 @@ static inline wm_walkmech_contact wm_wl_ground_(const wm_walkmech_leg_t *m, cons
 {
     return wm_walkmech_foot_contact(&m->dev, k->f[2].o, y[WM_WL_FOOT], k->f[2].v, y[WM_WL_W_FOOT],
                                     m->ground_z);
+}
+
+/* The sound leg's force at the hip: the input f_in plus the regulator's (wm_walkmech_leg_t),
+   and its partials in the hip's height and rates (dfz_dz, dfz_dvz, dfx_dvx; may be NULL). */
+static inline wm_vec2 wm_wl_sound_(const wm_walkmech_sim *sim, wm_real t, const wm_real *y,
+                                   wm_vec2 f_in, wm_real *d)
+{
+    const wm_walkmech_leg_t *m = sim->model;
+    const wm_real weight = m->leg.gravity * (m->m_hip + m->leg.seg[0].mass + m->leg.seg[1].mass +
+                                             m->leg.seg[2].mass);
+    wm_real share = weight > WM_R(0.0) ? wm_clamp(f_in.z / weight, WM_R(0.0), WM_R(1.0)) : WM_R(0.0);
+    wm_vec2 f = f_in;
+    wm_real z_ref = m->sound_z_ref, vz_ref = WM_R(0.0), vx_ref = m->sound_vx_ref;
+    if (d) d[0] = d[1] = d[2] = WM_R(0.0);
+    if (!(share > WM_R(0.0))) return f;
+    if (sim->hip_path) sim->hip_path(sim->input_ctx, t, &z_ref, &vz_ref, &vx_ref);
+    f.x += share * m->sound_cx * (vx_ref - y[WM_WL_VX]);
+    f.z += share * (m->sound_kz * (z_ref - y[WM_WL_Z]) + m->sound_cz * (vz_ref - y[WM_WL_VZ]));
+    if (d) {
+        d[2] = -share * m->sound_cx;
+        if (f.z > WM_R(0.0)) {
+            d[0] = -share * m->sound_kz;
+            d[1] = -share * m->sound_cz;
+        }
+    }
+    if (f.z < WM_R(0.0)) f.z = WM_R(0.0); /* a leg pushes */
+    return f;
 }
 
 /* C2's force and extension (and its length, length may be NULL). */
@@ -2105,6 +2322,7 @@ static inline wm_status wm_wl_eval_(const wm_walkmech_sim *s, const wm_wl_kin_ *
     hip.v = wm_vec2_make(y[WM_WL_VX], y[WM_WL_VZ]);
     hip.a = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     s->input(s->input_ctx, t, &ref, &ref_rate, &o.f_sound);
+    o.f_sound = wm_wl_sound_(s, t, y, o.f_sound, NULL);
     o.knee = q[0] - q[1];
     o.knee_rate = qd[0] - qd[1];
     o.ankle = q[2] - q[1];
@@ -2399,9 +2617,17 @@ static inline void wm_wl_force_partials_(const wm_walkmech_sim *s, const wm_wl_k
             p_other[WM_WL_W_FOOT] += as.f + as.df_dv * ankle_rate;
         }
     }
-    /* the sound leg's force f . v_hip */
-    p_sound[WM_WL_VX] = f_sound.x;
-    p_sound[WM_WL_VZ] = f_sound.z;
+    /* the sound leg's force and its power f . v_hip */
+    {
+        wm_real d[3];
+        f_sound = wm_wl_sound_(s, t, y, f_sound, d);
+        K[WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] += d[0];
+        C[WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] += d[1];
+        C[WM_WL_Q_X * WM_WL_NQ + WM_WL_Q_X] += d[2];
+        p_sound[WM_WL_Z] = d[0] * y[WM_WL_VZ];
+        p_sound[WM_WL_VX] = f_sound.x + d[2] * y[WM_WL_VX];
+        p_sound[WM_WL_VZ] = f_sound.z + d[1] * y[WM_WL_VZ];
+    }
     /* the ground at heel and toe */
     wm_wl_ground_partials_(m, k, y, &m->dev.heel, J);
     wm_wl_ground_partials_(m, k, y, &m->dev.toe, J);
@@ -2453,6 +2679,8 @@ WM_API wm_status wm_walkmech_leg_jacobian(wm_real t, const wm_real *y, wm_real *
         col[WM_WL_Q_THIGH] = (wm_pd_torque(&m->hip_pd, r1, rr1, y[WM_WL_THIGH], y[WM_WL_W_THIGH]).f -
                               wm_pd_torque(&m->hip_pd, r0, rr0, y[WM_WL_THIGH], y[WM_WL_W_THIGH]).f) /
                              (WM_R(2.0) * dt);
+        f1 = wm_wl_sound_(s, t + dt, y, f1, NULL); /* the regulator moves with the input and the path */
+        f0 = wm_wl_sound_(s, t - dt, y, f0, NULL);
         col[WM_WL_Q_X] = (f1.x - f0.x) / (WM_R(2.0) * dt);
         col[WM_WL_Q_Z] = (f1.z - f0.z) / (WM_R(2.0) * dt);
         wm_lu_solve_(M, WM_CAST(size_t, nq), piv, col);
@@ -2531,8 +2759,11 @@ static inline wm_real wm_wl_g_slider_(wm_real t, const wm_real *y, void *ctx)
 static inline wm_real wm_wl_g_cl_(wm_real t, const wm_real *y, void *ctx)
 {
     const wm_walkmech_leg_t *m = (WM_CAST(const wm_walkmech_sim *, ctx))->model;
-    wm_real ph = wm_wl_phase_(m, t);
-    (void)y;
+    wm_real ph;
+    /* the device's trigger: the heel's and toe's guards see the contacts, this one the ankle
+       passing neutral (wm_walkmech_cl_trigger) */
+    if (!m->dev.cl_by_clock) return y[WM_WL_FOOT] - y[WM_WL_SHANK];
+    ph = wm_wl_phase_(m, t);
     return (ph - m->dev.cl_on) * (m->dev.cl_off - ph);
 }
 static inline wm_real wm_wl_g_release_(wm_real t, const wm_real *y, void *ctx)
@@ -2572,13 +2803,18 @@ WM_API wm_real wm_walkmech_leg_update_mode(wm_walkmech_sim *s, wm_real t, const 
 {
     const wm_walkmech_leg_t *m = s && y ? s->model : NULL;
     wm_real knee, ankle, released, x;
-    int pulling;
+    int pulling, engage;
     if (!m) return WM_R(0.0); /* no sim, model or state: nothing to switch */
     knee = y[WM_WL_THIGH] - y[WM_WL_SHANK];
     ankle = y[WM_WL_FOOT] - y[WM_WL_SHANK];
     pulling = wm_wl_c2_at_(m, y, &x).f > WM_R(0.0);
-    released = wm_walkmech_cl_set(&m->dev, &s->mode.cl,
-                                  wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t)), knee, ankle);
+    if (m->dev.cl_by_clock) {
+        engage = wm_walkmech_cl_window(&m->dev, wm_wl_phase_(m, t));
+    } else {
+        const wm_walkmech_contact g = wm_wl_ground_at_(m, y);
+        engage = wm_walkmech_cl_trigger(&s->mode.cl, g.heel_d > WM_R(0.0), g.toe_d > WM_R(0.0), ankle);
+    }
+    released = wm_walkmech_cl_set(&m->dev, &s->mode.cl, engage, knee, ankle);
     s->mode.slider = wm_walkmech_slider_logic(&m->dev, ankle, pulling, y[WM_WL_SLIDER]);
     if (s->knee) {
         wm_real dy[WM_WL_N];
@@ -2773,6 +3009,56 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
     w->cmg.y_right = 0;
     w->obstacle.x = w->obstacle.width = w->obstacle.height = WM_R(0.0);
     w->obstacle.feet = 3;
+    { /* WalkMECH off, its fields the device's defaults (checked whether on or not); C2 at rest
+         on the walker's right thigh and shank: wm_walker_use_walkmech sets them for a leg */
+        wm_walker_walkmech_t *d = &w->walkmech;
+        d->on = 0;
+        wm_walkmech_device_default_(&d->dev, &d->c2_top, &d->rail_z, &d->rail_damping, &d->rail_stop_k,
+                                    &d->knee_stop, &d->ankle_stop);
+        d->c2_top.z += w->body.thigh[0].distal.z + WM_R(0.44); /* the same height above the knee */
+        d->c2_rest = wm_vec2_norm(wm_vec2_sub(
+            d->c2_top, wm_vec2_make(d->dev.slider_back_inner,
+                                    w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z)));
+    }
+    return WM_OK;
+}
+
+WM_API wm_status wm_walker_use_walkmech(wm_walker_t *w, const wm_walkmech_leg_t *leg)
+{
+    wm_walker_walkmech_t *d;
+    wm_status st;
+    wm_real rest_leg, rest_walker;
+    if (!w || !leg) return WM_EINVAL;
+    if (!w->amputee || w->cmg.on) return WM_EDOMAIN; /* the CMG is the 3R60 shank's */
+    if ((st = wm_walkmech_leg_check(leg)) != WM_OK) return st;
+    if (!(leg->leg.seg[1].distal.z < WM_R(0.0))) return WM_EDOMAIN; /* a shank that hangs down */
+    d = &w->walkmech;
+    d->on = 1;
+    d->dev = leg->dev;
+    d->dev.cl_by_clock = 0; /* the walker has no stride clock: the device's own trigger */
+    d->rail_z = leg->rail_z;
+    d->rail_damping = leg->rail_damping;
+    d->rail_stop_k = leg->rail_stop_k;
+    d->knee_stop = leg->knee_stop;
+    d->ankle_stop = leg->ankle_stop;
+    /* the device's segments below the knee, on the walker's shank length; its alignment */
+    w->body.shank[0].mass = leg->leg.seg[1].mass;
+    w->body.shank[0].inertia = leg->leg.seg[1].inertia;
+    w->body.shank[0].com = wm_vec2_make(leg->leg.seg[1].com.x,
+                                        leg->leg.seg[1].com.z * w->body.shank[0].distal.z / leg->leg.seg[1].distal.z);
+    w->body.shank[0].distal.x = leg->leg.seg[1].distal.x;
+    w->body.foot[0].mass = leg->leg.seg[2].mass;
+    w->body.foot[0].inertia = leg->leg.seg[2].inertia;
+    /* C2's top where it is relative to the knee; its rest length with the leg's extension at
+       rest, on the walker's thigh and shank */
+    d->c2_top = wm_vec2_add(wm_vec2_sub(leg->c2_top, leg->leg.seg[0].distal), w->body.thigh[0].distal);
+    rest_leg = wm_walkmech_leg_c2_rest_length(leg);
+    rest_walker = wm_vec2_norm(wm_vec2_sub(
+        d->c2_top, wm_vec2_make(d->dev.slider_back_inner,
+                                w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z)));
+    d->c2_rest = leg->c2_rest - rest_leg + rest_walker;
+    w->knee_kind = WM_WALKER_KNEE_WALKMECH;
+    w->ankle_k[0] = w->ankle_c[0] = WM_R(0.0); /* C3 and the device's stop are the ankle's */
     return WM_OK;
 }
 
@@ -2920,7 +3206,20 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
         if (!wm_isfinite(w->ankle_k[i]) || !wm_isfinite(w->ankle_c[i])) return WM_ENONFINITE;
         if (w->ankle_k[i] < WM_R(0.0) || w->ankle_c[i] < WM_R(0.0)) return WM_EDOMAIN;
     }
-    if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_INTERFACE)) return WM_EDOMAIN;
+    if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_WALKMECH)) return WM_EDOMAIN;
+    /* WalkMECH, checked whether on or not */
+    if ((st = wm_walkmech_check(&w->walkmech.dev)) != WM_OK) return st;
+    if ((st = wm_limit_check(&w->walkmech.knee_stop)) != WM_OK) return st;
+    if ((st = wm_limit_check(&w->walkmech.ankle_stop)) != WM_OK) return st;
+    if (!wm_isfinite(w->walkmech.c2_top.x) || !wm_isfinite(w->walkmech.c2_top.z) ||
+        !wm_isfinite(w->walkmech.rail_z) || !wm_isfinite(w->walkmech.c2_rest) ||
+        !wm_isfinite(w->walkmech.rail_damping) || !wm_isfinite(w->walkmech.rail_stop_k))
+        return WM_ENONFINITE;
+    if (!(w->walkmech.c2_rest > WM_R(0.0)) || !(w->walkmech.rail_damping > WM_R(0.0)) ||
+        w->walkmech.rail_stop_k < WM_R(0.0) || (w->walkmech.on != 0 && w->walkmech.on != 1) ||
+        (w->walkmech.on != (w->knee_kind == WM_WALKER_KNEE_WALKMECH)) ||
+        (w->walkmech.on && (!w->amputee || w->cmg.on || w->walkmech.dev.cl_by_clock)))
+        return WM_EDOMAIN;
     if ((st = wm_knee_check(&w->knee)) != WM_OK) return st;
     if ((w->load_grf != 0 && w->load_grf != 1) || (w->geyer_torque != 0 && w->geyer_torque != 1) ||
         (w->seeded_delays != 0 && w->seeded_delays != 1) || (w->rolling_start != 0 && w->rolling_start != 1) ||
@@ -3047,12 +3346,6 @@ WM_API int wm_walker_params_set(wm_walker_t *w, const wm_real *p)
 /* An option's flag from a file's number: 1 for any value but 0 (NaN included). */
 static inline int wm_walker_flag_(wm_real v) { return !(v > WM_R(-0.5) && v < WM_R(0.5)); }
 
-static inline int wm_walker_same_(const char *a, const char *b)
-{
-    int k;
-    for (k = 0; a[k] && a[k] == b[k]; ++k) {}
-    return !a[k] && !b[k];
-}
 
 WM_API const char *wm_walker_option_name(int i)
 {
@@ -3085,7 +3378,7 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
     int i;
     if (!w || !name) return 0;
     for (i = 0; i < wm_walker_params_count(w); ++i) {
-        if (wm_walker_same_(wm_walker_param_name(i), name)) {
+        if (wm_same_name_(wm_walker_param_name(i), name)) {
             wm_walker_params_get(w, p);
             p[i] = v;
             wm_walker_params_set(w, p);
@@ -3093,18 +3386,18 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
         }
     }
     /* the options: a flag is 1 for any v other than 0 (NaN included: the check sees it in h) */
-    if (wm_walker_same_("h", name)) w->h = v;
-    else if (wm_walker_same_("load_grf", name)) w->load_grf = wm_walker_flag_(v);
-    else if (wm_walker_same_("trailing_mix", name))
+    if (wm_same_name_("h", name)) w->h = v;
+    else if (wm_same_name_("load_grf", name)) w->load_grf = wm_walker_flag_(v);
+    else if (wm_same_name_("trailing_mix", name))
         w->reflex[0].trailing_mix = w->reflex[1].trailing_mix = wm_walker_flag_(v);
-    else if (wm_walker_same_("seeded_delays", name)) w->seeded_delays = wm_walker_flag_(v);
-    else if (wm_walker_same_("rolling_start", name)) w->rolling_start = wm_walker_flag_(v);
-    else if (wm_walker_same_("ros2", name)) w->ros2 = wm_walker_flag_(v);
-    else if (wm_walker_same_("lean_at_takeoff", name))
+    else if (wm_same_name_("seeded_delays", name)) w->seeded_delays = wm_walker_flag_(v);
+    else if (wm_same_name_("rolling_start", name)) w->rolling_start = wm_walker_flag_(v);
+    else if (wm_same_name_("ros2", name)) w->ros2 = wm_walker_flag_(v);
+    else if (wm_same_name_("lean_at_takeoff", name))
         w->reflex[0].lean_at_takeoff = w->reflex[1].lean_at_takeoff = wm_walker_flag_(v);
-    else if (wm_walker_same_("jac_reuse", name))
+    else if (wm_same_name_("jac_reuse", name))
         w->jac_reuse = v >= WM_R(0.5) && v < WM_R(1000.5) ? WM_CAST(int, v + WM_R(0.5)) : 0;
-    else if (wm_walker_same_("anchored_stick", name)) {
+    else if (wm_same_name_("anchored_stick", name)) {
         const int on = wm_walker_flag_(v);
         w->body.friction = on ? WM_BIPED_FRICTION_ANCHOR : WM_BIPED_FRICTION_GEYER;
         /* Geyer's BW per 10 cm, his 80 kg model's BW as wm_walker_default has it (an amputee's
@@ -3245,6 +3538,52 @@ static inline int wm_walker_obstacle_force_(const wm_walker_t *w, wm_vec2 p, wm_
     return 1;
 }
 
+/* WalkMECH's C2 on the walker at the kinematics kin (the prosthetic leg is leg 0: thigh frame 1,
+   foot frame 3), the slider at u: its force (tension-positive), extension x, the unit vector
+   from its bottom (the slider) to its top, the rail's direction, both points and their
+   velocities (the WalkMECH leg's law, Unal sec III-B). */
+static inline wm_force wm_walker_c2_(const wm_walker_t *w, const wm_mb_frame *kin, wm_real u, wm_real *x,
+                                     wm_vec2 *dir, wm_vec2 *rail, wm_vec2 *top, wm_vec2 *bottom, wm_vec2 *v_top,
+                                     wm_vec2 *v_bottom)
+{
+    const wm_walker_walkmech_t *d = &w->walkmech;
+    wm_real len;
+    *top = wm_mb_point(kin, 1, d->c2_top, v_top);
+    *bottom = wm_mb_point(kin, 3, wm_vec2_make(u, d->rail_z), v_bottom);
+    *rail = wm_vec2_make(kin[3].c, kin[3].s); /* the foot's x axis */
+    len = wm_vec2_norm(wm_vec2_sub(*top, *bottom));
+    *x = len - d->c2_rest;
+    *dir = len > WM_R(0.0) ? wm_vec2_scale(wm_vec2_sub(*top, *bottom), WM_R(1.0) / len)
+                           : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    return wm_walkmech_c2(&d->dev, *x);
+}
+
+/* The slider's rate: rail friction balances C2's pull along the rail and the bounds of the
+   slider's mode (the WalkMECH leg's law). */
+static inline wm_real wm_walker_slider_rate_(const wm_walker_t *w, const wm_walkmech_slider_mode *mode,
+                                             wm_real f_along, wm_real u)
+{
+    wm_limit_t stop;
+    stop.has_lo = stop.has_hi = 1;
+    wm_walkmech_slider_bounds(&w->walkmech.dev, *mode, &stop.lo, &stop.hi);
+    stop.k = w->walkmech.rail_stop_k;
+    stop.c = WM_R(0.0);
+    return (f_along + wm_limit_torque(&stop, u, WM_R(0.0)).f) / w->walkmech.rail_damping;
+}
+
+/* The energy WalkMECH's three elements hold at the walker's kinematics kin and state y (J). */
+static inline wm_real wm_walker_walkmech_storage_(const wm_walker_work *k, const wm_mb_frame *kin, const wm_real *y)
+{
+    const wm_walker_walkmech_t *d = &k->model->walkmech;
+    wm_real phi[3], rate[3], x, e3;
+    wm_vec2 dir, rail, top, bottom, vt, vb;
+    wm_walker_angles_(y, 0, phi, rate);
+    (void)wm_walker_c2_(k->model, kin, y[WM_WALKER_SLIDER], &x, &dir, &rail, &top, &bottom, &vt, &vb);
+    (void)wm_walkmech_c3(&d->dev, d->dev.c3_lever * phi[WM_JOINT_ANKLE], &e3);
+    return wm_walkmech_c2_energy(&d->dev, x) + e3 +
+           wm_walkmech_cl_torques(&d->dev, &k->walkmech_mode.cl, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE], NULL, NULL);
+}
+
 /* The external loads of the biped: the CMG's AP torque on the prosthetic shank (frame 2; a
    torque about the shank's y axis, to the left, turns it against the biped's angle: -tau_AP;
    +tau_AP with y_right) and the obstacle on the feet's contact points. */
@@ -3260,6 +3599,18 @@ static inline wm_status wm_walker_load_(void *ctx, const wm_mb_t *mb, const wm_m
         const wm_real on_angle = w->cmg.y_right ? k->gimbal.tau_ap : -k->gimbal.tau_ap;
         wm_mb_add_frame_torque(mb, 2, on_angle, Q);
         *power += on_angle * kin[2].w;
+    }
+    if (w->walkmech.on) { /* C2 between the thigh and the slider; the slider's rate */
+        wm_real x;
+        wm_vec2 dir, rail, top, bottom, vt, vb;
+        const wm_force c2 = wm_walker_c2_(w, kin, y[WM_WALKER_SLIDER], &x, &dir, &rail, &top, &bottom, &vt, &vb);
+        const wm_vec2 fb = wm_vec2_scale(dir, c2.f); /* on the slider; its opposite on the thigh */
+        const wm_real f_along = wm_vec2_dot(fb, rail);
+        wm_mb_add_point_force(mb, kin, 3, wm_vec2_make(y[WM_WALKER_SLIDER], w->walkmech.rail_z), fb, Q);
+        wm_mb_add_point_force(mb, kin, 1, w->walkmech.c2_top, wm_vec2_scale(fb, -WM_R(1.0)), Q);
+        k->slider_rate = wm_walker_slider_rate_(w, &k->walkmech_mode.slider, f_along, y[WM_WALKER_SLIDER]);
+        /* its power into the body; the slider's motion along the rail is the rail's to drain */
+        *power += wm_vec2_dot(fb, vb) - wm_vec2_dot(fb, vt);
     }
     k->obstacle_force = WM_R(0.0);
     if (!(w->obstacle.height > WM_R(0.0))) return WM_OK;
@@ -3377,12 +3728,30 @@ static inline wm_status wm_walker_eval_(wm_walker_work *k, wm_real t, const wm_r
                                                        : wm_walker_stop_torque_(w, 1, phi[WM_JOINT_KNEE],
                                                                              rate[WM_JOINT_KNEE]);
         k->stop[3 * leg + 2] = wm_walker_stop_torque_(w, 2, phi[WM_JOINT_ANKLE], rate[WM_JOINT_ANKLE]);
+        if (leg == 0 && w->walkmech.on) { /* the device's stops, C3 and CL (Unal sec III-B, III-C) */
+            const wm_walker_walkmech_t *d = &w->walkmech;
+            const wm_force c3 = wm_walkmech_c3(&d->dev, d->dev.c3_lever * phi[WM_JOINT_ANKLE], NULL);
+            wm_real cl_k, cl_a;
+            (void)wm_walkmech_cl_torques(&d->dev, &k->walkmech_mode.cl, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE],
+                                         &cl_k, &cl_a);
+            k->stop[2] = WM_R(0.0); /* the device's own, not charged (wm_walker_walkmech_t) */
+            k->tau[1] += cl_k + wm_limit_torque(&d->knee_stop, phi[WM_JOINT_KNEE], rate[WM_JOINT_KNEE]).f;
+            k->tau[2] += -c3.f * d->dev.c3_lever + cl_a +
+                         wm_limit_torque(&d->ankle_stop, phi[WM_JOINT_ANKLE], rate[WM_JOINT_ANKLE]).f;
+        }
         for (j = 0; j < 3; ++j) k->tau[3 * leg + j] += k->stop[3 * leg + j];
         /* a passive ankle-foot: spring and damper about dorsiflexion 0 */
         k->tau[3 * leg + 2] -= w->ankle_k[leg] * phi[WM_JOINT_ANKLE] + w->ankle_c[leg] * rate[WM_JOINT_ANKLE];
     }
-    return wm_biped_eval_loaded(&k->sim, (w->cmg.on || w->obstacle.height > WM_R(0.0)) ? wm_walker_load_ : NULL, k,
-                                t, y, dy, out);
+    dy[WM_WALKER_SLIDER] = WM_R(0.0);
+    k->slider_rate = WM_R(0.0);
+    {
+        const wm_status st = wm_biped_eval_loaded(
+            &k->sim, (w->cmg.on || w->obstacle.height > WM_R(0.0) || w->walkmech.on) ? wm_walker_load_ : NULL, k, t, y,
+            dy, out);
+        dy[WM_WALKER_SLIDER] = k->slider_rate;
+        return st;
+    }
 }
 
 /* The right-hand side for the stepper. */
@@ -3554,7 +3923,30 @@ WM_API wm_status wm_walker_init(const wm_walker_t *w, wm_real *y)
             y[WM_WALKER_ACT + leg * WM_WALKER_MUSCLES + i] = w->shape.a_min;
         }
     }
+    y[WM_WALKER_SLIDER] = w->walkmech.on ? w->walkmech.dev.slider_back_inner : WM_R(0.0); /* in the groove */
     return WM_OK;
+}
+
+/* WalkMECH's discrete mode from the state y at the kinematics of the last evaluation
+   (k->eval): CL by its trigger on the prosthetic foot's heel and ball (wm_walkmech_cl_trigger),
+   the slider's latches (wm_walkmech_slider_logic); returns the energy CL's release gives up. */
+static inline wm_real wm_walker_walkmech_mode_(wm_walker_work *k, const wm_real *y)
+{
+    const wm_walker_t *w = k->model;
+    const wm_walker_walkmech_t *d = &w->walkmech;
+    wm_real phi[3], rate[3], x;
+    wm_vec2 p, v, dir, rail, top, bottom, vt, vb;
+    int heel_on, ball_on, engage;
+    wm_walker_angles_(y, 0, phi, rate);
+    heel_on = wm_biped_point_(&w->body, &k->eval, 0, 0, &p, &v) > WM_R(0.0);
+    ball_on = wm_biped_point_(&w->body, &k->eval, 0, w->body.n_contacts - 1, &p, &v) > WM_R(0.0);
+    engage = wm_walkmech_cl_trigger(&k->walkmech_mode.cl, heel_on, ball_on, phi[WM_JOINT_ANKLE]);
+    x = wm_walkmech_cl_set(&d->dev, &k->walkmech_mode.cl, engage, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE]);
+    k->walkmech_mode.slider = wm_walkmech_slider_logic(
+        &d->dev, phi[WM_JOINT_ANKLE],
+        wm_walker_c2_(w, k->eval.kin, y[WM_WALKER_SLIDER], &p.x, &dir, &rail, &top, &bottom, &vt, &vb).f > WM_R(0.0),
+        y[WM_WALKER_SLIDER]);
+    return x;
 }
 
 /* The gait events and stance metrics of one control sample (wm_walker_run): a contact change
@@ -3567,6 +3959,8 @@ typedef struct wm_walker_books_ {
     wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
     wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
     wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
+    /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
+    wm_real wm_g, wm_from, wm_lost, wm_knee, wm_storage;
 } wm_walker_books_;
 
 static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work *k, wm_real t,
@@ -3632,6 +4026,45 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
     }
 }
 
+/* WalkMECH's books over the step that ended at the state k->y (the kinematics of k->eval at it):
+   the mode, then in push-off (CL engaged) the ankle's positive work and what the three
+   elements gave back (CL's release is a loss, not a return), the stance knee's largest flexion
+   before heel-off; at toe-off the push-off's totals to the result (after four touchdowns). */
+static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_ *b, wm_walker_result *res, wm_real h)
+{
+    const wm_walker_walkmech_t *d = &k->model->walkmech;
+    const int was = k->walkmech_mode.cl.engaged;
+    const wm_real lost = wm_walker_walkmech_mode_(k, k->y);
+    const wm_real e = wm_walker_walkmech_storage_(k, k->eval.kin, k->y);
+    const wm_real de = e - b->wm_storage + lost;
+    wm_real phi[3], rate[3];
+    wm_walker_angles_(k->y, 0, phi, rate);
+    if (was) {
+        wm_real cl_k, cl_a, p;
+        (void)wm_walkmech_cl_torques(&d->dev, &k->walkmech_mode.cl, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE], &cl_k,
+                                     &cl_a);
+        p = (-wm_walkmech_c3(&d->dev, d->dev.c3_lever * phi[WM_JOINT_ANKLE], NULL).f * d->dev.c3_lever + cl_a +
+             wm_limit_torque(&d->ankle_stop, phi[WM_JOINT_ANKLE], rate[WM_JOINT_ANKLE]).f) * rate[WM_JOINT_ANKLE];
+        if (p > WM_R(0.0)) b->wm_g += p * h;
+        if (de < WM_R(0.0)) b->wm_from -= de;
+        b->wm_lost += lost;
+        if (!k->walkmech_mode.cl.engaged) { /* toe-off */
+            if (res->n_td[0] + res->n_td[1] >= 4) {
+                res->walkmech_pushoff_g += b->wm_g;
+                res->walkmech_from_storage += b->wm_from;
+                res->walkmech_cl_lost += b->wm_lost;
+                if (b->wm_knee > res->walkmech_stance_knee_max) res->walkmech_stance_knee_max = b->wm_knee;
+                ++res->walkmech_pushoffs;
+            }
+            b->wm_g = b->wm_from = b->wm_lost = WM_R(0.0);
+            b->wm_knee = WM_R(-1e30);
+        }
+    } else if (k->step_out.contacts[0] > 0 && k->walkmech_mode.cl.armed && phi[WM_JOINT_KNEE] > b->wm_knee) {
+        b->wm_knee = phi[WM_JOINT_KNEE]; /* the stance before heel-off */
+    }
+    b->wm_storage = e;
+}
+
 /* The run's start: the work's fields, the knee the biped sees, the gimbal, the controller's
    first sample (the delays seeded with the initial sensors). */
 static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k, wm_walker_books_ *b,
@@ -3646,7 +4079,9 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     k->r3r60.r3r60 = &w->knee;
     k->r3r60.loaded = 0;
     k->knee = w->knee_kind == WM_WALKER_KNEE_3R60 ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
-    k->sim.knee = w->knee_kind == WM_WALKER_KNEE_INTACT ? NULL : &k->knee;
+    k->sim.knee = w->knee_kind == WM_WALKER_KNEE_INTACT || w->knee_kind == WM_WALKER_KNEE_WALKMECH ? NULL : &k->knee;
+    k->walkmech_mode = wm_walkmech_leg_mode_init();
+    k->slider_rate = WM_R(0.0);
     k->sim.hip_path = NULL;
     k->sim.knee_state = wm_knee_state_init();
     k->sim.contact = wm_biped_contact_init();
@@ -3675,6 +4110,12 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
         b->ankle_at_change[leg] = b->ankle_work[leg] = b->force_peak[leg] = WM_R(0.0);
         b->knee_peak[leg] = WM_R(-1e30);
     }
+    b->wm_g = b->wm_from = b->wm_lost = b->wm_storage = WM_R(0.0);
+    b->wm_knee = WM_R(-1e30);
+    if (w->walkmech.on) {
+        (void)wm_walker_walkmech_mode_(k, k->y);
+        b->wm_storage = wm_walker_walkmech_storage_(k, k->eval.kin, k->y);
+    }
     return WM_OK;
 }
 
@@ -3682,11 +4123,15 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
    contact and knee states updated every step, the controller every control_dt. Records the
    gait events and the metrics of each stance. */
 /* The discrete state ROS2's kept Jacobian depends on: each contact point's stick state, the
-   points in contact of each foot, the 3R60's element (a change forms a new Jacobian). */
+   points in contact of each foot, the 3R60's element, WalkMECH's linkage and slider latches (a
+   change forms a new Jacobian). */
 static inline unsigned long wm_walker_discrete_(const wm_walker_work *k, const wm_biped_out *o)
 {
     unsigned long sig = WM_CAST(unsigned long, o->contacts[0]) | (WM_CAST(unsigned long, o->contacts[1]) << 4) |
-                        (WM_CAST(unsigned long, k->r3r60.loaded != 0) << 8);
+                        (WM_CAST(unsigned long, k->r3r60.loaded != 0) << 8) |
+                        (WM_CAST(unsigned long, k->walkmech_mode.cl.engaged != 0) << 29) |
+                        (WM_CAST(unsigned long, k->walkmech_mode.slider.front_inner != 0) << 30) |
+                        (WM_CAST(unsigned long, k->walkmech_mode.slider.back_inner != 0) << 31);
     int leg, c;
     for (leg = 0; leg < 2; ++leg)
         for (c = 0; c < WM_BIPED_CONTACTS; ++c)
@@ -3771,6 +4216,7 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
             if (st == WM_OK) { /* the discrete state, and the feet's force at every step */
                 unsigned long now;
                 wm_biped_update_out(&k->sim, t, k->y, &k->step_out);
+                if (w->walkmech.on) wm_walker_walkmech_books_(k, &b, res, w->h);
                 if ((now = wm_walker_discrete_(k, &k->step_out)) != discrete) wm_ros2_refresh(&rk);
                 discrete = now;
                 for (leg = 0; leg < 2; ++leg) {
@@ -3794,6 +4240,11 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
         res->stance_peak_force_mean /= WM_CAST(wm_real, res->quality_toe_offs);
     }
     if (res->quality_swings) res->swing_knee_peak /= WM_CAST(wm_real, res->quality_swings);
+    if (res->walkmech_pushoffs) {
+        res->walkmech_pushoff_g /= WM_CAST(wm_real, res->walkmech_pushoffs);
+        res->walkmech_from_storage /= WM_CAST(wm_real, res->walkmech_pushoffs);
+        res->walkmech_cl_lost /= WM_CAST(wm_real, res->walkmech_pushoffs);
+    }
     res->t_end = t;
     res->distance = k->y[0] - x0;
     res->speed = t > WM_R(0.0) ? res->distance / t : WM_R(0.0);

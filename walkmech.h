@@ -1190,7 +1190,10 @@ typedef struct wm_walkmech_t {
     wm_real c3_lever;            /* C3 deflection per rad of dorsiflexion, m, > 0 */
     wm_real cl_k;                /* linkage CL stiffness, N m/rad (of ankle deflection) */
     wm_real cl_ratio;            /* ankle plantarflexion per rad of knee flexion it enforces */
-    wm_real cl_on, cl_off;       /* engagement window, stride fraction (0.44, 0.60); 0 <= on < off <= 1 */
+    int cl_by_clock;             /* 0: engaged by the device's own state (heel-off to toe-off, the
+                                    prototype's design, wm_walkmech_cl_trigger); 1: by the stride
+                                    clock's window [cl_on, cl_off) (the paper's "around 44-60 %") */
+    wm_real cl_on, cl_off;       /* the clock's window, stride fraction (0.44, 0.60); 0 <= on < off <= 1 */
     wm_real slider_back_outer, slider_back_inner;   /* m; back (heel) bounds */
     wm_real slider_front_inner, slider_front_outer; /* m; front bounds */
     wm_real release_ankle;       /* phi_release_ankle, rad */
@@ -1219,10 +1222,21 @@ WM_API wm_force wm_walkmech_c3(const wm_walkmech_t *p, wm_real x, wm_real *energ
 typedef struct wm_walkmech_cl_state {
     int engaged;
     wm_real knee_ref, ankle_ref; /* rad, latched at engagement */
+    int armed;                   /* the heel has landed since the last release (the trigger's memory) */
 } wm_walkmech_cl_state;
 
 /* 1 while the stride phase (0..1, 0 = heel strike of this leg) is inside [cl_on, cl_off). */
 WM_API int wm_walkmech_cl_window(const wm_walkmech_t *p, wm_real phase);
+/* The linkage's trigger by the device's own state (sec III-C: "activated between heel-off and
+   toe-off ... as it is designed on the prototype"): whether it should be engaged, from the
+   heel's and the toe's contact (nonzero: on the ground) and the ankle's dorsiflexion (rad). A
+   heel on the ground arms it; an armed foot engages at heel-off, when the heel has left the
+   ground, the toe is on it and the ankle is dorsiflexed (ankle > 0: C3 loaded by the roll-over,
+   which tells late stance's heel-off from a heel that bounces at loading, OUR READING); an
+   engaged linkage holds while the toe is on the ground and releases at toe-off, which disarms
+   it (a toe that scuffs in swing cannot engage it). Updates s->armed; pass the result to
+   wm_walkmech_cl_set. */
+WM_API int wm_walkmech_cl_trigger(wm_walkmech_cl_state *s, int heel_on, int toe_on, wm_real ankle);
 /* Engages (latching the references) or releases the linkage; returns the energy released by a
    release (J, 0 otherwise), which the mechanism loses. */
 WM_API wm_real wm_walkmech_cl_set(const wm_walkmech_t *p, wm_walkmech_cl_state *s, int engage,
@@ -3354,6 +3368,7 @@ static inline void wm_walkmech_fill_default_(wm_walkmech_t *p_)
     p.c3_lever = WM_R(0.05);
     p.cl_k = WM_R(200.0);
     p.cl_ratio = WM_R(1.0);
+    p.cl_by_clock = 0;      /* Unal sec III-C: heel-off to toe-off, as the prototype is built */
     p.cl_on = WM_R(0.44);   /* Unal sec III-C: about 44-60 % of the stride */
     p.cl_off = WM_R(0.60);
     p.slider_back_outer = WM_R(-0.06);
@@ -3447,6 +3462,16 @@ WM_API wm_force wm_walkmech_c3(const wm_walkmech_t *p, wm_real x, wm_real *energ
 WM_API int wm_walkmech_cl_window(const wm_walkmech_t *p, wm_real phase)
 {
     return phase >= p->cl_on && phase < p->cl_off; /* Unal sec III-C */
+}
+
+WM_API int wm_walkmech_cl_trigger(wm_walkmech_cl_state *s, int heel_on, int toe_on, wm_real ankle)
+{
+    int engage; /* Unal sec III-C: between heel-off and toe-off (our reading of the trigger) */
+    if (!s) return 0;
+    if (heel_on) s->armed = 1;
+    engage = s->engaged ? toe_on != 0 : (s->armed && !heel_on && toe_on && ankle > WM_R(0.0));
+    if (s->engaged && !engage) s->armed = 0; /* toe-off */
+    return engage;
 }
 
 WM_API wm_real wm_walkmech_cl_torques(const wm_walkmech_t *p, const wm_walkmech_cl_state *s,

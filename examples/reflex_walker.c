@@ -499,12 +499,12 @@ static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, con
 }
 
 static const char usage[] =
-    "usage: reflex_walker [out.csv] [--amputee | --cmg] [--published | --published-table1]\n"
+    "usage: reflex_walker [out.csv] [--amputee | --cmg | --walkmech] [--published | --published-table1]\n"
     "                     [--params FILE] [--duration S] [--terrain K]\n"
     "       reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]\n"
     "                     [--trip-threshold A] [--y-right] [out.csv]\n"
     "       reflex_walker --list [--published]\n"
-    "       reflex_walker --cost S [--amputee] [--by-distance] [--terrains N] [--params FILE]\n"
+    "       reflex_walker --cost S [--amputee | --walkmech] [--by-distance] [--terrains N] [--params FILE]\n"
     "(the header of examples/reflex_walker.c says what each does)\n";
 
 /* The number after option argv[i]: exits with the usage (status 2) when it is missing or not
@@ -530,7 +530,7 @@ int main(int argc, char **argv)
     static wm_walker_t w;
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
-    int i, published = 0, table1 = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, strides, n_terrains = 1, terrain_k = 0;
+    int i, published = 0, table1 = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, walkmech = 0, strides, n_terrains = 1, terrain_k = 0;
     int trip_scan = 0;
     double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0;
     int y_right = 0;
@@ -548,6 +548,7 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--by-distance")) by_distance = 1;
         else if (!strcmp(argv[i], "--amputee")) amputee = 1;
         else if (!strcmp(argv[i], "--cmg")) amputee = cmg = 1;
+        else if (!strcmp(argv[i], "--walkmech")) amputee = walkmech = 1;
         else if (!strcmp(argv[i], "--trip")) t_trip = number_arg(argc, argv, i++);
         else if (!strcmp(argv[i], "--trip-phase")) trip_phase = number_arg(argc, argv, i++);
         else if (!strcmp(argv[i], "--trip-scan")) trip_scan = 1;
@@ -571,6 +572,10 @@ int main(int argc, char **argv)
     if (amputee) {
         (void)wm_walker_amputee(&w);
         if (cmg) (void)wm_walker_add_cmg(&w);
+        if (walkmech) { /* the WalkMECH leg's device (its defaults: docs/readings.md) in place of the 3R60 */
+            const wm_walkmech_leg_t leg = wm_walkmech_leg_default();
+            (void)wm_walker_use_walkmech(&w, &leg);
+        }
         if (cmg && trip_threshold > 0.0) w.cmg.trip.threshold = (wm_real)trip_threshold;
         w.cmg.y_right = y_right;
     }
@@ -579,7 +584,8 @@ int main(int argc, char **argv)
         published = 1;
     }
     if (!params && !published)
-        params = cmg ? "data/amputee_cmg_params.txt" : amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
+        params = cmg ? "data/amputee_cmg_params.txt" : walkmech ? "data/amputee_walkmech_params.txt"
+                 : amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
     if (published && !list && cost_duration <= 0.0)
         printf("parameters: Geyer & Herr 2010's published set (%s, nms_model_MechInit)\n",
                table1 ? "the paper's Table 1 as SCONE's GH2010 controller quotes it: wm_reflex_table1"
@@ -681,6 +687,16 @@ int main(int argc, char **argv)
                (double)w.cmg.cmg.tau_max);
         printf("cmg_trip_detections = %d (walking's swing peak %.0f m/s^2, threshold %.0f)\n",
                result.t_detect >= 0, (double)result.trip_peak_walk, (double)w.cmg.trip.threshold);
+    }
+    if (walkmech) {
+        printf("pushoff_from_storage_pct = %.1f %% (what C2, C3 and CL gave back over the ankle's push-off work; "
+               "Unal et al. 76 %%; %d push-offs)\n",
+               result.walkmech_pushoff_g > 0 ? 100.0 * (double)(result.walkmech_from_storage / result.walkmech_pushoff_g) : 0.0,
+               result.walkmech_pushoffs);
+        printf("walkmech_pushoff_work_J = %.2f J (the prosthetic ankle's, a push-off)\n", (double)result.walkmech_pushoff_g);
+        printf("walkmech_cl_lost_J = %.3f J (CL's energy at its release, a push-off)\n", (double)result.walkmech_cl_lost);
+        printf("stance_knee_flexion_max_deg = %.2f deg (the prosthetic knee, touchdown to heel-off)\n",
+               (double)(result.walkmech_stance_knee_max / WM_DEG));
     }
     printf("realtime_factor = %.1f\n", wall > 0 ? (double)result.t_end / wall : 0.0);
     printf("simulated_s = %.3f s\n", (double)result.t_end);

@@ -1,5 +1,5 @@
-/* walker_params.h - the reflex walker's parameter files (examples and tests only: the library
-   does no I/O). A file holds "name value" lines (walkmech.optimize.write_parameters writes
+/* walker_params.h - the parameter files of the reflex walker and the WalkMECH leg (examples
+   and tests only: the library does no I/O). A file holds "name value" lines (walkmech.optimize.write_parameters writes
    them); '#' lines and blank lines are comments. */
 #ifndef WALKER_PARAMS_H
 #define WALKER_PARAMS_H
@@ -9,10 +9,12 @@
 
 #include "../bodies.h"
 
-/* Reads path into w: the number of names set, or -1 after a message "path:line: what" on
-   stderr when the file does not open, a line is not "name number", or a name is not one of
-   this walker's parameters (an amputee's p_* in an able-bodied walker's file, a typo). */
-static int walker_params_read(const char *path, wm_walker_t *w)
+/* Reads path, handing each "name value" line to set(obj, name, value), which returns 0 for a
+   name it does not know: the number of names set, or -1 after a message "path:line: what" on
+   stderr when the file does not open, a line is not "name number", or set refuses a name
+   (`what` names the model in that message). */
+static inline int params_read(const char *path, int (*set)(void *obj, const char *name, double v), void *obj,
+                       const char *what)
 {
     char line[256], name[64], rest[8];
     double v;
@@ -40,8 +42,8 @@ static int walker_params_read(const char *path, wm_walker_t *w)
             fclose(f);
             return -1;
         }
-        if (!wm_walker_param_set_named(w, name, (wm_real)v)) {
-            fprintf(stderr, "%s:%d: '%s' is not a parameter of this walker\n", path, n, name);
+        if (!set(obj, name, v)) {
+            fprintf(stderr, "%s:%d: '%s' is not a parameter of %s\n", path, n, name, what);
             fclose(f);
             return -1;
         }
@@ -49,6 +51,30 @@ static int walker_params_read(const char *path, wm_walker_t *w)
     }
     fclose(f);
     return found;
+}
+
+static inline int walker_params_set_(void *w, const char *name, double v)
+{
+    return wm_walker_param_set_named((wm_walker_t *)w, name, (wm_real)v);
+}
+
+/* Reads path into w (params_read): an amputee's p_* in an able-bodied walker's file, or a
+   typo, is an error. */
+static inline int walker_params_read(const char *path, wm_walker_t *w)
+{
+    return params_read(path, walker_params_set_, w, "this walker");
+}
+
+static inline int walkmech_leg_params_set_(void *m, const char *name, double v)
+{
+    return wm_walkmech_leg_param_set_named((wm_walkmech_leg_t *)m, name, (wm_real)v);
+}
+
+/* Reads path into the WalkMECH leg m (params_read; wm_walkmech_leg_param_name lists the
+   names). */
+static inline int walkmech_leg_params_read(const char *path, wm_walkmech_leg_t *m)
+{
+    return params_read(path, walkmech_leg_params_set_, m, "the WalkMECH leg");
 }
 
 #endif /* WALKER_PARAMS_H */

@@ -696,6 +696,15 @@ static void wl_test_input(void *ctx, wm_real t, wm_real *thigh, wm_real *rate, w
     *f = wm_vec2_make(WM_R(20.0) * wm_cos(w * t), WM_R(400.0) + WM_R(100.0) * wm_sin(w * t));
 }
 
+/* A hip path for the sound leg's regulator: a height and speed that move with time. */
+static void wl_test_hip_path(void *ctx, wm_real t, wm_real *z, wm_real *vz, wm_real *vx)
+{
+    (void)ctx;
+    *z = WM_R(0.9) + WM_R(0.02) * wm_sin(WM_R(11.4) * t);
+    *vz = WM_R(0.02) * WM_R(11.4) * wm_cos(WM_R(11.4) * t);
+    *vx = WM_R(1.3) - WM_R(0.1) * wm_cos(WM_R(11.4) * t);
+}
+
 /* The generalised forces Q = M qdd + h at y (the leg's own multibody). */
 static void wl_forces(const wm_walkmech_sim *s, wm_real t, const wm_real *y, double *Q, double *dy_out)
 {
@@ -747,15 +756,22 @@ static void test_walkmech_jacobian(void)
     sim.input_ctx = NULL;
     sim.knee = NULL;
     sim.knee_state = wm_knee_state_init();
+    sim.hip_path = NULL;
+    sim.mode = wm_walkmech_leg_mode_init();
     sim.mode.cl.engaged = 1; /* CL engaged: its coupling of knee and ankle */
     sim.mode.cl.knee_ref = WM_R(0.05);
     sim.mode.cl.ankle_ref = WM_R(0.02);
     sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;
-    for (c = 0; c < 2 && sizeof(wm_real) == sizeof(double); ++c) {
-        /* c 0: the heel, Hunt-Crossley and Coulomb; 1: the toe with the laws as printed */
+    for (c = 0; c < 3 && sizeof(wm_real) == sizeof(double); ++c) {
+        /* c 0: the heel, Hunt-Crossley and Coulomb; 1: the toe with the laws as printed; 2: the
+           heel with the sound leg's regulator on a moving hip path (its partials in z, z', x') */
         double worst = 0.0, scale = 0.0, pworst = 0.0, pscale = 0.0;
-        m.dev.contact_printed = c;
-        wl_state(&m, &sim, y, c);
+        m.dev.contact_printed = c == 1;
+        m.sound_kz = c == 2 ? WM_R(5000.0) : WM_R(0.0);
+        m.sound_cz = c == 2 ? WM_R(800.0) : WM_R(0.0);
+        m.sound_cx = c == 2 ? WM_R(300.0) : WM_R(0.0);
+        sim.hip_path = c == 2 ? wl_test_hip_path : NULL;
+        wl_state(&m, &sim, y, c == 1);
         wm_wl_kinematics_(&m, y, &k);
         wm_wl_force_partials_(&sim, &k, WM_R(0.2), y, Pj);
         CHECK(fabs((double)Pj[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z]) > 1e4); /* the ground is in it */
@@ -788,7 +804,18 @@ static void test_walkmech_jacobian(void)
             }
         }
         printf("     %s: |K, C, Qu - differences| %.3g of %.3g; powers %.3g of %.3g\n",
-               c ? "toe, printed laws" : "heel, Hunt-Crossley", worst, scale, pworst, pscale);
+               c == 1 ? "toe, printed laws" : c ? "heel, the sound leg's regulator" : "heel, Hunt-Crossley",
+               worst, scale, pworst, pscale);
+        if (c == 2) { /* the regulator is in K_zz: its stiffness times its share, the input's
+                         vertical force over the 75 kg body's weight (by hand) */
+            const double share = (400.0 + 100.0 * sin(2.0 * 3.141592653589793 / 1.1 * 0.2)) / (9.81 * 75.0);
+            wm_real P0[WM_WL_N * WM_WL_N];
+            m.sound_kz = WM_R(0.0);
+            wm_wl_force_partials_(&sim, &k, WM_R(0.2), y, P0);
+            CHECK_NEAR((double)(P0[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] -
+                                Pj[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z]), 5000.0 * share, 1e-6);
+            m.sound_kz = WM_R(5000.0);
+        }
         CHECK(worst < 1e-5 * scale);
         CHECK(pworst < 1e-5 * pscale);
     }
@@ -796,6 +823,8 @@ static void test_walkmech_jacobian(void)
        5 us, beside ROS2 with the Jacobian by differences: as accurate (the contact's stiff
        friction reduces the order of both: the ratios are 7 and 2) */
     m.dev.contact_printed = 0;
+    m.sound_kz = m.sound_cz = m.sound_cx = WM_R(0.0);
+    sim.hip_path = NULL;
     {
         const wm_rk4 ros = wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, wm_walkmech_leg_jacobian, &sim, work);
         const wm_rk4 rfd = wm_ros2_make(WM_WL_N, wm_walkmech_leg_rhs, NULL, &sim, work);

@@ -854,9 +854,7 @@ static void test_walkmech_leg(void)
     wl_inputs_init(&inputs);
     sim.input = wl_inputs;
     sim.input_ctx = &inputs;
-    sim.mode.cl.engaged = 0;
-    sim.mode.cl.knee_ref = sim.mode.cl.ankle_ref = WM_R(0.0);
-    sim.mode.slider.front_inner = sim.mode.slider.back_inner = 0;
+    sim.mode = wm_walkmech_leg_mode_init();
     for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
     y[WM_WL_THIGH] = wm_fourier_eval(&inputs.thigh, WM_R(0.0), &y[WM_WL_W_THIGH], NULL);
     y[WM_WL_SHANK] = y[WM_WL_FOOT] = y[WM_WL_THIGH]; /* heel strike: knee straight */
@@ -1017,6 +1015,91 @@ static void test_walkmech_leg_knee(void)
     CHECK_EQ_INT(sim.knee_state.stiction.mode, WM_STICK);
 }
 
+/* The WalkMECH leg's parameters by name, its rest length of C2 by hand, and the sound leg's
+   regulator's force by hand. */
+static void test_walkmech_leg_params(void)
+{
+    wm_walkmech_leg_t m = wm_walkmech_leg_default(), c;
+    wm_walkmech_sim sim;
+    wm_walkmech_leg_out o;
+    wm_real y[WM_WL_N];
+    static wl_inputs_t inputs;
+    int i, j, distinct = 1, round = 1;
+    SECTION("WalkMECH leg: parameters by name, C2's rest length, the sound leg's regulator");
+    /* C2 from (-0.05, -0.34) on the thigh to the slider at -0.05 on the rail 0.44 + 0.42 + 0.03
+       below the hip: 0.55 m straight down */
+    CHECK_NEAR(wm_walkmech_leg_c2_rest_length(&m), 0.55, TOL(1e-15, 1e-6));
+    CHECK_NEAR(m.c2_rest, 0.55, TOL(1e-15, 1e-6));
+    CHECK_NEAR(wm_walkmech_leg_c2_rest_length(NULL), 0.0, 0.0);
+    for (i = 0; i < WM_WALKMECH_LEG_PARAMS; ++i) {
+        for (j = 0; j < i; ++j) distinct &= strcmp(wm_walkmech_leg_param_name(i), wm_walkmech_leg_param_name(j)) != 0;
+        distinct &= strcmp(wm_walkmech_leg_param_name(i), "?") != 0;
+        /* each one alone: set by index, read back, set by name to the old value: the model
+           is the default again */
+        c = m;
+        round &= wm_walkmech_leg_param_set(&c, i, WM_R(0.125)) == 1;
+        round &= wm_exactly_(wm_walkmech_leg_param_get(&c, i), WM_R(0.125));
+        round &= wm_walkmech_leg_param_set_named(&c, wm_walkmech_leg_param_name(i), wm_walkmech_leg_param_get(&m, i)) == 1;
+        round &= memcmp(&c, &m, sizeof m) == 0;
+    }
+    CHECK(distinct);
+    CHECK(round);
+    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 0), 0.0, 0.0); /* knee_alignment: the ankle under the knee */
+    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 2), 500.0, TOL(0.0, 1e-5)); /* knee_stop_k */
+    CHECK_EQ_INT(strcmp(wm_walkmech_leg_param_name(WM_WALKMECH_LEG_PARAMS), "?"), 0);
+    CHECK_EQ_INT(strcmp(wm_walkmech_leg_param_name(-1), "?"), 0);
+    CHECK_NEAR(wm_walkmech_leg_param_get(&m, -1), 0.0, 0.0);
+    CHECK_NEAR(wm_walkmech_leg_param_get(NULL, 0), 0.0, 0.0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set(&m, WM_WALKMECH_LEG_PARAMS, WM_R(1.0)), 0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set(NULL, 0, WM_R(1.0)), 0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&m, "no_such", WM_R(1.0)), 0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&m, NULL, WM_R(1.0)), 0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(NULL, "c3_k", WM_R(1.0)), 0);
+    c = m;
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "cl_by_clock", WM_R(2.0)), 1);
+    CHECK_EQ_INT(c.dev.cl_by_clock, 1);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "cl_by_clock", WM_R(0.0)), 1);
+    CHECK_EQ_INT(c.dev.cl_by_clock, 0);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "c2_printed", WM_R(1.0)), 1);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "contact_printed", WM_R(1.0)), 1);
+    CHECK_EQ_INT(c.dev.c2_printed + c.dev.contact_printed, 2);
+    CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "c3_k", WM_R(2e5)), 1);
+    CHECK_NEAR(c.dev.c3_k, 2e5, TOL(0.0, 1e-5));
+
+    /* the regulator, at 0.8 s (the sound leg at 23 % of its stride, in stance): the input's
+       vertical force fz bears a share fz / weight; at a hip 2 cm
+       under its reference, falling at 0.1 m/s and 0.2 m/s slower than it, the force adds
+       share (4000 0.02 + 500 0.1, 300 0.2) = share (130, 60) N */
+    memset(&sim, 0, sizeof sim);
+    sim.model = &m;
+    wl_inputs_init(&inputs);
+    sim.input = wl_inputs;
+    sim.input_ctx = &inputs;
+    sim.mode = wm_walkmech_leg_mode_init();
+    for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
+    y[WM_WL_Z] = m.sound_z_ref - WM_R(0.02);
+    y[WM_WL_VZ] = WM_R(-0.1);
+    y[WM_WL_VX] = m.sound_vx_ref - WM_R(0.2);
+    CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.8), y, NULL, &o), WM_OK);
+    {
+        const wm_vec2 f_in = o.f_sound; /* the regulator off: the input itself */
+        const double share = (double)f_in.z / (9.81 * 75.0);
+        CHECK(share > 0.05 && share < 1.0);
+        m.sound_kz = WM_R(4000.0);
+        m.sound_cz = WM_R(500.0);
+        m.sound_cx = WM_R(300.0);
+        CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
+        CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.8), y, NULL, &o), WM_OK);
+        CHECK_NEAR((double)(o.f_sound.z - f_in.z), share * 130.0, TOL(1e-9, 1e-3));
+        CHECK_NEAR((double)(o.f_sound.x - f_in.x), share * 60.0, TOL(1e-9, 1e-3));
+        CHECK_NEAR((double)o.power_sound, (double)(o.f_sound.x * y[WM_WL_VX] + o.f_sound.z * y[WM_WL_VZ]), TOL(1e-9, 1e-3));
+        /* a hip far above its path: the leg cannot pull, the vertical force is 0 */
+        y[WM_WL_Z] = m.sound_z_ref + WM_R(1.0);
+        CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.8), y, NULL, &o), WM_OK);
+        CHECK_NEAR((double)o.f_sound.z, 0.0, 0.0);
+    }
+}
+
 /* The parameter defaults and presets of prosthesis.h, with their sources' numbers by hand. */
 static void test_prosthesis_defaults(void)
 {
@@ -1080,6 +1163,7 @@ int main(void)
     test_metrics();
     test_walkmech_leg();
     test_walkmech_leg_knee();
+    test_walkmech_leg_params();
     test_prosthesis_defaults();
     return CHECK_DONE();
 }

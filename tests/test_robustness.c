@@ -264,7 +264,7 @@ static void test_checks_core(void)
     {
         wm_walkmech_t p = wm_walkmech_default();
         const size_t ints[] = {OFF(wm_walkmech_t, c2.n_stages), OFF(wm_walkmech_t, c2_printed),
-                               OFF(wm_walkmech_t, contact_printed)};
+                               OFF(wm_walkmech_t, contact_printed), OFF(wm_walkmech_t, cl_by_clock)};
         const spoil_t sp[] = {
             I_(wm_walkmech_t, c2.n_stages, 0),        R_(wm_walkmech_t, ground_hc.n, 0.5),
             R_(wm_walkmech_t, heel.r, 0.0),           R_(wm_walkmech_t, toe.r, 0.0),
@@ -344,7 +344,8 @@ static void test_checks_prosthesis(void)
     {
         const size_t ints[] = {
             OFF(wm_walkmech_leg_t, dev.c2.n_stages), OFF(wm_walkmech_leg_t, dev.c2_printed),
-            OFF(wm_walkmech_leg_t, dev.contact_printed), OFF(wm_walkmech_leg_t, leg.n),
+            OFF(wm_walkmech_leg_t, dev.contact_printed), OFF(wm_walkmech_leg_t, dev.cl_by_clock),
+            OFF(wm_walkmech_leg_t, leg.n),
             OFF(wm_walkmech_leg_t, knee_stop.has_lo), OFF(wm_walkmech_leg_t, knee_stop.has_hi),
             OFF(wm_walkmech_leg_t, ankle_stop.has_lo), OFF(wm_walkmech_leg_t, ankle_stop.has_hi)};
         const spoil_t sp[] = {
@@ -353,7 +354,8 @@ static void test_checks_prosthesis(void)
             R_(wm_walkmech_leg_t, hip_pd.kp, -1.0), I_(wm_walkmech_leg_t, leg.n, 2),
             R_(wm_walkmech_leg_t, m_hip, -1.0), R_(wm_walkmech_leg_t, c2_rest, 0.0),
             R_(wm_walkmech_leg_t, rail_damping, 0.0), R_(wm_walkmech_leg_t, rail_stop_k, -1.0),
-            R_(wm_walkmech_leg_t, stride_period, 0.0)};
+            R_(wm_walkmech_leg_t, stride_period, 0.0), R_(wm_walkmech_leg_t, sound_kz, -1.0),
+            R_(wm_walkmech_leg_t, sound_cz, -1.0), R_(wm_walkmech_leg_t, sound_cx, -1.0)};
         /* issue 9: c2_top.x, c2_top.z and ground_z were not checked; the slots cover them */
         nonfinite_every_field("walkmech_leg", &wl, sizeof wl, ints, NINTS(ints), ck_wleg);
         spoil_fields("walkmech_leg", &wl, sizeof wl, sp, NINTS(sp), ck_wleg);

@@ -796,6 +796,7 @@ static void test_walkmech_leg_statuses(void)
     m.leg.seg[2].mass = m.leg.seg[2].inertia = WM_R(0.0);
     CHECK_EQ_INT(wm_walkmech_leg_eval(&sim, WM_R(0.0), y, dy, NULL), WM_ESINGULAR);
     m = wm_walkmech_leg_default();
+    m.dev.cl_by_clock = 1; /* the clock's window */
     /* the stride phase of a negative time wraps into [0, 1): the CL guard is finite there */
     {
         const wm_guard_fn *g;
@@ -804,6 +805,9 @@ static void test_walkmech_leg_statuses(void)
         CHECK(wm_isfinite(g[5](WM_R(-0.3), y, &sim)));
         CHECK_NEAR(g[5](WM_R(-0.3), y, &sim), (0.8 / 1.1 * 0 + (1.1 - 0.3) / 1.1 - 0.44) * (0.60 - (1.1 - 0.3) / 1.1),
                    TOL(1e-12, 1e-6));
+        /* the device's own trigger: the guard is the ankle's dorsiflexion, foot less shank */
+        m.dev.cl_by_clock = 0;
+        CHECK_NEAR(g[5](WM_R(-0.3), y, &sim), (double)(y[WM_WL_FOOT] - y[WM_WL_SHANK]), 0.0);
     }
     {
         /* C2 with its two ends on one point: no direction, no force along it */

@@ -616,6 +616,102 @@ static void test_walk_books(void)
     CHECK((double)res_a.swing_knee_peak > 0.3 && (double)res_a.swing_knee_peak < 1.6); /* rad */
 }
 
+/* WalkMECH as the amputee's prosthetic leg: its set-up by hand (C2's top where the WalkMECH leg
+   has it relative to the knee, its rest length on the walker's segments), the checks, C2's pull
+   and the slider's rate by hand at a state, the device's trigger on the prosthetic foot, and a
+   run that stays finite with the slider on its rail. */
+static void test_walkmech_walker(void)
+{
+    static wm_walker_t w, v;
+    wm_walkmech_leg_t leg = wm_walkmech_leg_default();
+    wm_walker_books_ books;
+    static wm_real y[WM_WALKER_STATES], dy[WM_WALKER_STATES];
+    wm_biped_out o;
+    int i;
+    SECTION("WalkMECH on the walker: set-up, checks, C2 and the slider by hand, a run");
+    v = published();
+    CHECK_EQ_INT(wm_walker_use_walkmech(&v, &leg), WM_EDOMAIN); /* not an amputee */
+    w = amputee();
+    CHECK_EQ_INT(wm_walker_use_walkmech(NULL, &leg), WM_EINVAL);
+    CHECK_EQ_INT(wm_walker_use_walkmech(&w, NULL), WM_EINVAL);
+    leg.leg.n = 2;
+    CHECK_EQ_INT(wm_walker_use_walkmech(&w, &leg), WM_EDOMAIN);
+    leg = wm_walkmech_leg_default();
+    CHECK_EQ_INT(wm_walker_use_walkmech(&w, &leg), WM_OK);
+    CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
+    CHECK_EQ_INT(w.knee_kind, WM_WALKER_KNEE_WALKMECH);
+    CHECK_NEAR(w.ankle_k[0] + w.ankle_c[0], 0.0, 0.0);
+    /* the leg's C2 top, (-0.05, -0.34) on a 0.44 m thigh, is 0.10 m above the knee; the
+       walker's residual thigh is Geyer's 0.5 m: (-0.05, -0.40). At rest (knee straight, foot
+       flat, the slider at the back groove, -0.05 m, on the rail 0.03 m under the ankle) the
+       bottom is at (-0.05, -0.5 - 0.5 - 0.03): C2 0.63 m long, the leg's zero extension */
+    CHECK_NEAR(w.walkmech.c2_top.x, -0.05, TOL(1e-15, 1e-6));
+    CHECK_NEAR(w.walkmech.c2_top.z, -0.40, TOL(1e-15, 1e-6));
+    CHECK_NEAR(w.walkmech.c2_rest, 0.63, TOL(1e-14, 1e-6));
+    CHECK_NEAR(w.body.shank[0].mass, 1.5, TOL(0.0, 1e-6)); /* the device's */
+    /* the checks */
+    v = w;
+    v.walkmech.dev.cl_by_clock = 1; /* no stride clock on the walker */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v = w;
+    v.walkmech.on = 0; /* a WalkMECH knee without the device */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v = w;
+    v.walkmech.c2_rest = WM_R(NAN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
+    v = w;
+    v.walkmech.c2_top.z = WM_R(INFINITY);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
+    v = w;
+    v.walkmech.rail_damping = WM_R(0.0);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v = w;
+    v.walkmech.knee_stop.k = WM_R(-1.0);
+    CHECK(wm_walker_check(&v) != WM_OK);
+    v = w;
+    v.walkmech.dev.c3_k = WM_R(NAN);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_ENONFINITE);
+    v = amputee();
+    v.walkmech.on = 1; /* on without the set-up: the knee is the 3R60's */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+
+    /* C2 and the slider by hand: at the initial state with the slider free on its rail (0 m,
+       between the groove and the front detent, no latch), its rate is C2's pull along the rail
+       over the rail's friction */
+    CHECK_EQ_INT(wm_walker_init(&w, y), WM_OK);
+    CHECK_NEAR(y[WM_WALKER_SLIDER], -0.05, TOL(1e-15, 1e-7)); /* it starts in the groove */
+    y[WM_WALKER_SLIDER] = WM_R(0.0);
+    for (i = 0; i < WM_WALKER_STATES; ++i) work_a.y[i] = y[i];
+    CHECK_EQ_INT(wm_walker_start_(&w, &work_a, &books, &res_a), WM_OK);
+    work_a.walkmech_mode = wm_walkmech_leg_mode_init();
+    CHECK_EQ_INT(wm_walker_eval_(&work_a, WM_R(0.0), y, dy, &o), WM_OK);
+    {
+        const wm_vec2 top = wm_walker_leg_point(&w, y, NULL, 0, 0, w.walkmech.c2_top, NULL, NULL);
+        const wm_vec2 bottom = wm_walker_leg_point(&w, y, NULL, 0, 2, wm_vec2_make(WM_R(0.0), w.walkmech.rail_z), NULL, NULL);
+        const double dx = (double)(top.x - bottom.x), dz = (double)(top.z - bottom.z), len = sqrt(dx * dx + dz * dz);
+        const double foot = (double)y[5]; /* the right foot's angle: the rail's direction */
+        const double f = (double)wm_walkmech_c2(&w.walkmech.dev, (wm_real)(len - (double)w.walkmech.c2_rest)).f;
+        const double along = f * (dx * cos(foot) + dz * sin(foot)) / len;
+        CHECK(fabs(f) > 1.0); /* C2 is loaded there */
+        CHECK_NEAR(dy[WM_WALKER_SLIDER], along / (double)w.walkmech.rail_damping, TOL(1e-9, 1e-3));
+    }
+    /* without WalkMECH the slider is still */
+    v = amputee();
+    CHECK_EQ_INT(wm_walker_init(&v, y), WM_OK);
+    CHECK_NEAR(y[WM_WALKER_SLIDER], 0.0, 0.0);
+    for (i = 0; i < WM_WALKER_STATES; ++i) work_a.y[i] = y[i];
+    CHECK_EQ_INT(wm_walker_start_(&v, &work_a, &books, &res_a), WM_OK);
+    CHECK_EQ_INT(wm_walker_eval_(&work_a, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK_NEAR(dy[WM_WALKER_SLIDER], 0.0, 0.0);
+
+    /* a run of 2 s from Geyer's gains: it ends (it falls, a search finds gains that walk) with a
+       finite state, the slider on its rail */
+    CHECK(wm_walker_run(&w, NULL, WM_R(2.0), &work_a, &res_a, NULL, NULL) == WM_OK);
+    for (i = 0; i < WM_WALKER_STATES; ++i) CHECK(wm_isfinite(res_a.y[i]));
+    CHECK(res_a.y[WM_WALKER_SLIDER] >= w.walkmech.dev.slider_back_outer - WM_R(0.005) &&
+          res_a.y[WM_WALKER_SLIDER] <= w.walkmech.dev.slider_front_outer + WM_R(0.005));
+}
+
 int main(void)
 {
     test_geometry();
@@ -627,6 +723,7 @@ int main(void)
     test_cmg();
     test_standing();
     test_walk_books();
+    test_walkmech_walker();
     test_obstacle();
     return CHECK_DONE();
 }

@@ -716,7 +716,7 @@ static void test_derivatives(void)
 static void test_walkmech_elements(void)
 {
     wm_walkmech_t p = wm_walkmech_default();
-    wm_walkmech_cl_state cl = {0, WM_R(0.0), WM_R(0.0)};
+    wm_walkmech_cl_state cl = {0, WM_R(0.0), WM_R(0.0), 0};
     wm_walkmech_slider_mode m;
     wm_real e, tk, ta, lo, hi;
     int a, b, c, ok;
@@ -764,6 +764,36 @@ static void test_walkmech_elements(void)
     CHECK_NEAR(cl.knee_ref, 0.2, TOL(1e-15, 1e-7));
     CHECK_NEAR(wm_walkmech_cl_set(&p, &cl, 0, WM_R(0.3), WM_R(0.05)), 0.25, TOL(1e-13, 1e-6));
     CHECK(!cl.engaged);
+
+    SECTION("WalkMECH CL trigger: heel-off to toe-off, by the device's state (sec III-C)");
+    {
+        /* a stance as the foot goes through it: (heel on, toe on, ankle rad) -> engaged? */
+        static const struct { int heel, toe; double ankle; int engaged, armed; } seq[] = {
+            {0, 0, 0.0, 0, 0},   /* swing, not armed */
+            {0, 1, 0.1, 0, 0},   /* a toe that scuffs in swing: never engages an unarmed foot */
+            {1, 0, -0.05, 0, 1}, /* heel strike arms it */
+            {1, 1, -0.1, 0, 1},  /* foot flat */
+            {0, 1, -0.08, 0, 1}, /* the heel bounces at loading, the ankle plantarflexed: no */
+            {1, 1, 0.05, 0, 1},  /* roll-over: C3 loaded */
+            {0, 1, 0.2, 1, 1},   /* heel-off, dorsiflexed: engages */
+            {1, 1, 0.15, 1, 1},  /* the heel touches again while engaged: it holds */
+            {0, 1, -0.1, 1, 1},  /* push-off plantarflexes: it holds while the toe is down */
+            {0, 0, -0.3, 0, 0},  /* toe-off releases and disarms */
+            {0, 1, 0.1, 0, 0}};  /* a toe scuff in swing after it: nothing */
+        wm_walkmech_cl_state st = {0, WM_R(0.0), WM_R(0.0), 0};
+        int k, good = 1;
+        for (k = 0; k < (int)(sizeof seq / sizeof seq[0]); ++k) {
+            const int eng = wm_walkmech_cl_trigger(&st, seq[k].heel, seq[k].toe, (wm_real)seq[k].ankle);
+            (void)wm_walkmech_cl_set(&p, &st, eng, WM_R(0.0), (wm_real)seq[k].ankle);
+            if (eng != seq[k].engaged || st.armed != seq[k].armed) {
+                printf("     step %d: engaged %d armed %d, expected %d %d\n", k, eng, st.armed,
+                       seq[k].engaged, seq[k].armed);
+                good = 0;
+            }
+        }
+        CHECK(good);
+        CHECK_EQ_INT(wm_walkmech_cl_trigger(NULL, 1, 1, WM_R(0.1)), 0);
+    }
 
     SECTION("WalkMECH slider (sec III-D) truth table");
     /* a: ankle below the release angle; b: coupling pulling; c: region (0 back, 1 middle,

@@ -41,8 +41,8 @@ ANGLES = {"phi_off", "theta_ref", "stance_hip", "stance_knee", "stance_ankle", "
           "swing_knee", "swing_ankle", "trunk", "p_phi_off", "p_theta_ref"}
 
 
-def published(amputee, cmg, options=None):
-    c = optimize.WalkerCost(options, amputee=amputee, cmg=cmg)
+def published(amputee, cmg, options=None, walkmech=False):
+    c = optimize.WalkerCost(options, amputee=amputee, cmg=cmg, walkmech=walkmech)
     return c.names(), np.array(c.start())
 
 
@@ -77,7 +77,7 @@ class ScaledCost(object):
         self.p0, self.scale = p0, scale
         self.walker = optimize.WalkerCost(a.options, amputee=a.amputee, cmg=a.cmg, duration=duration,
                                           by_distance=a.by_distance, terrains=terrains,
-                                          quality=a.quality)
+                                          quality=a.quality, walkmech=a.walkmech)
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
@@ -99,6 +99,8 @@ def main():
     ap.add_argument("--amputee", action="store_true", help="the transfemoral amputee with the 3R60")
     ap.add_argument("--cmg", action="store_true",
                     help="the amputee with Timmers's CMG in the prosthetic shank (walk control)")
+    ap.add_argument("--walkmech", action="store_true",
+                    help="the amputee with the WalkMECH device in place of the 3R60 (wm_walker_use_walkmech)")
     ap.add_argument("--free", action="store_true", help="no box on the parameters")
     ap.add_argument("--terrains", type=int, default=1,
                     help="the mean cost over Timmers's first N terrains (flat, then rough)")
@@ -122,16 +124,18 @@ def main():
             ap.error("--option takes NAME=VALUE, not %r" % o)
     if not 1 <= a.terrains <= 4:
         ap.error("--terrains takes 1..4")
-    a.amputee = a.amputee or a.cmg
-    kind = "amputee_cmg" if a.cmg else "amputee" if a.amputee else "walker"
+    if a.walkmech and a.cmg:
+        ap.error("--walkmech and --cmg exclude each other (the CMG rides on the 3R60 amputee)")
+    a.amputee = a.amputee or a.cmg or a.walkmech
+    kind = "amputee_cmg" if a.cmg else "amputee_walkmech" if a.walkmech else "amputee" if a.amputee else "walker"
     if a.quick:
         a.stages, a.out = "2:2", os.path.join(ROOT, "build", kind + "_params_quick.txt")
     if a.out is None:
         a.out = os.path.join(ROOT, "build", kind + "_params.txt")
-    body = ["--cmg"] if a.cmg else ["--amputee"] if a.amputee else []
+    body = ["--cmg"] if a.cmg else ["--walkmech"] if a.walkmech else ["--amputee"] if a.amputee else []
     flags = body + (["--terrains", str(a.terrains)] if a.terrains > 1 else []) + \
         ["--option %s=%g" % o for o in a.options]
-    names, p0 = published(a.amputee, a.cmg, a.options)
+    names, p0 = published(a.amputee, a.cmg, a.options, a.walkmech)
     scale = scales(names, p0)
     x = np.zeros(len(names))
     if a.start:

@@ -265,7 +265,9 @@ class WalkerCost(object):
 
       base:        a list of (name, value) pairs over the published walker (read_parameters
                    of a shipped file), or None for Geyer's published set
-      amputee:     Timmers's amputee (wm_walker_amputee); cmg: with his CMG (wm_walker_add_cmg)
+      amputee:     Timmers's amputee (wm_walker_amputee); cmg: with his CMG (wm_walker_add_cmg);
+                   walkmech: with the WalkMECH leg's device in place of the 3R60
+                   (wm_walker_use_walkmech of wm_walkmech_leg_default)
       duration:    s of each run; by_distance: the share not walked measured by distance
       terrains:    the mean over Timmers's terrains 0 .. terrains - 1 (0 flat; 1-3 rough,
                    wm_terrain_rough seed k: 1 cm, a height a metre after the first 10 m flat)
@@ -276,10 +278,13 @@ class WalkerCost(object):
     process loads the library and builds its walker on first use."""
 
     def __init__(self, base=None, amputee=False, cmg=False, duration=20.0, by_distance=False,
-                 terrains=1, real="double", quality=0.0):
+                 terrains=1, real="double", quality=0.0, walkmech=False):
         if not 1 <= terrains <= 4:
             raise ValueError("terrains takes 1..4")
-        self.spec = {"base": list(base or []), "amputee": bool(amputee or cmg), "cmg": bool(cmg),
+        if walkmech and cmg:
+            raise ValueError("the CMG rides on the 3R60 amputee: walkmech and cmg exclude each other")
+        self.spec = {"base": list(base or []), "amputee": bool(amputee or cmg or walkmech), "cmg": bool(cmg),
+                     "walkmech": bool(walkmech),
                      "duration": float(duration), "by_distance": bool(by_distance),
                      "terrains": int(terrains), "real": real, "quality": float(quality)}
         self._built = None
@@ -297,6 +302,9 @@ class WalkerCost(object):
             wm.check(wm.wm_walker_amputee(ct.byref(w)))
         if s["cmg"]:
             wm.check(wm.wm_walker_add_cmg(ct.byref(w)))
+        if s.get("walkmech"):
+            leg = wm.wm_walkmech_leg_default()
+            wm.check(wm.wm_walker_use_walkmech(ct.byref(w), ct.byref(leg)))
         for name, v in s["base"]:
             if not wm.wm_walker_param_set_named(ct.byref(w), name.encode(), v):
                 raise ValueError("%r is not a parameter of this walker" % name)

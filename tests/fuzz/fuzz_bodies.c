@@ -31,11 +31,34 @@ static void fuzz_walkmech_leg(fz_t *f)
         if (mask & (1u << (i % 16))) *fields[i] = fz_real(f);
     m.dev.contact_printed = fz_int(f, 0, 1);
     m.dev.c2_printed = fz_int(f, 0, 1);
+    m.dev.cl_by_clock = fz_int(f, 0, 1);
+    if (fz_int(f, 0, 1)) { /* a parameter by name or index, any value; the regulator on */
+        const int i_p = fz_int(f, -1, WM_WALKMECH_LEG_PARAMS);
+        const wm_real v = fz_real(f);
+        const int set = wm_walkmech_leg_param_set(&m, i_p, v);
+        const wm_real got = wm_walkmech_leg_param_get(&m, i_p);
+        FZ_MUST(set == (i_p >= 0 && i_p < WM_WALKMECH_LEG_PARAMS));
+        FZ_MUST(set ? (got == v || (got != got && v != v)) : got == WM_R(0.0)); /* read back as set */
+        FZ_MUST(wm_walkmech_leg_param_set_named(&m, wm_walkmech_leg_param_name(fz_int(f, -1, WM_WALKMECH_LEG_PARAMS)),
+                                                fz_real(f)) <= 1);
+        m.sound_kz = fz_range(f, 0, 1e4);
+        m.sound_cz = fz_range(f, 0, 2e3);
+        m.sound_cx = fz_range(f, 0, 500);
+    }
+    {   /* the linkage's trigger on any contacts and ankle: a flag, and the armed memory kept a flag */
+        wm_walkmech_cl_state cl = {0, WM_R(0.0), WM_R(0.0), 0};
+        cl.engaged = fz_int(f, 0, 1);
+        cl.armed = fz_int(f, 0, 1);
+        k = wm_walkmech_cl_trigger(&cl, fz_int(f, 0, 1), fz_int(f, 0, 1), fz_real(f));
+        FZ_MUST((k == 0 || k == 1) && (cl.armed == 0 || cl.armed == 1));
+    }
     if (fz_int(f, 0, 7) == 0) m.leg.n = fz_int(f, -1, 5);
     memset(&sim, 0, sizeof sim);
     sim.model = &m;
     sim.input = wl_input;
     sim.input_ctx = u;
+    sim.mode = wm_walkmech_leg_mode_init();
+    sim.mode.cl.armed = fz_int(f, 0, 1);
     sim.mode.slider.back_inner = fz_int(f, 0, 1);
     sim.mode.slider.front_inner = !sim.mode.slider.back_inner && fz_int(f, 0, 1);
     sim.mode.cl.engaged = fz_int(f, 0, 1);
@@ -247,6 +270,15 @@ static void fuzz_walker(fz_t *f)
         m.obstacle.height = fz_range(f, 0, 0.2);
     }
     if (fz_int(f, 0, 3) == 0) m.stand.kp = fz_range(f, 0, 50);
+    if (fz_int(f, 0, 3) == 0) { /* WalkMECH in place of the 3R60, its fields spoiled at times */
+        const wm_walkmech_leg_t leg = wm_walkmech_leg_default();
+        const wm_status su = wm_walker_use_walkmech(&m, &leg);
+        FZ_MUST(su == (m.amputee && !m.cmg.on ? WM_OK : WM_EDOMAIN));
+        if (fz_int(f, 0, 3) == 0) m.walkmech.c2_rest = fz_real(f);
+        if (fz_int(f, 0, 3) == 0) m.walkmech.rail_damping = fz_real(f);
+        if (fz_int(f, 0, 3) == 0) m.walkmech.dev.c3_k = fz_real(f);
+        if (fz_int(f, 0, 7) == 0) m.walkmech.on = fz_int(f, -1, 2);
+    }
     if (fz_int(f, 0, 3) == 0) m.knee_kind = WM_CAST(wm_walker_knee_kind, fz_int(f, -1, 3));
     if (fz_int(f, 0, 1)) /* a model option by name, any value */
         (void)wm_walker_param_set_named(&m, wm_walker_option_name(fz_int(f, -1, WM_WALKER_OPTIONS)), fz_real(f));

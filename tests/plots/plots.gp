@@ -149,6 +149,36 @@ plot stride using 2:13 with lines lw 2 lc 4 title "C2", "" using 2:14 with lines
 unset multiplot
 set terminal pngcairo size 900,560 noenhanced font ",10"
 
+set output "build/plots/walkmech_walk.png"
+# the walk of many strides on Winter's hip motion (walkmech_stride's out_walk.csv): the joints,
+# the ground under heel and toe (no toe in swing), the energy the three elements hold
+walk = "build/examples/walkmech_stride_walk.csv"
+set terminal pngcairo size 1100,820 noenhanced font ",10"
+set multiplot layout 3, 1 title "WalkMECH on Winter's hip motion: ten strides, the sound leg regulating the hip"
+set title ""; set xlabel ""; set key top right
+set ylabel "angle (deg)"
+plot walk using 1:6 with lines lw 2 lc 2 title "knee flexion", "" using 1:7 with lines lw 2 lc 3 title "ankle dorsiflexion"
+set ylabel "ground force (N)"
+plot walk using 1:9 with lines lw 2 lc 1 title "heel", "" using 1:10 with lines lw 2 lc 7 title "toe"
+set xlabel "t (s)"; set ylabel "stored energy (J)"
+plot walk using 1:15 with lines lw 2 lc 4 title "C2", "" using 1:16 with lines lw 2 lc 5 title "C3", \
+     "" using 1:17 with lines lw 2 lc 6 title "CL"
+unset multiplot
+
+set output "build/plots/walkmech_energy_flow.png"
+# Unal Fig 12: the knee's and the ankle's power over a steady stride of the walk (its 5th, from
+# its heel strike) against Winter 1991's natural cadence (W/kg; our 75 kg)
+steady = "< awk -F, 'NR == 1 || $2 == 5' build/examples/walkmech_stride_walk.csv"
+set terminal pngcairo size 1100,460 noenhanced font ",10"
+set multiplot layout 1, 2 title "WalkMECH power flow (Unal Fig 12): a steady stride of the walk against Winter 1991"
+set key top left; set xlabel "% stride (from heel strike)"; set ylabel "power (W/kg)"
+set title "knee"
+plot w91n using 1:16 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", steady using 3:($13 / 75.0) with lines lw 2 lc 2 title "WalkMECH"
+set title "ankle"
+plot w91n using 1:18 with points pt 7 ps 0.6 lc rgb "black" title "Winter 1991", steady using 3:($14 / 75.0) with lines lw 2 lc 3 title "WalkMECH"
+unset multiplot
+set terminal pngcairo size 900,560 noenhanced font ",10"
+
 set output "build/plots/muscle_curves.png"
 # one x quantity per panel: the fibre's length curves, the tendon's strain curve, the velocity curve
 set terminal pngcairo size 1300,460 noenhanced font ",10"
@@ -255,6 +285,10 @@ load "tests/plots/walker_run.gp"
 set output "build/plots/reflex_walker_published.png"
 wcsv = "build/examples/reflex_walker_published.csv"; wstride = "build/examples/reflex_walker_published_stride.csv"
 wname = "Reflex walker, Geyer & Herr 2010's published set on Geyer's model (reflex_walker --published): a stride, joints and ground force against Winter 1991, stimulations"
+load "tests/plots/walker_run.gp"
+set output "build/plots/reflex_walker_walkmech.png"
+wcsv = "build/examples/reflex_walker_walkmech.csv"; wstride = "build/examples/reflex_walker_walkmech_stride.csv"
+wname = "Amputee walker with WalkMECH as its prosthetic leg (reflex_walker --walkmech, data/amputee_walkmech_params.txt): a stride, the prosthetic leg's joints and ground force against Winter 1991, stimulations"
 load "tests/plots/walker_run.gp"
 set output "build/plots/reflex_walker_amputee.png"
 # The transfemoral amputee walker (bodies.h wm_walker_amputee: the 3R60 on the right
