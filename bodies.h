@@ -540,7 +540,7 @@ typedef struct wm_walkmech_leg_out {
 WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void);
 WM_API wm_status wm_walkmech_leg_check(const wm_walkmech_leg_t *m);
 /* C2's length at rest by the default's rule (knee straight, foot flat, the slider at the back
-   latch): the c2_rest that gives C2 zero extension there for this geometry, m. 0 for NULL. */
+   latch), m (the default's c2_rest is it less C2's extension at rest). 0 for NULL. */
 WM_API wm_real wm_walkmech_leg_c2_rest_length(const wm_walkmech_leg_t *m);
 /* The model's real parameters by name, for parameter files and searches (SI units, angles in
    rad): the knee's alignment (knee_alignment: the ankle ahead of the knee's axis in the shank
@@ -2010,31 +2010,45 @@ WM_API wm_real wm_biped_problem_run(const wm_biped_problem *p, const wm_real *pa
 
 /* ---- the WalkMECH leg ---- */
 /* The WalkMECH device's parts on a leg, one place for their numbers (the WalkMECH leg's and
-   the walker's WalkMECH take them from here): the elements (walkmech.h's, with the constants
-   below), C2's upper point on the thigh (in a 0.44 m thigh's frame), its rail, the stops. */
-static inline void wm_walkmech_device_default_(wm_walkmech_t *dev, wm_vec2 *c2_top, wm_real *rail_z,
-                                               wm_real *rail_damping, wm_real *rail_stop_k,
+   the walker's WalkMECH take them from here): the elements (walkmech.h's defaults, with the
+   constants below), C2's upper point on the thigh (in a 0.44 m thigh's frame) and its
+   extension at rest, its rail, the stops. The paper prints none of them: the values marked
+   "search" were found by examples/python/walkmech_search.py (CMA-ES, 2026-12-25, rounded to
+   the digits here) so that the device does what Unal et al. describe on Winter's hip motion:
+   the stance knee straight in hyperextension, no toe contact in swing, ten strides that repeat
+   (docs/readings.md, "WalkMECH as the paper describes it"); the others are our assumptions. */
+static inline void wm_walkmech_device_default_(wm_walkmech_t *dev, wm_vec2 *c2_top, wm_real *c2_x_rest,
+                                               wm_real *rail_z, wm_real *rail_damping, wm_real *rail_stop_k,
                                                wm_limit_t *knee_stop, wm_limit_t *ankle_stop)
 {
     wm_walkmech_fill_default_(dev);
-    *c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.34)); /* 5 cm behind the thigh, 10 cm above the knee */
-    *rail_z = WM_R(-0.03);
-    *rail_damping = WM_R(200.0);
+    dev->c2.k_low = WM_R(1279.0);              /* search: C2's compression stage (the paper's k0) */
+    dev->c2.k[0] = WM_R(5502.0);               /* search: its first tension stage (k1) */
+    dev->c3_k = WM_R(109300.0);                /* search: with the 5 cm lever, 273 N m/rad */
+    dev->cl_k = WM_R(64.6);                    /* search: N m/rad of ankle deflection */
+    dev->release_ankle = WM_R(-13.74) * WM_DEG; /* search: the slider's release angle */
+    *c2_top = wm_vec2_make(WM_R(-0.0622), WM_R(-0.3333)); /* search: 6 cm behind, 11 cm above the knee */
+    *c2_x_rest = WM_R(-0.00118);               /* search: C2 1.2 mm compressed at rest */
+    *rail_z = WM_R(-0.0243);                   /* search: the rail 2.4 cm under the ankle */
+    *rail_damping = WM_R(40.9);                /* search: N s/m */
     *rail_stop_k = WM_R(1e5);
     *knee_stop = wm_limit_preset_get(WM_LIMIT_TEST_PLATFORM_KNEE);
-    knee_stop->hi = WM_R(120.0) * WM_DEG; /* hyperextension stop at 0; WalkMECH flexes freely */
-    knee_stop->k = WM_R(500.0);
-    knee_stop->c = WM_R(5.0);
+    knee_stop->lo = WM_R(-0.9) * WM_DEG;       /* search: the hyperextension stop */
+    knee_stop->hi = WM_R(120.0) * WM_DEG;      /* WalkMECH flexes freely */
+    knee_stop->k = WM_R(2340.0);               /* search */
+    knee_stop->c = WM_R(49.7);                 /* search */
     *ankle_stop = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
-    ankle_stop->k = WM_R(500.0);
-    ankle_stop->c = WM_R(5.0);
+    ankle_stop->lo = WM_R(-17.9) * WM_DEG;     /* search: the heel bumper (20 deg dorsiflexion: Table A-2) */
+    ankle_stop->k = WM_R(2870.0);              /* search */
+    ankle_stop->c = WM_R(1.99);                /* search */
 }
 
 WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
 {
     wm_walkmech_leg_t m;
-    wm_walkmech_device_default_(&m.dev, &m.c2_top, &m.rail_z, &m.rail_damping, &m.rail_stop_k, &m.knee_stop,
-                                &m.ankle_stop);
+    wm_real c2_x_rest;
+    wm_walkmech_device_default_(&m.dev, &m.c2_top, &c2_x_rest, &m.rail_z, &m.rail_damping, &m.rail_stop_k,
+                                &m.knee_stop, &m.ankle_stop);
     m.leg.n = 3;
     m.leg.gravity = WM_R(9.81);
     /* residual thigh with socket (Timmers Table A-1: 7.5 kg, 0.15 kg m^2), 0.44 m */
@@ -2046,7 +2060,8 @@ WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
     m.leg.seg[1].mass = WM_R(1.5);
     m.leg.seg[1].inertia = WM_R(0.02);
     m.leg.seg[1].com = wm_vec2_make(WM_R(0.0), WM_R(-0.15));
-    m.leg.seg[1].distal = wm_vec2_make(WM_R(0.0), WM_R(-0.42));
+    m.leg.seg[1].distal = wm_vec2_make(WM_R(0.039), WM_R(-0.42)); /* search: the ankle 3.9 cm ahead of the
+                                                                     knee's axis (its alignment) */
     /* foot 1 kg, its COM 5 cm ahead of and 5 cm below the ankle (ours) */
     m.leg.seg[2].mass = WM_R(1.0);
     m.leg.seg[2].inertia = WM_R(0.004);
@@ -2055,14 +2070,16 @@ WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
     m.leg.seg[3].mass = m.leg.seg[3].inertia = WM_R(0.0); /* unused */
     m.leg.seg[3].com = m.leg.seg[3].distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     m.m_hip = WM_R(65.0); /* a 75 kg user */
-    m.hip_pd = wm_pd_default(); /* ours */
+    m.hip_pd = wm_pd_default();
+    m.hip_pd.kp = WM_R(1700.0); /* search: N m/rad */
+    m.hip_pd.kd = WM_R(45.3);   /* search: N m s/rad */
     m.stride_period = WM_R(1.1);
     m.ground_z = WM_R(0.0);
     m.sound_kz = m.sound_cz = m.sound_cx = WM_R(0.0); /* the paper's open-loop sound leg */
     m.sound_z_ref = WM_R(0.9);
     m.sound_vx_ref = WM_R(1.28); /* Unal sec IV-A: 4.6 km/h */
-    /* at rest (knee straight, foot flat, slider at the back latch) C2 is at zero extension */
-    m.c2_rest = wm_walkmech_leg_c2_rest_length(&m);
+    /* at rest (knee straight, foot flat, slider at the back latch) C2 has its rest extension */
+    m.c2_rest = wm_walkmech_leg_c2_rest_length(&m) - c2_x_rest;
     return m;
 }
 
@@ -3012,13 +3029,14 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
     { /* WalkMECH off, its fields the device's defaults (checked whether on or not); C2 at rest
          on the walker's right thigh and shank: wm_walker_use_walkmech sets them for a leg */
         wm_walker_walkmech_t *d = &w->walkmech;
+        wm_real c2_x_rest;
         d->on = 0;
-        wm_walkmech_device_default_(&d->dev, &d->c2_top, &d->rail_z, &d->rail_damping, &d->rail_stop_k,
+        wm_walkmech_device_default_(&d->dev, &d->c2_top, &c2_x_rest, &d->rail_z, &d->rail_damping, &d->rail_stop_k,
                                     &d->knee_stop, &d->ankle_stop);
         d->c2_top.z += w->body.thigh[0].distal.z + WM_R(0.44); /* the same height above the knee */
         d->c2_rest = wm_vec2_norm(wm_vec2_sub(
             d->c2_top, wm_vec2_make(d->dev.slider_back_inner,
-                                    w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z)));
+                                    w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z))) - c2_x_rest;
     }
     return WM_OK;
 }

@@ -69,6 +69,7 @@ static external_step_fn external_step;
 static void *external_ctx;
 static FILE *view;         /* the stride's frames for examples/view/view.py (out_view.csv) */
 static FILE *walk_csv;     /* every stride of a run, 5 ms rows (out_walk.csv) */
+static int walking;        /* 1: run() walks until its strides end at heel strikes (the walk) */
 
 /* One frame of the device for the view: the hip, knee, ankle, the heel's and toe's lowest
    points, C2's two ends (its top on the thigh, the slider on the foot's rail), the ground's
@@ -135,6 +136,8 @@ typedef struct stride_stats {
     double a1, a2, a3, g;
     double stored[3], returned[3];           /* C2, C3, CL: energy taken in and given back (J) */
     double cl_lost;                          /* what CL held at its release, lost (J) */
+    double knee_stance_exchange;             /* the knee's |power| over stance, J (Fig 12: none) */
+    double knee_stance_torque, stance_s;     /* its torque's integral over stance (N m s), stance (s) */
     double pushoff_from_storage;             /* what the three gave back in push-off (J) */
     double e_start, work_start, released_start, book_error; /* the stride's books (J) */
 } stride_stats;
@@ -175,7 +178,9 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
     wm_time clock = wm_time_make(WM_R(0.0));
     const wm_guard_fn *guards;
     const int n_guards = wm_walkmech_leg_guards(&guards);
-    const wm_real T = (wm_real)in->period, t_stop = T * (wm_real)strides;
+    /* the paper's stride: its 1.1 s; a walk: until `strides` strides have ended at a heel strike,
+       at most half a stride longer than the input's periods (a late heel strike ends its stride) */
+    const wm_real T = (wm_real)in->period, t_stop = T * ((wm_real)strides + (walking ? WM_R(0.5) : WM_R(0.0)));
     wm_rk4 s;
     wm_walkmech_leg_out o;
     double next_out = (double)(T * (wm_real)(strides - 1)), next_walk_row = 0.0;
@@ -236,7 +241,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
     /* error-controlled: a Jacobian serves up to 4 steps (a lagged one that fails the error
        test is refreshed by the driver's rejection; at fixed steps it would not be) */
     if (ros2 == 3) s.jac_reuse = 4;
-    while (t < t_stop) {
+    while (t < t_stop && !(walking && r.n_strides >= strides)) {
         /* one step per call, on a compensated clock: it does not drift however long the run */
         int which;
         const wm_real hs = (h_swing > WM_R(0.0) && fmod((double)t, (double)T) >= 0.6 * (double)T) ? h_swing : h;
@@ -317,6 +322,11 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
             if (phase == PHASE_SWING && knee_deg > cur->swing_knee_max) cur->swing_knee_max = knee_deg;
             if (ankle_deg < cur->ankle_min) cur->ankle_min = ankle_deg;
             if (ankle_deg > cur->ankle_max) cur->ankle_max = ankle_deg;
+            if (phase == PHASE_STANCE) {
+                cur->knee_stance_exchange += fabs(p_knee) * dt;
+                cur->knee_stance_torque += (double)(o.tau_knee + o.tau_knee_added) * dt;
+                cur->stance_s += dt;
+            }
             if (phase == PHASE_STANCE && p_ank < 0.0) cur->a3 -= p_ank * dt;
             if (phase == PHASE_PUSHOFF && p_ank > 0.0) cur->g += p_ank * dt;
             if (phase == PHASE_PUSHOFF && p_knee < 0.0) cur->a1 -= p_knee * dt;
@@ -372,7 +382,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
        generation, heel-off to toe-off (the device's own events) */
     r.pushoff_work = r.stride[r.n_strides < MAX_STRIDES ? r.n_strides : MAX_STRIDES - 1].g;
     r.pushoff_from_storage = r.stride[r.n_strides < MAX_STRIDES ? r.n_strides : MAX_STRIDES - 1].pushoff_from_storage;
-    if (strides > 1 && r.n_strides > 0) { /* a walk: its last completed stride */
+    if (walking && r.n_strides > 0) { /* a walk: its last completed stride */
         r.pushoff_work = r.stride[(r.n_strides < MAX_STRIDES ? r.n_strides : MAX_STRIDES) - 1].g;
         r.pushoff_from_storage = r.stride[(r.n_strides < MAX_STRIDES ? r.n_strides : MAX_STRIDES) - 1].pushoff_from_storage;
     }
@@ -471,8 +481,8 @@ static const char usage[] =
    DEPARTURE from the paper's open-loop force, which Winter's force, not the subject's own, cannot
    drive for more than one stride): gains found with the device's parameters by
    examples/python/walkmech_search.py; a --params file may set them. */
-#define WALK_SOUND_KZ 3245.56 /* N/m */
-#define WALK_SOUND_CZ 753.885 /* N s/m */
+#define WALK_SOUND_KZ 4519.0 /* N/m */
+#define WALK_SOUND_CZ 227.7  /* N s/m */
 #define WALK_SOUND_CX 150.0   /* N s/m */
 
 /* The number after option argv[i], or exit 2 with the usage. */
@@ -521,9 +531,9 @@ static double winter_knee_peak(const winter_table *w)
 }
 
 /* The search cost of a walk of n strides: 100 for each stride not completed, and for each
-   completed one the squared excesses of its stance knee over 2 deg, of its heel strike's
-   lateness over 0 (in 30 ms), and of its swing knee from Winter's peak (in 10 deg), and 20 for
-   each toe contact in its swing. */
+   completed one 10 times the squared excess of its stance knee over 2 deg (the goal), the
+   squares of its heel strike's lateness (in 30 ms) and of its swing knee's distance from
+   Winter's peak (in 10 deg), and 50 for each toe contact in its swing (the goal: none). */
 static double walk_cost(const run_stats *r, int n, double period, double winter_knee_peak)
 {
     double cost = 100.0 * (double)(n - r->n_strides);
@@ -532,8 +542,8 @@ static double walk_cost(const run_stats *r, int n, double period, double winter_
         const stride_stats *q = &r->stride[k];
         const double ex = q->stance_knee_max - 2.0, sw = (q->swing_knee_max - winter_knee_peak) / 10.0;
         const double late = (k + 1 < MAX_STRIDES ? r->stride[k + 1].t_strike : 0.0) - (double)(k + 1) * period;
-        if (ex > 0.0) cost += ex * ex;
-        cost += 20.0 * (double)q->swing_toe_contacts + sw * sw + (late / 0.03) * (late / 0.03);
+        if (ex > 0.0) cost += 10.0 * ex * ex;
+        cost += 50.0 * (double)q->swing_toe_contacts + sw * sw + (late / 0.03) * (late / 0.03);
     }
     return cost;
 }
@@ -553,8 +563,9 @@ static double sd_of(const double *x, int n, double *mean)
 static void report_walk(const run_stats *r, int n, double period, const winter_table *w, double cpu_s)
 {
     double skm[MAX_STRIDES], swk[MAX_STRIDES], amin[MAX_STRIDES], st[MAX_STRIDES], share[MAX_STRIDES];
-    double mean[5], sd[5], worst_book = 0.0, stance_max = -1e9, flow[4] = {0, 0, 0, 0}, wa1, wa2, wa3, wg;
+    double mean[5], sd[5], worst_book = 0.0, stance_max = -1e9, stance_max_later = -1e9, flow[4] = {0, 0, 0, 0}, wa1, wa2, wa3, wg;
     double el_stored[3] = {0, 0, 0}, el_returned[3] = {0, 0, 0}, lost = 0.0, g_sum = 0.0, from_sum = 0.0;
+    double exchange = 0.0, torque_int = 0.0, stance_time = 0.0;
     int k, toe = 0, m = r->n_strides < MAX_STRIDES ? r->n_strides : MAX_STRIDES, e;
     static const char *const el_name[3] = {"c2", "c3", "cl"};
     printf("walk: %d strides on Winter's hip motion, the sound leg regulating the hip on Winter's path\n", n);
@@ -570,6 +581,7 @@ static void report_walk(const run_stats *r, int n, double period, const winter_t
         share[k] = q->g > 0.0 ? 100.0 * q->pushoff_from_storage / q->g : 0.0;
         toe += q->swing_toe_contacts;
         if (q->stance_knee_max > stance_max) stance_max = q->stance_knee_max;
+        if (k > 0 && q->stance_knee_max > stance_max_later) stance_max_later = q->stance_knee_max;
         if (fabs(q->book_error) > worst_book) worst_book = fabs(q->book_error);
         printf("%6d %8.3f %8.3f %8.3f %8.2f %8.2f %8.2f %6d %6.2f %6.2f %6.2f %6.2f %7.1f %9.2e\n", k + 1, q->t_strike,
                q->t_heel_off, q->t_toe_off, q->stance_knee_max, q->swing_knee_max, q->ankle_min,
@@ -585,6 +597,9 @@ static void report_walk(const run_stats *r, int n, double period, const winter_t
                 el_returned[e] += q->returned[e];
             }
             lost += q->cl_lost;
+            exchange += q->knee_stance_exchange;
+            torque_int += q->knee_stance_torque;
+            stance_time += q->stance_s;
             g_sum += q->g;
             from_sum += q->pushoff_from_storage;
         }
@@ -597,6 +612,8 @@ static void report_walk(const run_stats *r, int n, double period, const winter_t
     winter_energy_flow(w, period, 75.0, &wa1, &wa2, &wa3, &wg);
     printf("strides = %d (of %d asked: heel strike to heel strike)\n", r->n_strides, n);
     printf("stance_knee_flexion_max_deg = %.2f deg (goal 2: heel strike to heel-off, every stride)\n", m > 0 ? stance_max : 0.0);
+    printf("stance_knee_flexion_max_after_first_deg = %.2f deg (the same from the 2nd stride: the first starts from the "
+           "initial state)\n", m > 1 ? stance_max_later : 0.0);
     printf("swing_toe_contacts = %d (toe touchdowns between toe-off and heel strike, all strides)\n", toe);
     printf("stride_time_s = %.4f s (sd %.4f; the hip input's period %.2f)\n", mean[3], sd[3], period);
     printf("stride_spread_stance_knee_deg = %.3f deg (sd over strides; mean %.2f)\n", sd[0], mean[0]);
@@ -615,6 +632,10 @@ static void report_walk(const run_stats *r, int n, double period, const winter_t
         for (e = 0; e < 3; ++e)
             printf("walk_%s_stored_J = %.2f J (a stride; returned %.2f)\n", el_name[e], el_stored[e] / nf, el_returned[e] / nf);
         printf("walk_cl_lost_J = %.3f J (held by CL at its release, a stride)\n", lost / nf);
+        printf("walk_knee_stance_exchange_J = %.3f J (the knee's |power| over stance, a stride; Unal Fig 12: none)\n",
+               exchange / nf);
+        printf("walk_knee_stance_torque_Nm = %.1f N m (its mean over stance, flexion-positive: the hyperextension "
+               "stop's; Unal Fig 11: positive)\n", stance_time > 0.0 ? torque_int / stance_time : 0.0);
         printf("walk_pushoff_from_storage_pct = %.1f %% (what C2, C3 and CL gave back in push-off over G; paper 76 %%)\n",
                g_sum > 0.0 ? 100.0 * from_sum / g_sum : 0.0);
     }
@@ -673,6 +694,7 @@ int main(int argc, char **argv)
     m.sound_kz = m.sound_cz = m.sound_cx = WM_R(0.0);
     if (setup_inputs(&in, &m, &w) != 0) return 1;
     if (cost_only) {
+        walking = 1;
         wr = run(&walk, &in, strides, NULL, &w, 0, WM_R(2e-5), WM_R(0.0));
         printf("strides = %d\n", wr.n_strides);
         printf("search_cost = %.6f\n", walk_cost(&wr, strides, (double)walk.stride_period, winter_knee_peak(&w)));
@@ -784,7 +806,9 @@ int main(int argc, char **argv)
             fprintf(walk_csv, "t_s,stride,pct_stride,phase,thigh_deg,knee_deg,ankle_deg,hip_z_m,heel_N,toe_N,tau_knee_Nm,tau_ankle_Nm,"
                               "p_knee_W,p_ankle_W,E_C2_J,E_C3_J,E_CL_J,slider_m\n");
         c0 = clock();
+        walking = 1;
         wr = run(&walk, &in, strides, NULL, &w, 0, WM_R(2e-5), WM_R(0.0));
+        walking = 0;
         walk_cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
         cli_close_out(walk_csv, "the _walk.csv beside the output");
         walk_csv = NULL;

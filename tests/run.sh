@@ -527,12 +527,15 @@ if want reproducible; then
     fi
 fi
 
-# The WalkMECH stride on ROS2 (against RK4 at 20 us): 1 ms in stance and
-# 0.2 ms in swing, and error-controlled steps; the hip, knee and ankle within 0.5 deg RMS, the
-# push-off share and the peak stored energy within 1 %, the energy books within 0.05 J.
+# The WalkMECH stride on ROS2 (against RK4 at 20 us): the error-controlled driver's run within
+# 0.5 deg RMS of the hip, knee and ankle, the push-off share and the peak stored energy within
+# 1 %, the energy books within 0.05 J. (At fixed steps of 1 ms ROS2 no longer keeps them on this
+# device, whose foot rests on its plantarflexion stop in early stance: README "Which stepper".)
+# Then the README's WalkMECH comparison with Unal et al.: the paper's configuration's stride and
+# the walk of ten strides on Winter's hip motion, as measured on 2026-12-25 (examples/walkmech_stride.c).
 if want reproducible; then
     out=$($MAKE -s build/examples/walkmech_stride >/dev/null 2>&1 && ./build/examples/walkmech_stride)
-    for run in ros2_swing ros2_err; do
+    for run in ros2_err; do
         if echo "$out" | awk -v p="$run" '
             $1 ~ ("^" p "_rms_vs_rk4_(hip|knee|ankle)_deg$") { n++; if ($3 + 0 >= 0.5) bad = 1 }
             $1 == p "_pushoff_from_storage_pct" { n++; r = $6 + 0; if (r <= 0 || ($3 - r) / r > 0.01 || (r - $3) / r > 0.01) bad = 1 }
@@ -547,6 +550,17 @@ if want reproducible; then
             total_fail=$((total_fail + 1))
         fi
     done
+    example_numbers walkmech_stride "./build/examples/walkmech_stride" \
+        paper_strides=1 knee_max_flexion_deg=42.43:0.3 mae_knee_vs_winter_deg=16.44:0.2 \
+        mae_ankle_vs_winter_deg=10.60:0.2 pushoff_from_storage_pct=69.1:0.5 \
+        energy_balance_error_J=0:0.001 \
+        strides=10 stance_knee_flexion_max_deg=2.26:0.05 stance_knee_flexion_max_after_first_deg=1.84:0.05 \
+        swing_toe_contacts=0 stride_time_s=1.1014:0.001 stride_spread_stance_knee_deg=0.557:0.05 \
+        walk_A1_J=17.80:0.2 walk_A2_J=0.21:0.05 walk_A3_J=4.39:0.1 walk_G_J=23.63:0.2 \
+        walk_absorbed_over_generated=0.95:0.02 walk_c2_stored_J=2.64:0.1 walk_c3_stored_J=8.06:0.1 \
+        walk_cl_stored_J=8.48:0.1 walk_cl_lost_J=2.683:0.05 walk_knee_stance_exchange_J=9.286:0.2 \
+        walk_knee_stance_torque_Nm=57.6:1 walk_pushoff_from_storage_pct=59.3:0.5 \
+        walk_energy_books_max_J=0:0.05
 fi
 
 # Every example builds, runs to exit 0, ends with `name = value` summary lines and prints no NaN.

@@ -7,8 +7,8 @@ straight in stance by hyperextension, clean swings (no toe contact between toe-o
 strike), and strides that repeat. Each candidate is one run of the example
 `build/examples/walkmech_stride --cost --params FILE --strides N`: its `search_cost` is 100 for
 each stride not completed, and for each completed one the squared excess of the stance knee
-over 2 deg, of the heel strike's lateness (in 30 ms), of the swing knee's distance from
-Winter's peak (in 10 deg) and 20 for each toe contact in swing (walk_cost in the example).
+over 2 deg (ten times), of the heel strike's lateness (in 30 ms), of the swing knee's distance
+from Winter's peak (in 10 deg) and 50 for each toe contact in swing (walk_cost in the example).
 
 The searched parameters (BOX below, in their units) are the alignment, the stops, C2's geometry
 and its two softest stages, C3, CL, the slider's release angle and rail friction, the hip's PD
@@ -43,9 +43,12 @@ EXAMPLE = os.path.join(ROOT, "build", "examples", "walkmech_stride")
 # damping positive, the stops where a walking ankle and knee reach
 BOX = {
     "knee_alignment": (0.0, 0.06, False),   # m, the ankle ahead of the knee's axis
+    "knee_stop_lo": (math.radians(-5), 0.0, False),  # the hyperextension stop
     "knee_stop_k": (500.0, 8000.0, True),   # N m/rad
     "knee_stop_c": (5.0, 100.0, True),      # N m s/rad
     "ankle_stop_lo": (math.radians(-30), math.radians(-8), False),
+    "ankle_stop_k": (300.0, 5000.0, True),  # N m/rad
+    "ankle_stop_c": (1.0, 50.0, True),      # N m s/rad
     "release_ankle": (math.radians(-20), math.radians(5), False),
     "c2_top_x": (-0.10, 0.02, False),       # m, thigh frame
     "c2_top_z": (-0.40, -0.22, False),

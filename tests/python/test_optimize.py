@@ -154,6 +154,22 @@ else:
     print("SKIP WalkerCost against reflex_walker --cost: make build/examples/reflex_walker")
 check(inproc.answer([float("nan")] * 44)[0] == 1e7, "a vector the check refuses costs 1e7")
 
+# the amputee with WalkMECH in place of the 3R60 (wm_walker_use_walkmech): the same answer in
+# this process as from the C program, a 1 s run
+wm_amp = optimize.WalkerCost(optimize.read_parameters(shipped), walkmech=True, duration=1.0)
+x = wm_amp.start()
+check(len(x) == 44, "the WalkMECH amputee's 44 parameters")
+if os.path.exists(program):
+    server = optimize.ProgramCost([program, "--walkmech", "--params", shipped, "--cost", "1"])
+    a, b = wm_amp.answer(x), server.answer(x)
+    check(abs(a[0] - b[0]) <= 1e-12 * abs(b[0]) and abs(a[1] - b[1]) < 1e-5,
+          "WalkerCost walkmech %r = reflex_walker --walkmech --cost %r" % (a, b))
+try:
+    optimize.WalkerCost(None, walkmech=True, cmg=True)
+    check(False, "walkmech with the CMG is refused")
+except ValueError:
+    check(True, "walkmech with the CMG is refused")
+
 # the gait-quality term by hand: a per-stride peak of 2.5 BW (the whole run's 9: a start's
 # landing, not a stride's, is not charged), a 12 deg lean, 4 deg of toe-off plantarflexion, a
 # 45 deg swing knee, stances peaking at 2 BW on average: ((2.5 - 1.5) / 0.5)^2 + ((2 - 1.5) /
