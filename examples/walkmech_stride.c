@@ -138,6 +138,7 @@ typedef struct stride_stats {
     double cl_lost;                          /* what CL held at its release, lost (J) */
     double knee_stance_exchange;             /* the knee's |power| over stance, J (Fig 12: none) */
     double knee_stance_torque, stance_s;     /* its torque's integral over stance (N m s), stance (s) */
+    double ankle_power_max;                  /* W over the stride */
     double pushoff_from_storage;             /* what the three gave back in push-off (J) */
     double e_start, work_start, released_start, book_error; /* the stride's books (J) */
 } stride_stats;
@@ -322,6 +323,7 @@ static run_stats run(const wm_walkmech_leg_t *m, inputs *in, int strides, FILE *
             if (phase == PHASE_SWING && knee_deg > cur->swing_knee_max) cur->swing_knee_max = knee_deg;
             if (ankle_deg < cur->ankle_min) cur->ankle_min = ankle_deg;
             if (ankle_deg > cur->ankle_max) cur->ankle_max = ankle_deg;
+            if (p_ank > cur->ankle_power_max) cur->ankle_power_max = p_ank;
             if (phase == PHASE_STANCE) {
                 cur->knee_stance_exchange += fabs(p_knee) * dt;
                 cur->knee_stance_torque += (double)(o.tau_knee + o.tau_knee_added) * dt;
@@ -636,7 +638,15 @@ static void report_walk(const run_stats *r, int n, double period, const winter_t
                exchange / nf);
         printf("walk_knee_stance_torque_Nm = %.1f N m (its mean over stance, flexion-positive: the hyperextension "
                "stop's; Unal Fig 11: positive)\n", stance_time > 0.0 ? torque_int / stance_time : 0.0);
-        printf("walk_pushoff_from_storage_pct = %.1f %% (what C2, C3 and CL gave back in push-off over G; paper 76 %%)\n",
+        if (m > 0) {
+        /* the last stride's peak ankle power beside Winter's (his 2 % samples, our 75 kg) */
+        double wa = -1e9;
+        for (k = 0; k <= 50; ++k)
+            if (w->v[k][W91_ANKLE_POWER] > wa) wa = w->v[k][W91_ANKLE_POWER];
+        printf("walk_ankle_power_peak_W_per_kg = %.2f W/kg (the last stride's; Winter %.2f)\n",
+               r->stride[m - 1].ankle_power_max / 75.0, wa);
+    }
+    printf("walk_pushoff_from_storage_pct = %.1f %% (what C2, C3 and CL gave back in push-off over G; paper 76 %%)\n",
                g_sum > 0.0 ? 100.0 * from_sum / g_sum : 0.0);
     }
     printf("walk_energy_books_max_J = %.2e J (the worst stride's work minus losses minus energy change; goal 0.05)\n", worst_book);

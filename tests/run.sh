@@ -299,10 +299,10 @@ if want reproducible; then
         total_fail=$((total_fail + 1))
     fi
     # the shipped parameter files reproduce the 20 s run their header records (cost to %.6g)
-    for f in data/walker_params.txt data/amputee_params.txt data/amputee_cmg_params.txt; do
+    for f in data/walker_params.txt data/amputee_params.txt data/amputee_cmg_params.txt data/amputee_walkmech_params.txt; do
         [ -f "$f" ] || continue
         want=$(sed -n 's/.*a 20 s run: cost \([^,]*\),.*/\1/p' "$f")
-        flag=""; case $f in *cmg*) flag=--cmg ;; *amputee*) flag=--amputee ;; esac
+        flag=""; case $f in *cmg*) flag=--cmg ;; *walkmech*) flag=--walkmech ;; *amputee*) flag=--amputee ;; esac
         got=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
             ./build/examples/reflex_walker $flag --params "$f" | sed -n 's/^cost_eq3 = //p')
         if [ -n "$want" ] && [ "$want" = "$got" ]; then
@@ -559,7 +559,7 @@ if want reproducible; then
         walk_A1_J=17.80:0.2 walk_A2_J=0.21:0.05 walk_A3_J=4.39:0.1 walk_G_J=23.63:0.2 \
         walk_absorbed_over_generated=0.95:0.02 walk_c2_stored_J=2.64:0.1 walk_c3_stored_J=8.06:0.1 \
         walk_cl_stored_J=8.48:0.1 walk_cl_lost_J=2.683:0.05 walk_knee_stance_exchange_J=9.286:0.2 \
-        walk_knee_stance_torque_Nm=57.6:1 walk_pushoff_from_storage_pct=59.3:0.5 \
+        walk_knee_stance_torque_Nm=57.6:1 walk_pushoff_from_storage_pct=59.3:0.5 walk_ankle_power_peak_W_per_kg=4.90:0.05 \
         walk_energy_books_max_J=0:0.05
 fi
 

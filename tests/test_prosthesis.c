@@ -832,64 +832,99 @@ static void wl_inputs_init(wl_inputs_t *in)
     in->fz.periodic = in->fx.periodic = 1;
 }
 
-static void test_walkmech_leg(void)
+/* One 1.1 s stride of the WalkMECH leg m on Winter's inputs with RK4 at h, the mode updated at
+   every event: its books' error (the work of all forces less the booked releases less the
+   change of mechanical energy, J), with what the run saw. */
+typedef struct wl_stride_run {
+    double book_error;
+    int ok, finite, contact_seen, events;
+    wm_real z_end;
+} wl_stride_run;
+
+static wl_stride_run wl_stride(const wm_walkmech_leg_t *m, wl_inputs_t *inputs, wm_real h)
 {
-    wm_walkmech_leg_t m = wm_walkmech_leg_default();
-    static wl_inputs_t inputs;
+    wl_stride_run r;
     wm_walkmech_sim sim;
     wm_real y[WM_WL_N], work[WM_RK4_WORK_LEN(WM_WL_N)], t = WM_R(0.0), t_end;
     const wm_guard_fn *guards;
     const int ng = wm_walkmech_leg_guards(&guards);
-    const wm_real h = TOL(WM_R(2e-5), WM_R(5e-5)), t_stop = WM_R(1.1);
+    const wm_real t_stop = WM_R(1.1);
     wm_walkmech_leg_out o;
     wm_rk4 s;
     double e0, e1, released = 0.0, work_sum;
-    int i, events = 0, ok = 1, finite = 1, contact_seen = 0;
-    SECTION("WalkMECH leg: a 1.1 s stride without contact damping, books closed");
-    m.dev.ground_hc.lambda = WM_R(0.0); /* no contact damping (friction stays: it is booked) */
-    CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
-    CHECK_EQ_INT(ng, 9);
+    int i;
+    r.ok = r.finite = 1;
+    r.contact_seen = r.events = 0;
     memset(&sim, 0, sizeof sim); /* no sim knee */
-    sim.model = &m;
-    wl_inputs_init(&inputs);
+    sim.model = m;
     sim.input = wl_inputs;
-    sim.input_ctx = &inputs;
+    sim.input_ctx = inputs;
     sim.mode = wm_walkmech_leg_mode_init();
     for (i = 0; i < WM_WL_N; ++i) y[i] = WM_R(0.0);
-    y[WM_WL_THIGH] = wm_fourier_eval(&inputs.thigh, WM_R(0.0), &y[WM_WL_W_THIGH], NULL);
+    y[WM_WL_THIGH] = wm_fourier_eval(&inputs->thigh, WM_R(0.0), &y[WM_WL_W_THIGH], NULL);
     y[WM_WL_SHANK] = y[WM_WL_FOOT] = y[WM_WL_THIGH]; /* heel strike: knee straight */
     y[WM_WL_W_SHANK] = y[WM_WL_W_FOOT] = y[WM_WL_W_THIGH];
-    y[WM_WL_SLIDER] = m.dev.slider_back_inner;
+    y[WM_WL_SLIDER] = m->dev.slider_back_inner;
     y[WM_WL_VX] = WM_R(1.28);
     (void)wm_walkmech_leg_eval(&sim, WM_R(0.0), y, NULL, &o);
     y[WM_WL_Z] = o.ground.heel_d - WM_R(0.001);
     released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
     e0 = (double)wm_walkmech_leg_energy(&sim, y);
     s = wm_rk4_make(WM_WL_N, wm_walkmech_leg_rhs, &sim, work);
-    while (t < t_stop && ok) {
+    while (t < t_stop && r.ok) {
         int which;
         wm_status st = wm_rk4_integrate_guards(&s, t, t + h < t_stop ? t + h : t_stop, h, y, NULL,
                                                guards, ng, WM_R(1e-9), &t_end, &which);
-        if (st < 0) ok = 0;
+        if (st < 0) r.ok = 0;
         t = t_end;
         if (st == WM_EVENT) {
-            ++events;
+            ++r.events;
             released += (double)wm_walkmech_leg_update_mode(&sim, t, y);
         }
-        for (i = 0; i < WM_WL_N; ++i) finite &= wm_isfinite(y[i]) != 0;
+        for (i = 0; i < WM_WL_N; ++i) r.finite &= wm_isfinite(y[i]) != 0;
         (void)wm_walkmech_leg_eval(&sim, t, y, NULL, &o);
-        contact_seen |= o.ground.heel_n > WM_R(0.0);
+        r.contact_seen |= o.ground.heel_n > WM_R(0.0);
     }
-    CHECK(ok);
-    CHECK(finite);
-    CHECK(contact_seen);
-    CHECK(events > 2);
-    CHECK(y[WM_WL_Z] > WM_R(0.6)); /* still standing */
     e1 = (double)wm_walkmech_leg_energy(&sim, y);
     work_sum = (double)(y[WM_WL_WORK_HIP] + y[WM_WL_WORK_SOUND] + y[WM_WL_WORK_GROUND] +
                         y[WM_WL_WORK_OTHER]);
-    /* the work of all forces less the booked releases equals the change of mechanical energy */
-    CHECK_NEAR(work_sum - released, e1 - e0, TOL(1e-6, 1e-2)); /* float: 4.5e-4 J seen */
+    r.book_error = work_sum - released - (e1 - e0);
+    r.z_end = y[WM_WL_Z];
+    return r;
+}
+
+static void test_walkmech_leg(void)
+{
+    wm_walkmech_leg_t m = wm_walkmech_leg_default();
+    static wl_inputs_t inputs;
+    const wm_guard_fn *guards;
+    const int ng = wm_walkmech_leg_guards(&guards);
+    const wm_real h = TOL(WM_R(2e-5), WM_R(5e-5));
+    wl_stride_run r;
+    SECTION("WalkMECH leg: a 1.1 s stride without contact damping, books closed");
+    m.dev.ground_hc.lambda = WM_R(0.0); /* no contact damping (friction stays: it is booked) */
+    CHECK_EQ_INT(wm_walkmech_leg_check(&m), WM_OK);
+    CHECK_EQ_INT(ng, 9);
+    wl_inputs_init(&inputs);
+    r = wl_stride(&m, &inputs, h);
+    CHECK(r.ok);
+    CHECK(r.finite);
+    CHECK(r.contact_seen);
+    CHECK(r.events > 2);
+    CHECK(r.z_end > WM_R(0.6)); /* still standing */
+    /* the work of all forces less the booked releases equals the change of mechanical energy:
+       in double to RK4's truncation, which halving the step cuts by at least 3 (measured 4.3:
+       second order, the laws' kinks that no guard marks, the stops' velocity terms and the
+       friction's, cost RK4 its fourth across them); in float to the work integrals' rounding,
+       22,000 steps each adding to some 160 J, whose half ulp is 9.5e-6 J: 0.21 J at most */
+    if (sizeof(wm_real) == sizeof(double)) {
+        const wl_stride_run half = wl_stride(&m, &inputs, h / WM_R(2.0));
+        printf("     books at h %.0e: %.3g J, at h / 2: %.3g J\n", (double)h, r.book_error, half.book_error);
+        CHECK(fabs(r.book_error) < 1e-4);
+        CHECK(fabs(half.book_error) < fabs(r.book_error) / 3.0);
+    } else {
+        CHECK(fabs(r.book_error) < 22000 * 160.0 * pow(2.0, -24.0));
+    }
 }
 
 /* a user knee of constant torque (ctx: the torque) */
@@ -1026,10 +1061,11 @@ static void test_walkmech_leg_params(void)
     static wl_inputs_t inputs;
     int i, j, distinct = 1, round = 1;
     SECTION("WalkMECH leg: parameters by name, C2's rest length, the sound leg's regulator");
-    /* C2 from (-0.05, -0.34) on the thigh to the slider at -0.05 on the rail 0.44 + 0.42 + 0.03
-       below the hip: 0.55 m straight down */
-    CHECK_NEAR(wm_walkmech_leg_c2_rest_length(&m), 0.55, TOL(1e-15, 1e-6));
-    CHECK_NEAR(m.c2_rest, 0.55, TOL(1e-15, 1e-6));
+    /* C2 from (-0.0622, -0.3333) on the thigh to the slider at -0.05 on the rail 0.44 + 0.42 +
+       0.0243 below the hip: dx 0.0122, dz 0.5510, sqrt(0.0122^2 + 0.5510^2) = 0.5511350 m; the
+       default's rest length adds its 1.18 mm of compression at rest */
+    CHECK_NEAR(wm_walkmech_leg_c2_rest_length(&m), sqrt(0.0122 * 0.0122 + 0.551 * 0.551), TOL(1e-12, 1e-6));
+    CHECK_NEAR(m.c2_rest, sqrt(0.0122 * 0.0122 + 0.551 * 0.551) + 0.00118, TOL(1e-12, 1e-6));
     CHECK_NEAR(wm_walkmech_leg_c2_rest_length(NULL), 0.0, 0.0);
     for (i = 0; i < WM_WALKMECH_LEG_PARAMS; ++i) {
         for (j = 0; j < i; ++j) distinct &= strcmp(wm_walkmech_leg_param_name(i), wm_walkmech_leg_param_name(j)) != 0;
@@ -1044,8 +1080,8 @@ static void test_walkmech_leg_params(void)
     }
     CHECK(distinct);
     CHECK(round);
-    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 0), 0.0, 0.0); /* knee_alignment: the ankle under the knee */
-    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 2), 500.0, TOL(0.0, 1e-5)); /* knee_stop_k */
+    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 0), 0.039, TOL(1e-15, 1e-8)); /* knee_alignment: 3.9 cm */
+    CHECK_NEAR(wm_walkmech_leg_param_get(&m, 2), 2340.0, TOL(0.0, 1e-5)); /* knee_stop_k */
     CHECK_EQ_INT(strcmp(wm_walkmech_leg_param_name(WM_WALKMECH_LEG_PARAMS), "?"), 0);
     CHECK_EQ_INT(strcmp(wm_walkmech_leg_param_name(-1), "?"), 0);
     CHECK_NEAR(wm_walkmech_leg_param_get(&m, -1), 0.0, 0.0);

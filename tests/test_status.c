@@ -813,7 +813,8 @@ static void test_walkmech_leg_statuses(void)
         /* C2 with its two ends on one point: no direction, no force along it */
         wm_walkmech_leg_t k = wm_walkmech_leg_default();
         /* the same sums in the same order as the model's kinematics, with the hip at 0 */
-        k.c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.44) + WM_R(-0.42) + WM_R(-0.03));
+        k.leg.seg[1].distal.x = WM_R(0.0); /* no alignment: the slider under the knee */
+        k.c2_top = wm_vec2_make(WM_R(-0.05), WM_R(-0.44) + WM_R(-0.42) + k.rail_z);
         y[WM_WL_SLIDER] = WM_R(-0.05);
         y[WM_WL_Z] = WM_R(0.0);
         sim.model = &k;

@@ -641,13 +641,14 @@ static void test_walkmech_walker(void)
     CHECK_EQ_INT(wm_walker_check(&w), WM_OK);
     CHECK_EQ_INT(w.knee_kind, WM_WALKER_KNEE_WALKMECH);
     CHECK_NEAR(w.ankle_k[0] + w.ankle_c[0], 0.0, 0.0);
-    /* the leg's C2 top, (-0.05, -0.34) on a 0.44 m thigh, is 0.10 m above the knee; the
-       walker's residual thigh is Geyer's 0.5 m: (-0.05, -0.40). At rest (knee straight, foot
-       flat, the slider at the back groove, -0.05 m, on the rail 0.03 m under the ankle) the
-       bottom is at (-0.05, -0.5 - 0.5 - 0.03): C2 0.63 m long, the leg's zero extension */
-    CHECK_NEAR(w.walkmech.c2_top.x, -0.05, TOL(1e-15, 1e-6));
-    CHECK_NEAR(w.walkmech.c2_top.z, -0.40, TOL(1e-15, 1e-6));
-    CHECK_NEAR(w.walkmech.c2_rest, 0.63, TOL(1e-14, 1e-6));
+    /* the leg's C2 top, (-0.0622, -0.3333) on a 0.44 m thigh, is 0.1067 m above the knee; the
+       walker's residual thigh is Geyer's 0.5 m: (-0.0622, -0.3933). At rest (knee straight,
+       foot flat, the slider at the back groove, -0.05 m, on the rail 0.0243 m under the ankle)
+       the bottom is at (-0.05, -0.5 - 0.5 - 0.0243): C2 sqrt(0.0122^2 + 0.6310^2) long, and its
+       rest length 1.18 mm more (the leg's compression at rest) */
+    CHECK_NEAR(w.walkmech.c2_top.x, -0.0622, TOL(1e-15, 1e-6));
+    CHECK_NEAR(w.walkmech.c2_top.z, -0.3933, TOL(1e-15, 1e-6));
+    CHECK_NEAR(w.walkmech.c2_rest, sqrt(0.0122 * 0.0122 + 0.631 * 0.631) + 0.00118, TOL(1e-12, 1e-6));
     CHECK_NEAR(w.body.shank[0].mass, 1.5, TOL(0.0, 1e-6)); /* the device's */
     /* the checks */
     v = w;
