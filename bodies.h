@@ -15,10 +15,13 @@
        generators, soft joint limits, any knee on the right leg, foot contact that sticks,
        external loads;
      - the sagittal WalkMECH leg (Unal et al.): the walkmech.h elements on the floating-hip
-       chain, with its guards, energy books and assembled Jacobian;
+       chain as the paper describes the device (the stance knee straight in hyperextension, CL
+       engaged by the device's own state), with its guards, energy books, assembled Jacobian,
+       parameters by name and the sound leg as an optional regulator of the hip;
      - Geyer & Herr 2010's muscle-reflex walker on the biped (seven muscles a leg, the reflex
-       laws at 1 kHz), Timmers's transfemoral amputee with the 3R60, his CMG in the prosthetic
-       shank with its trip detector, an obstacle, a run with gait events and Timmers eq 3's cost.
+       laws at 1 kHz), Timmers's transfemoral amputee with the 3R60 or with WalkMECH, his CMG
+       in the prosthetic shank with its trip detector, an obstacle, a run with gait events and
+       Timmers eq 3's cost.
 
    CONVENTIONS
      Those of walkmech.h and prosthesis.h: x forward, z up, angles counter-clockwise; the biped's
@@ -32,9 +35,11 @@
      2. The seven-segment biped          wm_biped_* (floating HAT, two legs, PD generators,
                                          soft limits, any knee, foot contact that sticks,
                                          external loads)
-     3. The WalkMECH leg                 wm_walkmech_leg_*
+     3. The WalkMECH leg                 wm_walkmech_leg_* (its parameters by name, the sound
+                                         leg's regulator)
      4. The muscle-reflex walker         wm_walker_* (Geyer & Herr 2010; Timmers's amputee,
-                                         3R60 and CMG)
+                                         3R60 and CMG; WalkMECH on the amputee,
+                                         wm_walker_use_walkmech)
 
    EXAMPLE
      static wm_walker_t w;                     // large: keep it off a small stack

@@ -9,7 +9,12 @@
    Prints a line per simulated second, then the gait beside Timmers's healthy model M_H at
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
-   Usage: reflex_walker [out.csv] [--amputee | --cmg] [--published | --published-table1]
+   --amputee: Timmers's transfemoral amputee with the 3R60 (data/amputee_params.txt); --cmg: with
+   his CMG (data/amputee_cmg_params.txt); --walkmech: the amputee with WalkMECH in place of the
+   3R60 (wm_walker_use_walkmech of the WalkMECH leg's device; data/amputee_walkmech_params.txt),
+   which adds the push-off share from storage beside Unal et al.'s 76 %.
+
+   Usage: reflex_walker [out.csv] [--amputee | --cmg | --walkmech] [--published | --published-table1]
                         [--params FILE] [--duration S] [--terrain K]
                         (K: 0 flat, 1-3 Timmers's rough terrains; --published: Geyer & Herr
                         2010's model and gains as Geyer's files have them, --published-table1 the
@@ -25,7 +30,7 @@
                         |dH|, ground forces); --trip-scan: 6 strides x 4 phases, recoveries;
                         --y-right: the shank's y axis to the right (tau_AP's other sense)
           reflex_walker --list [--published]          the parameters, "name value" a line
-          reflex_walker --cost S [--amputee] [--by-distance] [--terrains N] [--params FILE]
+          reflex_walker --cost S [--amputee | --walkmech] [--by-distance] [--terrains N] [--params FILE]
                         the optimiser's server:
                         reads parameter vectors (WM_WALKER_PARAMS numbers a line, on stdin),
                         answers each with the cost of an S-second run (Timmers eq 3, or its
@@ -694,6 +699,8 @@ int main(int argc, char **argv)
                result.walkmech_pushoff_g > 0 ? 100.0 * (double)(result.walkmech_from_storage / result.walkmech_pushoff_g) : 0.0,
                result.walkmech_pushoffs);
         printf("walkmech_pushoff_work_J = %.2f J (the prosthetic ankle's, a push-off)\n", (double)result.walkmech_pushoff_g);
+        printf("walkmech_from_storage_J = %.2f J (what C2, C3 and CL gave back while CL was engaged, a push-off)\n",
+               (double)result.walkmech_from_storage);
         printf("walkmech_cl_lost_J = %.3f J (CL's energy at its release, a push-off)\n", (double)result.walkmech_cl_lost);
         printf("stance_knee_flexion_max_deg = %.2f deg (the prosthetic knee, touchdown to heel-off)\n",
                (double)(result.walkmech_stance_knee_max / WM_DEG));

@@ -450,6 +450,11 @@ if want reproducible; then
     STANCE=3.47 walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
     STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
     STANCE=1.447 STRIDE=1.599 GRF_TOL=0.05 BANDS=1 walker_gait data/walker_params.txt "" 1.088 2.38 5.85 8.99 66.8 9.85 20.1 4.49
+    # WalkMECH on the amputee (README "WalkMECH against the paper"; measured 2026-12-25)
+    STANCE=4.412 STRIDE=8.28 GRF_TOL=0.1 walker_gait data/amputee_walkmech_params.txt --walkmech 1.1447 8.28 10.34 11.65 67.25
+    example_numbers reflex_walker_walkmech "./build/examples/reflex_walker --walkmech" \
+        walked_s=20.000 pushoff_from_storage_pct=102.4:0.5 walkmech_pushoff_work_J=11.00:0.1 walkmech_from_storage_J=11.26:0.1 \
+        walkmech_cl_lost_J=0.195:0.02 stance_knee_flexion_max_deg=31.53:0.5 cost_eq3=12.8481
 fi
 
 # The README's table of departures, one at a time on the published set: each row's walked time
@@ -612,10 +617,12 @@ if want examples; then
     printf 'slow_kp_0 1\nno_such_gain 3\n' >build/bad_gains.txt
     head -n 11 data/biped_gains.txt >build/partial_gains.txt
     printf 's0 0.01\ng_sol 1.2 extra\n' >build/bad_walker.txt
+    printf 'knee_alignment 0.03\nno_such_part 1\n' >build/bad_walkmech.txt
     for c in "test_platform build/examples/test_platform.csv build/bad_frames.csv|build/bad_frames.csv:3: field 2 is not a number" \
              "biped_swing build/examples/biped_swing.csv build/bad_gains.txt|build/bad_gains.txt:2: unknown parameter 'no_such_gain'" \
              "biped_swing build/examples/biped_swing.csv build/partial_gains.txt|build/partial_gains.txt: 10 parameter lines, 98 needed" \
-             "reflex_walker --duration 0.1 --params build/bad_walker.txt|build/bad_walker.txt:2:"; do
+             "reflex_walker --duration 0.1 --params build/bad_walker.txt|build/bad_walker.txt:2:" \
+             "walkmech_stride --strides 0 --params build/bad_walkmech.txt|build/bad_walkmech.txt:2: 'no_such_part' is not a parameter of the WalkMECH leg"; do
         args=${c%%|*}
         want=${c#*|}
         timeout 120 ./build/examples/$args >build/cli.out 2>&1
