@@ -815,6 +815,26 @@ static void test_walkmech_jacobian(void)
             CHECK_NEAR((double)(P0[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] -
                                 Pj[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z]), 5000.0 * share, 1e-6);
             m.sound_kz = WM_R(5000.0);
+            { /* the hip a metre above its path: the leg cannot pull, its vertical force is 0 and
+                 so are its partials in z and z' (its forward one stays) */
+                wm_real yh[WM_WL_N], Ph[WM_WL_N * WM_WL_N], Ph0[WM_WL_N * WM_WL_N];
+                wm_wl_kin_ kh;
+                for (i = 0; i < WM_WL_N; ++i) yh[i] = y[i];
+                yh[WM_WL_Z] += WM_R(1.0);
+                wm_wl_kinematics_(&m, yh, &kh);
+                wm_wl_force_partials_(&sim, &kh, WM_R(0.2), yh, Ph);
+                m.sound_kz = m.sound_cz = m.sound_cx = WM_R(0.0);
+                wm_wl_force_partials_(&sim, &kh, WM_R(0.2), yh, Ph0);
+                m.sound_cx = WM_R(300.0);
+                CHECK_NEAR((double)(Ph[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] -
+                                    Ph0[WM_WL_PK_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z]), 0.0, 1e-9);
+                CHECK_NEAR((double)(Ph[WM_WL_PC_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z] -
+                                    Ph0[WM_WL_PC_ + WM_WL_Q_Z * WM_WL_NQ + WM_WL_Q_Z]), 0.0, 1e-9);
+                CHECK_NEAR((double)(Ph[WM_WL_PC_ + WM_WL_Q_X * WM_WL_NQ + WM_WL_Q_X] -
+                                    Ph0[WM_WL_PC_ + WM_WL_Q_X * WM_WL_NQ + WM_WL_Q_X]), -300.0 * share, 1e-6);
+                m.sound_kz = WM_R(5000.0);
+                m.sound_cz = WM_R(800.0);
+            }
         }
         CHECK(worst < 1e-5 * scale);
         CHECK(pworst < 1e-5 * pscale);

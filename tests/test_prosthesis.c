@@ -1102,6 +1102,31 @@ static void test_walkmech_leg_params(void)
     CHECK_EQ_INT(wm_walkmech_leg_param_set_named(&c, "c3_k", WM_R(2e5)), 1);
     CHECK_NEAR(c.dev.c3_k, 2e5, TOL(0.0, 1e-5));
 
+    /* the linkage by the stride clock (the option): engaged inside its window at 50 % of the
+       stride, whatever the contacts, with its references latched; released outside */
+    {
+        wm_walkmech_leg_t mc = m;
+        wm_walkmech_sim sc;
+        wm_real yc[WM_WL_N];
+        memset(&sc, 0, sizeof sc);
+        mc.dev.cl_by_clock = 1;
+        sc.model = &mc;
+        wl_inputs_init(&inputs);
+        sc.input = wl_inputs;
+        sc.input_ctx = &inputs;
+        sc.mode = wm_walkmech_leg_mode_init();
+        for (i = 0; i < WM_WL_N; ++i) yc[i] = WM_R(0.0);
+        yc[WM_WL_Z] = WM_R(2.0); /* in the air */
+        yc[WM_WL_THIGH] = WM_R(0.2);
+        (void)wm_walkmech_leg_update_mode(&sc, WM_R(0.55), yc);
+        CHECK_EQ_INT(sc.mode.cl.engaged, 1);
+        CHECK_NEAR(sc.mode.cl.knee_ref, 0.2, TOL(1e-15, 1e-7));
+        (void)wm_walkmech_leg_update_mode(&sc, WM_R(0.8), yc);
+        CHECK_EQ_INT(sc.mode.cl.engaged, 0);
+        mc.dev.cl_by_clock = 0; /* the device's trigger: in the air it never engages */
+        (void)wm_walkmech_leg_update_mode(&sc, WM_R(0.55), yc);
+        CHECK_EQ_INT(sc.mode.cl.engaged, 0);
+    }
     /* the regulator, at 0.8 s (the sound leg at 23 % of its stride, in stance): the input's
        vertical force fz bears a share fz / weight; at a hip 2 cm
        under its reference, falling at 0.1 m/s and 0.2 m/s slower than it, the force adds

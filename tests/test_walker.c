@@ -696,6 +696,16 @@ static void test_walkmech_walker(void)
         CHECK(fabs(f) > 1.0); /* C2 is loaded there */
         CHECK_NEAR(dy[WM_WALKER_SLIDER], along / (double)w.walkmech.rail_damping, TOL(1e-9, 1e-3));
     }
+    /* the linkage's and the slider's latches are in the discrete state ROS2's Jacobian follows */
+    {
+        const unsigned long none = wm_walker_discrete_(&work_a, &o);
+        work_a.walkmech_mode.slider.back_inner = 1;
+        CHECK((wm_walker_discrete_(&work_a, &o) ^ none) == (1UL << 31));
+        work_a.walkmech_mode.slider.back_inner = 0;
+        work_a.walkmech_mode.cl.engaged = 1;
+        CHECK((wm_walker_discrete_(&work_a, &o) ^ none) == (1UL << 29));
+        work_a.walkmech_mode.cl.engaged = 0;
+    }
     /* without WalkMECH the slider is still */
     v = amputee();
     CHECK_EQ_INT(wm_walker_init(&v, y), WM_OK);
@@ -704,6 +714,37 @@ static void test_walkmech_walker(void)
     CHECK_EQ_INT(wm_walker_start_(&v, &work_a, &books, &res_a), WM_OK);
     CHECK_EQ_INT(wm_walker_eval_(&work_a, WM_R(0.0), y, dy, &o), WM_OK);
     CHECK_NEAR(dy[WM_WALKER_SLIDER], 0.0, 0.0);
+
+    /* the set-up's refusals: an amputee with the CMG (it rides on the 3R60's shank), a leg whose
+       shank does not hang down; the check's: WalkMECH on an able-bodied walker, or with the CMG */
+    v = amputee();
+    CHECK_EQ_INT(wm_walker_add_cmg(&v), WM_OK);
+    CHECK_EQ_INT(wm_walker_use_walkmech(&v, &leg), WM_EDOMAIN);
+    v = amputee();
+    leg.leg.seg[1].distal.z = WM_R(0.1);
+    CHECK_EQ_INT(wm_walker_use_walkmech(&v, &leg), WM_EDOMAIN);
+    leg = wm_walkmech_leg_default();
+    v = w;
+    v.amputee = 0;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v = w;
+    v.cmg.on = 1;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+
+    /* the shipped WalkMECH amputee (data/amputee_walkmech_params.txt) walks its first 4 s: its
+       push-offs' books (the ankle's work, what the elements gave back) are those of a push-off */
+    v = w;
+    if (walker_params_read("data/amputee_walkmech_params.txt", &v) > 0) {
+        CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(4.0), &work_a, &res_a, NULL, NULL), WM_OK);
+        CHECK(!res_a.fell);
+        CHECK(res_a.walkmech_pushoffs >= 1);
+        CHECK(res_a.walkmech_pushoff_g > WM_R(1.0) && res_a.walkmech_pushoff_g < WM_R(100.0));
+        CHECK(res_a.walkmech_from_storage > WM_R(0.0));
+        CHECK(res_a.walkmech_cl_lost >= WM_R(0.0));
+        CHECK(res_a.walkmech_stance_knee_max > WM_R(0.0) && res_a.walkmech_stance_knee_max < WM_R(1.5));
+    } else {
+        printf("     data/amputee_walkmech_params.txt not readable here: the walk runs on the host builds\n");
+    }
 
     /* a run of 2 s from Geyer's gains: it ends (it falls, a search finds gains that walk) with a
        finite state, the slider on its rail */
