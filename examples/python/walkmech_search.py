@@ -33,7 +33,6 @@ import tempfile
 import time
 
 import numpy as np
-from cmaes import CMA
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
@@ -129,6 +128,10 @@ def main():
         a.generations, a.pop, a.strides = 2, 4, 2
     if not os.path.exists(EXAMPLE):
         sys.exit("walkmech_search.py: %s is missing: run `make examples`" % EXAMPLE)
+    try:
+        from cmaes import CMA
+    except ImportError:
+        sys.exit("walkmech_search.py: needs cmaes (Debian's python3-cmaes: apt-get install python3-cmaes)")
     cmd = [EXAMPLE, "--list"] + (["--params", a.start] if a.start else [])
     start = read_params(subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, check=True).stdout)
     names = list(BOX)
