@@ -2048,6 +2048,13 @@ static inline void wm_walkmech_device_default_(wm_walkmech_t *dev, wm_vec2 *c2_t
     ankle_stop->c = WM_R(1.99);                /* search */
 }
 
+/* C2's length at rest (knee straight, foot flat, the slider in its back groove): from its top
+   on the thigh to the slider, the rail `below` the hip (thigh, shank and the rail's depth). */
+static inline wm_real wm_c2_rest_rule_(wm_vec2 c2_top, wm_real slider_back_inner, wm_real below)
+{
+    return wm_vec2_norm(wm_vec2_sub(c2_top, wm_vec2_make(slider_back_inner, below)));
+}
+
 WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
 {
     wm_walkmech_leg_t m;
@@ -2091,9 +2098,8 @@ WM_API wm_walkmech_leg_t wm_walkmech_leg_default(void)
 WM_API wm_real wm_walkmech_leg_c2_rest_length(const wm_walkmech_leg_t *m)
 {
     if (!m) return WM_R(0.0);
-    return wm_vec2_norm(wm_vec2_sub(
-        m->c2_top, wm_vec2_make(m->dev.slider_back_inner,
-                                m->leg.seg[0].distal.z + m->leg.seg[1].distal.z + m->rail_z)));
+    return wm_c2_rest_rule_(m->c2_top, m->dev.slider_back_inner,
+                            m->leg.seg[0].distal.z + m->leg.seg[1].distal.z + m->rail_z);
 }
 
 static inline int wm_same_name_(const char *a, const char *b)
@@ -3039,9 +3045,8 @@ WM_API wm_status wm_walker_default(wm_walker_t *w)
         wm_walkmech_device_default_(&d->dev, &d->c2_top, &c2_x_rest, &d->rail_z, &d->rail_damping, &d->rail_stop_k,
                                     &d->knee_stop, &d->ankle_stop);
         d->c2_top.z += w->body.thigh[0].distal.z + WM_R(0.44); /* the same height above the knee */
-        d->c2_rest = wm_vec2_norm(wm_vec2_sub(
-            d->c2_top, wm_vec2_make(d->dev.slider_back_inner,
-                                    w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z))) - c2_x_rest;
+        d->c2_rest = wm_c2_rest_rule_(d->c2_top, d->dev.slider_back_inner,
+                                      w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z) - c2_x_rest;
     }
     return WM_OK;
 }
@@ -3076,9 +3081,8 @@ WM_API wm_status wm_walker_use_walkmech(wm_walker_t *w, const wm_walkmech_leg_t 
        rest, on the walker's thigh and shank */
     d->c2_top = wm_vec2_add(wm_vec2_sub(leg->c2_top, leg->leg.seg[0].distal), w->body.thigh[0].distal);
     rest_leg = wm_walkmech_leg_c2_rest_length(leg);
-    rest_walker = wm_vec2_norm(wm_vec2_sub(
-        d->c2_top, wm_vec2_make(d->dev.slider_back_inner,
-                                w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z)));
+    rest_walker = wm_c2_rest_rule_(d->c2_top, d->dev.slider_back_inner,
+                                   w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z);
     d->c2_rest = leg->c2_rest - rest_leg + rest_walker;
     w->knee_kind = WM_WALKER_KNEE_WALKMECH;
     w->ankle_k[0] = w->ankle_c[0] = WM_R(0.0); /* C3 and the device's stop are the ankle's */
@@ -3957,19 +3961,19 @@ static inline wm_real wm_walker_walkmech_mode_(wm_walker_work *k, const wm_real 
 {
     const wm_walker_t *w = k->model;
     const wm_walker_walkmech_t *d = &w->walkmech;
-    wm_real phi[3], rate[3], x;
+    wm_real phi[3], rate[3], released, c2_x;
     wm_vec2 p, v, dir, rail, top, bottom, vt, vb;
     int heel_on, ball_on, engage;
     wm_walker_angles_(y, 0, phi, rate);
     heel_on = wm_biped_point_(&w->body, &k->eval, 0, 0, &p, &v) > WM_R(0.0);
     ball_on = wm_biped_point_(&w->body, &k->eval, 0, w->body.n_contacts - 1, &p, &v) > WM_R(0.0);
     engage = wm_walkmech_cl_trigger(&k->walkmech_mode.cl, heel_on, ball_on, phi[WM_JOINT_ANKLE]);
-    x = wm_walkmech_cl_set(&d->dev, &k->walkmech_mode.cl, engage, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE]);
+    released = wm_walkmech_cl_set(&d->dev, &k->walkmech_mode.cl, engage, phi[WM_JOINT_KNEE], phi[WM_JOINT_ANKLE]);
     k->walkmech_mode.slider = wm_walkmech_slider_logic(
         &d->dev, phi[WM_JOINT_ANKLE],
-        wm_walker_c2_(w, k->eval.kin, y[WM_WALKER_SLIDER], &p.x, &dir, &rail, &top, &bottom, &vt, &vb).f > WM_R(0.0),
+        wm_walker_c2_(w, k->eval.kin, y[WM_WALKER_SLIDER], &c2_x, &dir, &rail, &top, &bottom, &vt, &vb).f > WM_R(0.0),
         y[WM_WALKER_SLIDER]);
-    return x;
+    return released;
 }
 
 /* The gait events and stance metrics of one control sample (wm_walker_run): a contact change

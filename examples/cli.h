@@ -8,6 +8,7 @@
 #ifndef WM_EXAMPLES_CLI_H
 #define WM_EXAMPLES_CLI_H
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,26 @@ static inline const char *cli_output_arg(int argc, char **argv, const char *usag
     const char *pos[1];
     cli_args(argc, argv, usage, 1, pos);
     return pos[0];
+}
+
+/* The number after option argv[i] (a finite number), or exit 2 with the usage when it is
+   missing or not one. */
+static inline double cli_number_arg(int argc, char **argv, int i, const char *usage)
+{
+    const char *prog = argc > 0 && argv[0] ? strrchr(argv[0], '/') : NULL;
+    char *end;
+    double v;
+    prog = prog ? prog + 1 : argc > 0 && argv[0] ? argv[0] : "example";
+    if (i + 1 >= argc) {
+        fprintf(stderr, "%s: %s needs a number\n%s", prog, argv[i], usage);
+        exit(2);
+    }
+    v = strtod(argv[i + 1], &end);
+    if (end == argv[i + 1] || *end || !isfinite(v)) {
+        fprintf(stderr, "%s: %s takes a number, not '%s'\n%s", prog, argv[i], argv[i + 1], usage);
+        exit(2);
+    }
+    return v;
 }
 
 /* fopen(path, "w"), or exit 1 with a message naming the file; NULL path gives NULL. */

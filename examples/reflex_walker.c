@@ -512,24 +512,6 @@ static const char usage[] =
     "       reflex_walker --cost S [--amputee | --walkmech] [--by-distance] [--terrains N] [--params FILE]\n"
     "(the header of examples/reflex_walker.c says what each does)\n";
 
-/* The number after option argv[i]: exits with the usage (status 2) when it is missing or not
-   a whole finite number. */
-static double number_arg(int argc, char **argv, int i)
-{
-    char *end;
-    double v;
-    if (i + 1 >= argc) {
-        fprintf(stderr, "reflex_walker: %s needs a number\n%s", argv[i], usage);
-        exit(2);
-    }
-    v = strtod(argv[i + 1], &end);
-    if (end == argv[i + 1] || *end || !isfinite(v)) {
-        fprintf(stderr, "reflex_walker: %s takes a number, not '%s'\n%s", argv[i], argv[i + 1], usage);
-        exit(2);
-    }
-    return v;
-}
-
 int main(int argc, char **argv)
 {
     static wm_walker_t w;
@@ -554,16 +536,16 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--amputee")) amputee = 1;
         else if (!strcmp(argv[i], "--cmg")) amputee = cmg = 1;
         else if (!strcmp(argv[i], "--walkmech")) amputee = walkmech = 1;
-        else if (!strcmp(argv[i], "--trip")) t_trip = number_arg(argc, argv, i++);
-        else if (!strcmp(argv[i], "--trip-phase")) trip_phase = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--trip")) t_trip = cli_number_arg(argc, argv, i++, usage);
+        else if (!strcmp(argv[i], "--trip-phase")) trip_phase = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-scan")) trip_scan = 1;
-        else if (!strcmp(argv[i], "--trip-threshold")) trip_threshold = number_arg(argc, argv, i++);
-        else if (!strcmp(argv[i], "--trip-clear")) trip_clear = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--trip-threshold")) trip_threshold = cli_number_arg(argc, argv, i++, usage);
+        else if (!strcmp(argv[i], "--trip-clear")) trip_clear = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--y-right")) y_right = 1;
-        else if (!strcmp(argv[i], "--terrains")) n_terrains = (int)number_arg(argc, argv, i++);
-        else if (!strcmp(argv[i], "--terrain")) terrain_k = (int)number_arg(argc, argv, i++);
-        else if (!strcmp(argv[i], "--duration")) duration = number_arg(argc, argv, i++);
-        else if (!strcmp(argv[i], "--cost")) cost_duration = number_arg(argc, argv, i++);
+        else if (!strcmp(argv[i], "--terrains")) n_terrains = (int)cli_number_arg(argc, argv, i++, usage);
+        else if (!strcmp(argv[i], "--terrain")) terrain_k = (int)cli_number_arg(argc, argv, i++, usage);
+        else if (!strcmp(argv[i], "--duration")) duration = cli_number_arg(argc, argv, i++, usage);
+        else if (!strcmp(argv[i], "--cost")) cost_duration = cli_number_arg(argc, argv, i++, usage);
         else if (argv[i][0] == '-' || csv_path) { /* an unknown option, or a second file name */
             fprintf(stderr, "reflex_walker: %s '%s'\n%s", argv[i][0] == '-' ? "unknown option" : "unexpected argument",
                     argv[i], usage);

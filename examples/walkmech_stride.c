@@ -487,23 +487,6 @@ static const char usage[] =
 #define WALK_SOUND_CZ 227.7  /* N s/m */
 #define WALK_SOUND_CX 150.0   /* N s/m */
 
-/* The number after option argv[i], or exit 2 with the usage. */
-static double number_arg(int argc, char **argv, int i)
-{
-    char *end;
-    double v;
-    if (i + 1 >= argc) {
-        fprintf(stderr, "walkmech_stride: %s needs a number\n%s", argv[i], usage);
-        exit(2);
-    }
-    v = strtod(argv[i + 1], &end);
-    if (end == argv[i + 1] || *end || !isfinite(v)) {
-        fprintf(stderr, "walkmech_stride: %s takes a number, not '%s'\n%s", argv[i], argv[i + 1], usage);
-        exit(2);
-    }
-    return v;
-}
-
 /* Winter's energy flow of Unal Fig 2 (J for a 75 kg body): his knee and ankle powers (W/kg)
    over his phases, stance 0-40 % (heel-off about 40 %), push-off 40-62 % (toe-off at 62 %),
    swing 62-100 % (our reading of Fig 2's instants). */
@@ -668,7 +651,7 @@ int main(int argc, char **argv)
             printf("%s", usage);
             return 0;
         } else if (!strcmp(argv[i], "--strides")) {
-            const double v = number_arg(argc, argv, i++);
+            const double v = cli_number_arg(argc, argv, i++, usage);
             if (!(v >= 0.0 && v <= MAX_STRIDES - 1 && v == floor(v))) {
                 fprintf(stderr, "walkmech_stride: --strides takes a whole number in 0..%d\n%s", MAX_STRIDES - 1, usage);
                 return 2;
