@@ -123,7 +123,10 @@ static void fuzz_knee_interface(fz_t *f)
             wm_real r2 = WM_R(0.0);
             const wm_real ta = wm_knee_torque_affine(&k, &s, kap, kd, acc0, per, &r2);
             if (fz_finite(acc0 / per)) FZ_MUST(ta == wm_knee_torque(&k, &s, kap, kd, acc0 / per).f || ta != ta);
-            FZ_FINITE_IF_PHYSICAL(f, ta);
+            /* per_torque 0 (a massless knee; fz_pos gives 0 unflagged) is documented to give a
+               non-finite rest torque; only a positive one promises a finite torque */
+            if (per == 0) FZ_MUST(!fz_finite(r2));
+            else if (fz_finite(acc0 / per)) FZ_FINITE_IF_PHYSICAL(f, ta);
         }
         wm_knee_update(&k, &s, kap, kd, rest);
         FZ_MUST(s.stiction.mode == WM_SLIP || s.stiction.mode == WM_STICK);
