@@ -77,7 +77,8 @@ class ScaledCost(object):
         self.p0, self.scale = p0, scale
         self.walker = optimize.WalkerCost(a.options, amputee=a.amputee, cmg=a.cmg, duration=duration,
                                           by_distance=a.by_distance, terrains=terrains,
-                                          quality=a.quality, walkmech=a.walkmech)
+                                          quality=a.quality, walkmech=a.walkmech,
+                                          device=a.device, speed=a.speed)
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
@@ -106,6 +107,12 @@ def main():
                     help="the mean cost over Timmers's first N terrains (flat, then rough)")
     ap.add_argument("--by-distance", action="store_true",
                     help="the search's cost measures the run not walked by distance")
+    ap.add_argument("--device", type=float, default=0.0,
+                    help="with --walkmech: weight of the device's term (walkmech.optimize.device_penalty: "
+                         "the stance knee over 2 deg) in the search's cost")
+    ap.add_argument("--speed", type=float, default=0.0,
+                    help="weight of the term for the speed short of the walker's v_ref "
+                         "(walkmech.optimize.speed_penalty) in the search's cost")
     ap.add_argument("--quality", type=float, default=0.0,
                     help="weight of the gait-quality term (walkmech.optimize.gait_penalty) in the "
                          "search's cost (0: Timmers eq 3 alone)")
@@ -126,6 +133,8 @@ def main():
         ap.error("--terrains takes 1..4")
     if a.walkmech and a.cmg:
         ap.error("--walkmech and --cmg exclude each other (the CMG rides on the 3R60 amputee)")
+    if a.device and not a.walkmech:
+        ap.error("--device weighs the WalkMECH device's goal: it needs --walkmech")
     a.amputee = a.amputee or a.cmg or a.walkmech
     kind = "amputee_cmg" if a.cmg else "amputee_walkmech" if a.walkmech else "amputee" if a.amputee else "walker"
     if a.quick:
@@ -162,7 +171,7 @@ def main():
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
     # the record: a 20 s run on flat ground (what reflex_walker runs), eq 3 as printed
-    flat = argparse.Namespace(**dict(vars(a), by_distance=False, quality=0.0))
+    flat = argparse.Namespace(**dict(vars(a), by_distance=False, quality=0.0, device=0.0, speed=0.0))
     last = ScaledCost(p0, scale, 20.0, flat)
     final = last.walker.answer(last.params(x))
     p = p0 + x * scale
@@ -171,7 +180,9 @@ def main():
               "stages %s, sigma %.3g) on %s from %s;\n"
               "read by examples/reflex_walker.c. %d evaluations in %.0f s; a 20 s run: cost "
               "%.6g, walked %.2f s" % (" ".join(flags + (["--by-distance"] if a.by_distance else []) +
-                                                 (["--quality", "%g" % a.quality] if a.quality > 0 else [])) + " ",
+                                                 (["--quality", "%g" % a.quality] if a.quality > 0 else []) +
+                                                 (["--device", "%g" % a.device] if a.device > 0 else []) +
+                                                 (["--speed", "%g" % a.speed] if a.speed > 0 else [])) + " ",
                                        "--free " if a.free else "",
                                        a.seed, a.stages, a.sigma, datetime.date.today(),
                                        os.path.relpath(a.start, ROOT) if a.start else "Geyer's published set",

@@ -274,19 +274,26 @@ class WalkerCost(object):
       real:        "double" or "float"
       quality:     the weight of the gait-quality term added to eq 3 (0: eq 3 alone): see
                    gait_penalty
+      device:      the weight of the WalkMECH device's term (device_penalty; walkmech only)
+      speed:       the weight of the term for the speed short of the walker's v_ref
+                   (speed_penalty)
     A vector is wm_walker_params_count numbers (wm_walker_params_set's order). Picklable: each
     process loads the library and builds its walker on first use."""
 
     def __init__(self, base=None, amputee=False, cmg=False, duration=20.0, by_distance=False,
-                 terrains=1, real="double", quality=0.0, walkmech=False):
+                 terrains=1, real="double", quality=0.0, walkmech=False, device=0.0,
+                 speed=0.0):
         if not 1 <= terrains <= 4:
             raise ValueError("terrains takes 1..4")
         if walkmech and cmg:
             raise ValueError("the CMG rides on the 3R60 amputee: walkmech and cmg exclude each other")
+        if device and not walkmech:
+            raise ValueError("the device term is the WalkMECH leg's: device needs walkmech")
         self.spec = {"base": list(base or []), "amputee": bool(amputee or cmg or walkmech), "cmg": bool(cmg),
                      "walkmech": bool(walkmech),
                      "duration": float(duration), "by_distance": bool(by_distance),
-                     "terrains": int(terrains), "real": real, "quality": float(quality)}
+                     "terrains": int(terrains), "real": real, "quality": float(quality),
+                     "device": float(device), "speed": float(speed)}
         self._built = None
 
     def __getstate__(self):
@@ -364,6 +371,10 @@ class WalkerCost(object):
             cost += wm.wm_walker_cost(ct.byref(w), ct.byref(res), s["duration"], int(s["by_distance"])) / s["terrains"]
             if s.get("quality", 0.0) > 0.0:
                 cost += s["quality"] * gait_penalty(res) / s["terrains"]
+            if s.get("device", 0.0) > 0.0:
+                cost += s["device"] * device_penalty(res) / s["terrains"]
+            if s.get("speed", 0.0) > 0.0:
+                cost += s["speed"] * speed_penalty(res, base.v_ref) / s["terrains"]
             walked, dist = min(walked, res.t_end), min(dist, res.distance)
         return [cost, walked, dist]
 
@@ -394,6 +405,24 @@ def gait_penalty(res):
     p += (pos(res.stance_peak_force_mean - 1.5) / 0.5) ** 2
     return (p + (pos(lean - 10.0) / 5.0) ** 2 + (pos(-lean) / 5.0) ** 2 + (pos(10.0 - toe) / 5.0) ** 2
             + (pos(knee - 75.0) / 10.0) ** 2 + (pos(50.0 - knee) / 10.0) ** 2)
+
+
+def device_penalty(res):
+    """The WalkMECH device's own goal on a walker run (Unal et al.: the stance knee straight in
+    hyperextension; the issue's 2 deg), our choice of scale: ((largest prosthetic knee flexion
+    from touchdown to heel-off - 2 deg)+ / 5 deg)^2; 0 within the goal. A run without a measured
+    stance (no push-off) gets 100, the knee's 52 deg excess."""
+    deg = 180.0 / math.pi
+    if res.walkmech_pushoffs == 0:
+        return 100.0
+    return (max(res.walkmech_stance_knee_max * deg - 2.0, 0.0) / 5.0) ** 2
+
+
+def speed_penalty(res, v_ref):
+    """How far a walker run falls short of the speed v_ref (m/s), our choice of scale for the
+    searches that must reach it (eq 3's beta |v - v_ref| trades speed against the cost of
+    transport): ((v_ref - speed)+ / 0.01 m/s)^2; 0 at or above v_ref."""
+    return (max(v_ref - res.speed, 0.0) / 0.01) ** 2
 
 
 class ProgramCost(object):

@@ -190,4 +190,32 @@ check(optimize.gait_penalty(r) == 3.0, "gait_penalty of a run with no measured s
 r.peak_force_bw = 2.0
 check(abs(optimize.gait_penalty(r) - 4.0) < 1e-12, "and its whole-run GRF term: (0.5 / 0.5)^2 + 3")
 
+# the WalkMECH device's term by hand: a stance knee of 12 deg is 10 over the 2 deg goal,
+# (10 / 5)^2 = 4; 1.5 deg is within it, 0; no push-off measured: 100
+r.walkmech_pushoffs, r.walkmech_stance_knee_max = 3, 12 * deg
+check(abs(optimize.device_penalty(r) - 4.0) < 1e-12, "device_penalty by hand: %r" % optimize.device_penalty(r))
+r.walkmech_stance_knee_max = 1.5 * deg
+check(optimize.device_penalty(r) == 0.0, "device_penalty within 2 deg")
+r.walkmech_pushoffs = 0
+check(optimize.device_penalty(r) == 100.0, "device_penalty of a run without a push-off")
+# the speed term by hand: 1.17 m/s against 1.2 is 0.03 short, (0.03 / 0.01)^2 = 9; above, 0
+r.speed = 1.17
+check(abs(optimize.speed_penalty(r, 1.2) - 9.0) < 1e-9, "speed_penalty by hand: %r" % optimize.speed_penalty(r, 1.2))
+r.speed = 1.25
+check(optimize.speed_penalty(r, 1.2) == 0.0, "speed_penalty at or above v_ref")
+try:
+    optimize.WalkerCost(None, device=1.0)
+    check(False, "the device term without walkmech is refused")
+except ValueError:
+    check(True, "the device term without walkmech is refused")
+# both terms added to eq 3 in WalkerCost: the same run's cost with them is eq 3 plus each weight
+# times its term of that run's result
+c0 = optimize.WalkerCost(None, walkmech=True, duration=1.0)
+c1 = optimize.WalkerCost(None, walkmech=True, duration=1.0, device=0.5, speed=0.25)
+x0 = c0.start()
+j0, j1 = c0(x0), c1(x0)
+res = c1._built[4]
+want = j0 + 0.5 * optimize.device_penalty(res) + 0.25 * optimize.speed_penalty(res, c1._built[1].v_ref)
+check(abs(j1 - want) <= 1e-12 * abs(want) and j1 > j0, "WalkerCost adds the device and speed terms: %r %r" % (j1, want))
+
 done()
