@@ -103,8 +103,10 @@ fi
 if want fuzz; then
     if have "${CLANG:-clang}"; then
         # a fixed seed and run count, no time limit and a hang limit of 600 s (the slowest input
-        # takes about 6 s under ASan): the same inputs and the same verdict on every machine at
-        # any load (make fuzz explores freely, by time)
+        # takes about 6 s under ASan): the verdict does not depend on the load (make fuzz
+        # explores freely, by time). Not quite the same inputs on every machine: libFuzzer reads
+        # the seed corpus in the file system's order, and CI's run found an input that ours did
+        # not (a harness's wrong promise, since mended): a finding here is real either way
         runs=${WM_FUZZ_RUNS:-30000}
         $MAKE -s fuzz FUZZ_SECONDS=0 FUZZ_TIMEOUT=600 FUZZ_FLAGS="-seed=1 -runs=$runs" \
             >build/fuzz.log 2>&1
