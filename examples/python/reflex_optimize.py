@@ -16,10 +16,13 @@ per kind), so sigma0 is a relative step. Stages of growing run length (a curricu
 20 s) start each from the last stage's best.
 
 Usage: python3 examples/python/reflex_optimize.py [--pool N] [--seed K] [--quick] [--free]
-           [--by-distance] [--amputee | --cmg] [--terrains N] [--start FILE] [--sigma S]
-           [--stages 5:80,10:40,20:30] [--option NAME=VALUE ...] [--out FILE]
+           [--by-distance] [--amputee | --cmg | --walkmech] [--terrains N] [--start FILE]
+           [--sigma S] [--stages 5:80,10:40,20:30] [--option NAME=VALUE ...] [--out FILE]
+           [--quality W] [--device W] [--speed W] [--float]
+  (the cost: Timmers eq 3 plus each weighted term: walkmech.optimize.gait_penalty,
+  device_penalty (with --walkmech), speed_penalty; --float: the mean of the double and float runs)
   (needs build/libwalkmech.so: `make shared`; writes the best parameters with a header saying
-  how they were found to FILE, by default build/<walker|amputee|amputee_cmg>_params.txt (the
+  how they were found to FILE, by default build/<walker|amputee|amputee_cmg|amputee_walkmech>_params.txt (the
   shipped files under data/ are replaced only when --out names one), and
   <out>_convergence.csv; --quick: two short generations, for make test)
 Ends with summary lines `name = value unit`.
@@ -75,16 +78,23 @@ class ScaledCost(object):
 
     def __init__(self, p0, scale, duration, a, terrains=1):
         self.p0, self.scale = p0, scale
-        self.walker = optimize.WalkerCost(a.options, amputee=a.amputee, cmg=a.cmg, duration=duration,
-                                          by_distance=a.by_distance, terrains=terrains,
-                                          quality=a.quality, walkmech=a.walkmech,
-                                          device=a.device, speed=a.speed)
+        make = lambda real: optimize.WalkerCost(a.options, amputee=a.amputee, cmg=a.cmg, duration=duration,
+                                                by_distance=a.by_distance, terrains=terrains,
+                                                quality=a.quality, walkmech=a.walkmech,
+                                                device=a.device, speed=a.speed, real=real)
+        self.walker = make("double")
+        # --float: the mean with the float library's run of the same set (a gait that walks in
+        # both precisions is not on the edge of its basin)
+        self.walker_float = make("float") if getattr(a, "float", False) else None
 
     def params(self, x):
         return self.p0 + np.asarray(x) * self.scale
 
     def __call__(self, x):
-        return self.walker(self.params(x))
+        p = self.params(x)
+        if self.walker_float is None:
+            return self.walker(p)
+        return 0.5 * (self.walker(p) + self.walker_float(p))
 
 
 def main():
@@ -103,6 +113,9 @@ def main():
     ap.add_argument("--walkmech", action="store_true",
                     help="the amputee with the WalkMECH device in place of the 3R60 (wm_walker_use_walkmech)")
     ap.add_argument("--free", action="store_true", help="no box on the parameters")
+    ap.add_argument("--float", action="store_true",
+                    help="the search's cost the mean of the run in double and in float "
+                         "(needs build/libwalkmech_float.so: make shared)")
     ap.add_argument("--terrains", type=int, default=1,
                     help="the mean cost over Timmers's first N terrains (flat, then rough)")
     ap.add_argument("--by-distance", action="store_true",
@@ -171,7 +184,7 @@ def main():
         history += [(duration,) + h for h in r.history]
     wall = time.perf_counter() - t0
     # the record: a 20 s run on flat ground (what reflex_walker runs), eq 3 as printed
-    flat = argparse.Namespace(**dict(vars(a), by_distance=False, quality=0.0, device=0.0, speed=0.0))
+    flat = argparse.Namespace(**dict(vars(a), by_distance=False, quality=0.0, device=0.0, speed=0.0, float=False))
     last = ScaledCost(p0, scale, 20.0, flat)
     final = last.walker.answer(last.params(x))
     p = p0 + x * scale
@@ -182,7 +195,8 @@ def main():
               "%.6g, walked %.2f s" % (" ".join(flags + (["--by-distance"] if a.by_distance else []) +
                                                  (["--quality", "%g" % a.quality] if a.quality > 0 else []) +
                                                  (["--device", "%g" % a.device] if a.device > 0 else []) +
-                                                 (["--speed", "%g" % a.speed] if a.speed > 0 else [])) + " ",
+                                                 (["--speed", "%g" % a.speed] if a.speed > 0 else []) +
+                                                 (["--float"] if a.float else [])) + " ",
                                        "--free " if a.free else "",
                                        a.seed, a.stages, a.sigma, datetime.date.today(),
                                        os.path.relpath(a.start, ROOT) if a.start else "Geyer's published set",

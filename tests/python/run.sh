@@ -128,6 +128,13 @@ if $py -c 'import cmaes, numpy' 2>/dev/null; then
     $py examples/python/reflex_optimize.py --quick --pool 1 --by-distance >$b/reflex_quick2.log 2>&1 &&
         grep -v "^#" build/walker_params_quick.txt | cmp -s - $b/walker_params_quick.1
     res "reflex walker optimisation: the same seed gives the same parameters (pool and serial)" $?
+    # the WalkMECH amputee's terms and the two-precision mean: a one-generation search of 1 s
+    # runs that names them in its file's header (their values: tests/python/test_optimize.py)
+    $py examples/python/reflex_optimize.py --walkmech --stages 1:1 --pool 1 --device 0.1 --speed 1 --float \
+        --out build/amputee_walkmech_params_quick.txt >$b/reflex_walkmech_quick.log 2>&1 &&
+        grep -q -- '--walkmech --device 0.1 --speed 1 --float' build/amputee_walkmech_params_quick.txt &&
+        grep -q '^walked_20s_run_s = ' $b/reflex_walkmech_quick.log
+    res "reflex_optimize.py --walkmech --device --speed --float (one generation)" $?
     if command -v mpirun >/dev/null 2>&1 && $py -c 'import mpi4py' 2>/dev/null; then
         timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 $py tests/python/test_optimize.py --mpi \
             >$b/optimize_mpi.log 2>&1
