@@ -808,6 +808,11 @@ typedef struct wm_walker_result {
     wm_real walkmech_stance_knee_max; /* the prosthetic knee's largest flexion from touchdown to
                                       heel-off over those stances, rad */
     int walkmech_pushoffs;
+    int walkmech_swing_contacts;   /* the prosthetic foot's contacts that began and ended within
+                                      its (debounced) swing, in the swings that end after the
+                                      first four touchdowns: a toe or heel scuffing the ground
+                                      (Unal et al.: the foot clears it); contacts within 50 ms
+                                      of each other count once, a landing's bounces not at all */
 } wm_walker_result;
 
 
@@ -3988,7 +3993,14 @@ typedef struct wm_walker_books_ {
     wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
     /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
     wm_real wm_g, wm_from, wm_lost, wm_knee, wm_storage;
+    int wm_touch;       /* the prosthetic foot touches the ground in its swing */
+    int wm_pending;     /* the swing's contacts that ended, bounces merged */
+    wm_real wm_since_end; /* s since the last of them ended */
 } wm_walker_books_;
+
+/* Two contacts of a swinging foot closer than this are one (a bounce), s: our choice, longer
+   than a landing's bounces (a few ms to about 20 ms on the WalkMECH amputee) */
+#define WM_WALKER_BOUNCE_S WM_R(0.05)
 
 static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work *k, wm_real t,
                                      wm_real dtc, wm_real mass, wm_walker_books_ *b,
@@ -4089,6 +4101,22 @@ static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_
     } else if (k->step_out.contacts[0] > 0 && k->walkmech_mode.cl.armed && phi[WM_JOINT_KNEE] > b->wm_knee) {
         b->wm_knee = phi[WM_JOINT_KNEE]; /* the stance before heel-off */
     }
+    /* the swing's contacts: one that ends before it becomes a stance is pending; the next one
+       within WM_WALKER_BOUNCE_S of it is its bounce (a landing's bounce is then its touchdown);
+       the swing's pending ones count at its touchdown */
+    if (b->down[0]) {
+        if (res->n_td[0] + res->n_td[1] >= 4) res->walkmech_swing_contacts += b->wm_pending;
+        b->wm_pending = b->wm_touch = 0;
+    } else if (k->step_out.contacts[0] > 0) {
+        if (!b->wm_touch && b->wm_pending > 0 && b->wm_since_end < WM_WALKER_BOUNCE_S) --b->wm_pending;
+        b->wm_touch = 1;
+    } else if (b->wm_touch) {
+        b->wm_touch = 0;
+        ++b->wm_pending;
+        b->wm_since_end = WM_R(0.0);
+    } else {
+        b->wm_since_end += h;
+    }
     b->wm_storage = e;
 }
 
@@ -4139,6 +4167,8 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     }
     b->wm_g = b->wm_from = b->wm_lost = b->wm_storage = WM_R(0.0);
     b->wm_knee = WM_R(-1e30);
+    b->wm_touch = b->wm_pending = 0;
+    b->wm_since_end = WM_R(0.0);
     if (w->walkmech.on) {
         (void)wm_walker_walkmech_mode_(k, k->y);
         b->wm_storage = wm_walker_walkmech_storage_(k, k->eval.kin, k->y);

@@ -4,7 +4,8 @@
    ours is bitwise the same across optimisation levels and reruns). Runs the parameters of
    data/walker_params.txt for argv[1] s; with --published after it, Geyer's model, printing the
    walked time and speed (tests/run.sh runs that in the float build), with --walked the shipped
-   file's walked time and speed. */
+   file's walked time and speed, with --walkmech those of data/amputee_walkmech_params.txt on the
+   WalkMECH amputee. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,6 +23,15 @@ int main(int argc, char **argv)
     size_t i;
     (void)wm_walker_default(&w);
     if (argc > 2 && !strcmp(argv[2], "--published")) { /* Geyer's model: the walk in this build */
+        (void)wm_walker_run(&w, NULL, (wm_real)seconds, &work, &result, NULL, NULL);
+        printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
+        return result.status != WM_OK;
+    }
+    if (argc > 2 && !strcmp(argv[2], "--walkmech")) { /* the WalkMECH amputee's shipped set */
+        const wm_walkmech_leg_t leg = wm_walkmech_leg_default();
+        (void)wm_walker_amputee(&w);
+        (void)wm_walker_use_walkmech(&w, &leg);
+        if (walker_params_read("data/amputee_walkmech_params.txt", &w) < 0) return 1;
         (void)wm_walker_run(&w, NULL, (wm_real)seconds, &work, &result, NULL, NULL);
         printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
         return result.status != WM_OK;

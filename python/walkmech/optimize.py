@@ -408,14 +408,17 @@ def gait_penalty(res):
 
 
 def device_penalty(res):
-    """The WalkMECH device's own goal on a walker run (Unal et al.: the stance knee straight in
-    hyperextension; the issue's 2 deg), our choice of scale: ((largest prosthetic knee flexion
-    from touchdown to heel-off - 2 deg)+ / 5 deg)^2; 0 within the goal. A run without a measured
-    stance (no push-off) gets 100, the knee's 52 deg excess."""
+    """The WalkMECH device's own goals on a walker run (Unal et al.: the stance knee straight in
+    hyperextension, the foot clear of the ground in swing; the issue's 2 deg), our choice of
+    scales: ((largest prosthetic knee flexion from touchdown to heel-off - 2 deg)+ / 5 deg)^2
+    + 4 (the foot's contacts in swing per push-off: a scuff every swing costs as 10 deg of
+    excess knee); 0 within the goals. A run without a measured stance (no push-off) gets 100,
+    the knee's 52 deg excess."""
     deg = 180.0 / math.pi
     if res.walkmech_pushoffs == 0:
         return 100.0
-    return (max(res.walkmech_stance_knee_max * deg - 2.0, 0.0) / 5.0) ** 2
+    return ((max(res.walkmech_stance_knee_max * deg - 2.0, 0.0) / 5.0) ** 2
+            + 4.0 * res.walkmech_swing_contacts / res.walkmech_pushoffs)
 
 
 def speed_penalty(res, v_ref):

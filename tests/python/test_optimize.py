@@ -191,10 +191,11 @@ r.peak_force_bw = 2.0
 check(abs(optimize.gait_penalty(r) - 4.0) < 1e-12, "and its whole-run GRF term: (0.5 / 0.5)^2 + 3")
 
 # the WalkMECH device's term by hand: a stance knee of 12 deg is 10 over the 2 deg goal,
-# (10 / 5)^2 = 4; 1.5 deg is within it, 0; no push-off measured: 100
-r.walkmech_pushoffs, r.walkmech_stance_knee_max = 3, 12 * deg
-check(abs(optimize.device_penalty(r) - 4.0) < 1e-12, "device_penalty by hand: %r" % optimize.device_penalty(r))
-r.walkmech_stance_knee_max = 1.5 * deg
+# (10 / 5)^2 = 4, and 3 contacts in swing over 4 push-offs 4 * 3 / 4 = 3; 1.5 deg without
+# contacts is within the goals, 0; no push-off measured: 100
+r.walkmech_pushoffs, r.walkmech_stance_knee_max, r.walkmech_swing_contacts = 4, 12 * deg, 3
+check(abs(optimize.device_penalty(r) - 7.0) < 1e-12, "device_penalty by hand: %r" % optimize.device_penalty(r))
+r.walkmech_stance_knee_max, r.walkmech_swing_contacts = 1.5 * deg, 0
 check(optimize.device_penalty(r) == 0.0, "device_penalty within 2 deg")
 r.walkmech_pushoffs = 0
 check(optimize.device_penalty(r) == 100.0, "device_penalty of a run without a push-off")
