@@ -808,11 +808,14 @@ typedef struct wm_walker_result {
     wm_real walkmech_stance_knee_max; /* the prosthetic knee's largest flexion from touchdown to
                                       heel-off over those stances, rad */
     int walkmech_pushoffs;
-    int walkmech_swing_contacts;   /* the prosthetic foot's contacts that began and ended within
-                                      its (debounced) swing, in the swings that end after the
-                                      first four touchdowns: a toe or heel scuffing the ground
-                                      (Unal et al.: the foot clears it); contacts within 50 ms
-                                      of each other count once, a landing's bounces not at all */
+    int walkmech_swing_contacts;   /* the prosthetic foot's contacts between toe-off (CL's
+                                      release) and heel strike (the heel arming CL), in the
+                                      swings that end after the first four touchdowns: the foot
+                                      scuffing the ground (Unal et al.: it clears it), however
+                                      long (one that lasts long enough is also a touchdown of
+                                      the gait's events); contacts within 50 ms of each other
+                                      count once, a landing's bounces not at all */
+    int walkmech_swings;           /* those swings (toe-off to heel strike) */
 } wm_walker_result;
 
 
@@ -3993,7 +3996,10 @@ typedef struct wm_walker_books_ {
     wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
     /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
     wm_real wm_g, wm_from, wm_lost, wm_knee, wm_storage;
-    int wm_touch;       /* the prosthetic foot touches the ground in its swing */
+    int wm_swing;       /* the prosthetic leg between toe-off and heel strike */
+    int wm_touch;       /* its foot touches the ground there: 1 a scuff, 2 the stance's contact
+                           (at toe-off, or its bounce) */
+    int wm_last;        /* the kind of the last contact that ended (0: none yet) */
     int wm_pending;     /* the swing's contacts that ended, bounces merged */
     wm_real wm_since_end; /* s since the last of them ended */
 } wm_walker_books_;
@@ -4101,18 +4107,37 @@ static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_
     } else if (k->step_out.contacts[0] > 0 && k->walkmech_mode.cl.armed && phi[WM_JOINT_KNEE] > b->wm_knee) {
         b->wm_knee = phi[WM_JOINT_KNEE]; /* the stance before heel-off */
     }
-    /* the swing's contacts: one that ends before it becomes a stance is pending; the next one
-       within WM_WALKER_BOUNCE_S of it is its bounce (a landing's bounce is then its touchdown);
-       the swing's pending ones count at its touchdown */
-    if (b->down[0]) {
-        if (res->n_td[0] + res->n_td[1] >= 4) res->walkmech_swing_contacts += b->wm_pending;
-        b->wm_pending = b->wm_touch = 0;
+    /* the swing's contacts, from toe-off (CL's release) to heel strike (the heel arms CL):
+       one that ends is pending; one that begins within WM_WALKER_BOUNCE_S of the last one's
+       end is its bounce (of the toe-off's contact: the stance's; of a scuff: the same scuff),
+       and so is a forefoot's touch that ends within it before the heel strikes (the landing);
+       the swing's pending ones count at its heel strike */
+    if (was && !k->walkmech_mode.cl.engaged) { /* toe-off: the foot may still touch */
+        b->wm_swing = 1;
+        b->wm_pending = 0;
+        b->wm_touch = k->step_out.contacts[0] > 0 ? 2 : 0;
+        b->wm_last = 2; /* a touch within WM_WALKER_BOUNCE_S is the toe-off's bounce */
+        b->wm_since_end = WM_R(0.0);
+    } else if (!b->wm_swing) {
+        /* stance */
+    } else if (k->walkmech_mode.cl.armed) { /* heel strike */
+        if (!b->wm_touch && b->wm_last == 1 && b->wm_pending > 0 && b->wm_since_end < WM_WALKER_BOUNCE_S)
+            --b->wm_pending;
+        if (res->n_td[0] + res->n_td[1] >= 4) {
+            res->walkmech_swing_contacts += b->wm_pending;
+            ++res->walkmech_swings;
+        }
+        b->wm_pending = b->wm_touch = b->wm_swing = 0;
     } else if (k->step_out.contacts[0] > 0) {
-        if (!b->wm_touch && b->wm_pending > 0 && b->wm_since_end < WM_WALKER_BOUNCE_S) --b->wm_pending;
-        b->wm_touch = 1;
+        if (!b->wm_touch) {
+            const int bounce = b->wm_last && b->wm_since_end < WM_WALKER_BOUNCE_S;
+            b->wm_touch = bounce ? b->wm_last : 1;
+            if (bounce && b->wm_last == 1) --b->wm_pending;
+        }
     } else if (b->wm_touch) {
+        if (b->wm_touch == 1) ++b->wm_pending;
+        b->wm_last = b->wm_touch;
         b->wm_touch = 0;
-        ++b->wm_pending;
         b->wm_since_end = WM_R(0.0);
     } else {
         b->wm_since_end += h;
@@ -4167,7 +4192,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     }
     b->wm_g = b->wm_from = b->wm_lost = b->wm_storage = WM_R(0.0);
     b->wm_knee = WM_R(-1e30);
-    b->wm_touch = b->wm_pending = 0;
+    b->wm_swing = b->wm_touch = b->wm_last = b->wm_pending = 0;
     b->wm_since_end = WM_R(0.0);
     if (w->walkmech.on) {
         (void)wm_walker_walkmech_mode_(k, k->y);

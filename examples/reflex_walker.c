@@ -686,8 +686,9 @@ int main(int argc, char **argv)
         printf("walkmech_cl_lost_J = %.3f J (CL's energy at its release, a push-off)\n", (double)result.walkmech_cl_lost);
         printf("stance_knee_flexion_max_deg = %.2f deg (the prosthetic knee, touchdown to heel-off)\n",
                (double)(result.walkmech_stance_knee_max / WM_DEG));
-        printf("swing_toe_contacts = %d (the prosthetic foot's contacts within its swings, after the "
-               "first four touchdowns)\n", result.walkmech_swing_contacts);
+        printf("swing_toe_contacts = %d (the prosthetic foot's contacts between toe-off and heel strike, "
+               "in %d swings after the first four touchdowns)\n", result.walkmech_swing_contacts,
+               result.walkmech_swings);
     }
     printf("realtime_factor = %.1f\n", wall > 0 ? (double)result.t_end / wall : 0.0);
     printf("simulated_s = %.3f s\n", (double)result.t_end);
