@@ -812,9 +812,10 @@ typedef struct wm_walker_result {
                                       release) and heel strike (the heel arming CL), in the
                                       swings that end after the first four touchdowns: the foot
                                       scuffing the ground (Unal et al.: it clears it), however
-                                      long (one that lasts long enough is also a touchdown of
-                                      the gait's events); contacts within 50 ms of each other
-                                      count once, a landing's bounces not at all */
+                                      long (the gait's events take this foot's stance from the
+                                      trigger too: a drag is no touchdown); contacts within
+                                      50 ms of each other count once, a landing's bounces not
+                                      at all */
     int walkmech_swings;           /* those swings (toe-off to heel strike) */
 } wm_walker_result;
 
@@ -4015,7 +4016,10 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
     const wm_biped_out *o = &k->out;
     int leg;
     for (leg = 0; leg < 2; ++leg) {
-        const int raw = k->in[leg].contact;
+        /* WalkMECH's foot stands from its heel strike to its toe-off as the device's trigger
+           has them (CL armed or engaged): a toe dragging in swing, however long, is no stance */
+        const int raw = k->in[leg].contact &&
+                        (leg != 0 || !w->walkmech.on || k->walkmech_mode.cl.armed || k->walkmech_mode.cl.engaged);
         const wm_real pa = k->tau[3 * leg + 2] * o->joint_rate[3 * leg + 2] / mass;
         const int measured = res->n_td[0] + res->n_td[1] >= 4; /* the gait's quality from the 4th step */
         b->run[leg] = raw != b->down[leg] ? b->run[leg] + 1 : 0;

@@ -453,7 +453,7 @@ if want reproducible; then
     STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
     STANCE=1.447 STRIDE=1.599 GRF_TOL=0.05 BANDS=1 walker_gait data/walker_params.txt "" 1.088 2.38 5.85 8.99 66.8 9.85 20.1 4.49
     # WalkMECH on the amputee (README "WalkMECH against the paper"; measured 2026-12-25)
-    STANCE=4.715 STRIDE=6.823 GRF_TOL=0.1 walker_gait data/amputee_walkmech_params.txt --walkmech 1.1876 8.051 11.46 10.66 71.07
+    STANCE=5.744 STRIDE=6.823 GRF_TOL=0.1 walker_gait data/amputee_walkmech_params.txt --walkmech 1.1876 8.051 11.46 8.89 87.25
     example_numbers reflex_walker_walkmech "./build/examples/reflex_walker --walkmech" \
         walked_s=20.000 pushoff_from_storage_pct=102.7:0.5 walkmech_pushoff_work_J=16.63:0.1 walkmech_from_storage_J=17.07:0.1 \
         walkmech_cl_lost_J=0.013:0.005 stance_knee_flexion_max_deg=29.93:0.5 swing_toe_contacts=12 cost_eq3=8.65898
