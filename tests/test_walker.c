@@ -14,6 +14,43 @@
 static wm_walker_work work_a, work_b;
 static wm_walker_result res_a, res_b;
 
+/* The prosthetic (right) foot's contact runs at the observer's rate, for the count of its toe
+   drags: a run shorter than 0.1 s with 0.1 s or more without contact on both sides. */
+typedef struct drag_count {
+    int in, n;
+    double run_start, prev_end, start[64];
+    int pending; /* a short run that ended after a long enough gap: a drag once the next gap is long */
+    double pending_start, pending_end;
+} drag_count;
+
+static void drag_close(drag_count *d, wm_real t)
+{
+    if (d->pending && (double)t - d->pending_end >= 0.1 && d->n < 64) d->start[d->n++] = d->pending_start;
+    d->pending = 0;
+}
+
+static void drag_observer(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
+                          const wm_real stim[2][WM_WALKER_MUSCLES])
+{
+    drag_count *d = (drag_count *)ctx;
+    const int on = o->contacts[0] > 0;
+    (void)y;
+    (void)stim;
+    if (on && !d->in) {
+        if (d->pending) drag_close(d, t); /* the gap after a short run: long enough or not */
+        d->in = 1;
+        d->run_start = (double)t;
+    } else if (!on && d->in) {
+        d->in = 0;
+        if ((double)t - d->run_start < 0.1 && d->prev_end >= 0.0 && d->run_start - d->prev_end >= 0.1) {
+            d->pending = 1;
+            d->pending_start = d->run_start;
+            d->pending_end = (double)t;
+        }
+        d->prev_end = (double)t;
+    }
+}
+
 /* Geyer's published walker (wm_walker_default fills in place). */
 static wm_walker_t published(void)
 {
@@ -742,6 +779,29 @@ static void test_walkmech_walker(void)
         CHECK(res_a.walkmech_from_storage > WM_R(0.0));
         CHECK(res_a.walkmech_cl_lost >= WM_R(0.0));
         CHECK(res_a.walkmech_stance_knee_max > WM_R(0.0) && res_a.walkmech_stance_knee_max < WM_R(1.5));
+        /* its swing contacts against a count made another way: at the observer's 1 kHz, a run
+           of the prosthetic foot's contact shorter than 0.1 s with 0.1 s or more without
+           contact before and after it (a toe drag in mid-swing; a landing's or a toe-off's
+           bounce has a stance within a few ms), from the 4th touchdown on; the two may differ
+           by the swing at the boundary. The set drags its toe (README): at least one in 10 s */
+        {
+            drag_count dc;
+            wm_real t4 = WM_R(1e9);
+            int n, i0 = 0, i1 = 0;
+            memset(&dc, 0, sizeof dc);
+            dc.prev_end = -1.0;
+            CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(10.0), &work_a, &res_a, drag_observer, &dc), WM_OK);
+            for (n = 0; n < 4 && (i0 < res_a.n_td[0] || i1 < res_a.n_td[1]); ++n) /* the 4th touchdown */
+                t4 = (i1 >= res_a.n_td[1] || (i0 < res_a.n_td[0] && res_a.td[0][i0] < res_a.td[1][i1]))
+                         ? res_a.td[0][i0++] : res_a.td[1][i1++];
+            drag_close(&dc, WM_R(10.0));
+            for (n = 0, i0 = 0; i0 < dc.n; ++i0) n += dc.start[i0] > (double)t4;
+            CHECK(res_a.walkmech_swings >= 3);
+            CHECK(res_a.walkmech_swing_contacts >= 1);
+            CHECK(abs(res_a.walkmech_swing_contacts - n) <= 1);
+            printf("     WalkMECH swing contacts in 10 s: %d in %d swings; by the 1 kHz flight-gap count %d\n",
+                   res_a.walkmech_swing_contacts, res_a.walkmech_swings, n);
+        }
     } else {
         printf("     data/amputee_walkmech_params.txt not readable here: the walk runs on the host builds\n");
     }
