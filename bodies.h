@@ -4125,8 +4125,8 @@ static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_
     } else if (!b->wm_swing) {
         /* stance */
     } else if (k->walkmech_mode.cl.armed) { /* heel strike */
-        if (!b->wm_touch && b->wm_last == 1 && b->wm_pending > 0 && b->wm_since_end < WM_WALKER_BOUNCE_S)
-            --b->wm_pending;
+        if (!b->wm_touch && b->wm_pending > 0 && b->wm_since_end < WM_WALKER_BOUNCE_S)
+            --b->wm_pending; /* (the last contact that ended was then a scuff) */
         if (res->n_td[0] + res->n_td[1] >= 4) {
             res->walkmech_swing_contacts += b->wm_pending;
             ++res->walkmech_swings;
@@ -4134,7 +4134,7 @@ static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_
         b->wm_pending = b->wm_touch = b->wm_swing = 0;
     } else if (k->step_out.contacts[0] > 0) {
         if (!b->wm_touch) {
-            const int bounce = b->wm_last && b->wm_since_end < WM_WALKER_BOUNCE_S;
+            const int bounce = b->wm_since_end < WM_WALKER_BOUNCE_S; /* wm_last is 1 or 2 here */
             b->wm_touch = bounce ? b->wm_last : 1;
             if (bounce && b->wm_last == 1) --b->wm_pending;
         }

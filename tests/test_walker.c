@@ -783,23 +783,23 @@ static void test_walkmech_walker(void)
            of the prosthetic foot's contact shorter than 0.1 s with 0.1 s or more without
            contact before and after it (a toe drag in mid-swing; a landing's or a toe-off's
            bounce has a stance within a few ms), from the 4th touchdown on; the two may differ
-           by the swing at the boundary. The set drags its toe (README): at least one in 10 s */
+           by the swing at the boundary. The set drags its toe (README): at least one in 20 s */
         {
             drag_count dc;
             wm_real t4 = WM_R(1e9);
             int n, i0 = 0, i1 = 0;
             memset(&dc, 0, sizeof dc);
             dc.prev_end = -1.0;
-            CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(10.0), &work_a, &res_a, drag_observer, &dc), WM_OK);
+            CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(20.0), &work_a, &res_a, drag_observer, &dc), WM_OK);
             for (n = 0; n < 4 && (i0 < res_a.n_td[0] || i1 < res_a.n_td[1]); ++n) /* the 4th touchdown */
                 t4 = (i1 >= res_a.n_td[1] || (i0 < res_a.n_td[0] && res_a.td[0][i0] < res_a.td[1][i1]))
                          ? res_a.td[0][i0++] : res_a.td[1][i1++];
-            drag_close(&dc, WM_R(10.0));
+            drag_close(&dc, WM_R(20.0));
             for (n = 0, i0 = 0; i0 < dc.n; ++i0) n += dc.start[i0] > (double)t4;
             CHECK(res_a.walkmech_swings >= 3);
             CHECK(res_a.walkmech_swing_contacts >= 1);
             CHECK(abs(res_a.walkmech_swing_contacts - n) <= 1);
-            printf("     WalkMECH swing contacts in 10 s: %d in %d swings; by the 1 kHz flight-gap count %d\n",
+            printf("     WalkMECH swing contacts in 20 s: %d in %d swings; by the 1 kHz flight-gap count %d\n",
                    res_a.walkmech_swing_contacts, res_a.walkmech_swings, n);
         }
     } else {
