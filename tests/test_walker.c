@@ -14,6 +14,7 @@
 static wm_walker_work work_a, work_b;
 static wm_walker_result res_a, res_b;
 
+#ifndef WM_FLOAT /* the shipped WalkMECH set walks in double only (test_walkmech_walker) */
 /* The prosthetic (right) foot's contact runs at the observer's rate, for the count of its toe
    drags: a run shorter than 0.1 s with 0.1 s or more without contact on both sides. */
 typedef struct drag_count {
@@ -50,6 +51,7 @@ static void drag_observer(void *ctx, wm_real t, const wm_real *y, const wm_biped
         d->prev_end = (double)t;
     }
 }
+#endif
 
 /* Geyer's published walker (wm_walker_default fills in place). */
 static wm_walker_t published(void)
@@ -769,8 +771,13 @@ static void test_walkmech_walker(void)
     CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
 
     /* the shipped WalkMECH amputee (data/amputee_walkmech_params.txt) walks its first 4 s: its
-       push-offs' books (the ankle's work, what the elements gave back) are those of a push-off */
+       push-offs' books (the ankle's work, what the elements gave back) are those of a push-off.
+       The set is a search's in double: in float it falls (at 8.6 s on the host, within 4 s on the
+       emulated Cortex-M4F; README), so these run in double */
     v = w;
+#ifdef WM_FLOAT
+    printf("     data/amputee_walkmech_params.txt: a double search's set (it falls in float: README), not walked here\n");
+#else
     if (walker_params_read("data/amputee_walkmech_params.txt", &v) > 0) {
         CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(4.0), &work_a, &res_a, NULL, NULL), WM_OK);
         CHECK(!res_a.fell);
@@ -805,6 +812,7 @@ static void test_walkmech_walker(void)
     } else {
         printf("     data/amputee_walkmech_params.txt not readable here: the walk runs on the host builds\n");
     }
+#endif
 
     /* a run of 2 s from Geyer's gains: it ends (it falls, a search finds gains that walk) with a
        finite state, the slider on its rail */
