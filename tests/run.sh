@@ -458,6 +458,9 @@ if want reproducible; then
         walked_s=20.000 speed=1.2008:0.0005 pushoff_from_storage_pct=100.5:0.5 walkmech_pushoff_work_J=17.05:0.1 \
         walkmech_from_storage_J=17.13:0.1 walkmech_cl_lost_J=0.024:0.005 stance_knee_flexion_max_deg=27.60:0.5 \
         swing_toe_contacts=12 cost_eq3=7.47991
+    # ... and on Timmers's first rough terrain it falls (README: at 11.5 s)
+    example_numbers reflex_walker_walkmech_terrain "./build/examples/reflex_walker --walkmech --terrain 1" \
+        walked_s=11.531:0.01
 fi
 
 # The README's table of departures, one at a time on the published set: each row's walked time
