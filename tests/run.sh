@@ -495,41 +495,33 @@ if want reproducible; then
     walker_option 'lean_at_takeoff 1\n' 3.1
 fi
 
-# ... and in float (host, -DWM_FLOAT): the same 20 s walk, its speed within 0.02 m/s of 1.000.
+# ... and in float (host, -DWM_FLOAT, tests/walker_digest.c): each walk's time and speed within
+# their bounds. float_walk LABEL MODE WALKED_LO WALKED_HI SPEED_LO SPEED_HI VERDICT
+float_walk() {
+    if out=$(./build/walker_published_float 20 "$2") &&
+        echo "$out" | awk -v wl="$3" -v wh="$4" -v sl="$5" -v sh="$6" '
+            $1 == "walked_s" { n++; if ($3 < wl || $3 > wh) bad = 1 }
+            $1 == "speed" { n++; if ($3 < sl || $3 > sh) bad = 1 }
+            END { exit !(n == 2 && !bad) }'; then
+        echo "walker $1 in float: $7 ($(echo "$out" | tr '\n' ' '))"
+        total_pass=$((total_pass + 1))
+    else
+        echo "walker $1 in float: FAILED (${out:-no output})"
+        total_fail=$((total_fail + 1))
+    fi
+}
 if want reproducible; then
-    if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror -DWM_FLOAT tests/walker_digest.c -o build/walker_published_float -lm &&
-        out=$(./build/walker_published_float 20 --published) &&
-        echo "$out" | awk '$1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
-                           $1 == "speed" { n++; if ($3 < 0.98 || $3 > 1.02) bad = 1 }
-                           END { exit !(n == 2 && !bad) }'; then
-        echo "walker --published in float: walks 20 s ($(echo "$out" | tr '\n' ' '))"
-        total_pass=$((total_pass + 1))
+    if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror -DWM_FLOAT tests/walker_digest.c -o build/walker_published_float -lm; then
+        # Geyer's published set: the same 20 s walk, its speed within 0.02 m/s of 1.000
+        float_walk --published --published 20 1e9 0.98 1.02 "walks 20 s"
+        # the shipped healthy set: 20 s, its speed within 0.03 m/s of 1.068 (measured 1.068;
+        # double: 1.088)
+        float_walk data/walker_params.txt --walked 20 1e9 1.038 1.098 "walks 20 s"
+        # the WalkMECH amputee's shipped set: it falls (README: on the edge of its basin), at
+        # 8.56 s (measured 8.562 s, 1.1850 m/s; double walks 20 s at 1.2008)
+        float_walk data/amputee_walkmech_params.txt --walkmech 8.5 8.62 1.175 1.195 "falls as measured"
     else
-        echo "walker --published in float: FAILED (${out:-no output})"
-        total_fail=$((total_fail + 1))
-    fi
-    # the shipped healthy set too: 20 s in float, its speed within 0.03 m/s of 1.068 (measured
-    # 1.068; double: 1.088)
-    if out=$(./build/walker_published_float 20 --walked) &&
-        echo "$out" | awk '$1 == "walked_s" { n++; if ($3 + 0 < 20) bad = 1 }
-                           $1 == "speed" { n++; if ($3 < 1.038 || $3 > 1.098) bad = 1 }
-                           END { exit !(n == 2 && !bad) }'; then
-        echo "walker data/walker_params.txt in float: walks 20 s ($(echo "$out" | tr '\n' ' '))"
-        total_pass=$((total_pass + 1))
-    else
-        echo "walker data/walker_params.txt in float: FAILED (${out:-no output})"
-        total_fail=$((total_fail + 1))
-    fi
-    # the WalkMECH amputee's shipped set in float: it falls (README: on the edge of its basin),
-    # at 8.56 s (measured 8.562 s, 1.1850 m/s; double walks 20 s at 1.2008)
-    out=$(./build/walker_published_float 20 --walkmech)
-    if echo "$out" | awk '$1 == "walked_s" { n++; if ($3 < 8.5 || $3 > 8.62) bad = 1 }
-                          $1 == "speed" { n++; if ($3 < 1.175 || $3 > 1.195) bad = 1 }
-                          END { exit !(n == 2 && !bad) }'; then
-        echo "walker data/amputee_walkmech_params.txt in float: falls as measured ($(echo "$out" | tr '\n' ' '))"
-        total_pass=$((total_pass + 1))
-    else
-        echo "walker data/amputee_walkmech_params.txt in float: FAILED (${out:-no output})"
+        echo "walker in float: FAILED (tests/walker_digest.c does not build with -DWM_FLOAT)"
         total_fail=$((total_fail + 1))
     fi
 fi

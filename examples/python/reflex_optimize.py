@@ -122,7 +122,7 @@ def main():
                     help="the search's cost measures the run not walked by distance")
     ap.add_argument("--device", type=float, default=0.0,
                     help="with --walkmech: weight of the device's term (walkmech.optimize.device_penalty: "
-                         "the stance knee over 2 deg) in the search's cost")
+                         "the stance knee over 2 deg, the foot's contacts in swing) in the search's cost")
     ap.add_argument("--speed", type=float, default=0.0,
                     help="weight of the term for the speed short of the walker's v_ref "
                          "(walkmech.optimize.speed_penalty) in the search's cost")
