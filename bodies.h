@@ -841,7 +841,28 @@ typedef struct wm_walker_3r60 {
     int loaded;               /* the foot on the ground: the stance element acts */
 } wm_walker_3r60;
 
-/* Scratch of one run (about 60 KB in double: keep it off a small stack). */
+/* The run's books between control samples (internal: wm_walker_advance's; a contact change
+   that lasts WM_WALKER_DEBOUNCE samples is an event, dated to its first sample). */
+typedef struct wm_walker_books {
+    int down[2], run[2];
+    wm_real pa_max[2], imp[2][3];
+    wm_real ankle_at_change[2]; /* the ankle at the first sample of a contact change */
+    wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
+    wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
+    wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
+    /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
+    wm_real wm_g, wm_from, wm_lost, wm_knee, wm_storage;
+    int wm_swing;       /* the prosthetic leg between toe-off and heel strike */
+    int wm_touch;       /* its foot touches the ground there: 1 a scuff, 2 the stance's contact
+                           (at toe-off, or its bounce) */
+    int wm_last;        /* the kind of the last contact that ended (0: none yet) */
+    int wm_pending;     /* the swing's contacts that ended, bounces merged */
+    wm_real wm_since_end; /* s since the last of them ended */
+} wm_walker_books;
+
+/* Scratch and state of one run (about 80 KB in double: keep it off a small stack). A run begun
+   by wm_walker_begin lives in it whole, so a copy of it (a plain struct copy) is a checkpoint
+   from which wm_walker_advance continues as the original would. */
 typedef struct wm_walker_work {
     wm_biped_work eval;
     wm_biped_sim sim;
@@ -866,6 +887,18 @@ typedef struct wm_walker_work {
     wm_real obstacle_force;            /* |force| of the obstacle at the last evaluation, N */
     wm_walkmech_leg_mode walkmech_mode; /* WalkMECH's CL and slider latches */
     wm_real slider_rate;               /* its slider's rate at the last evaluation, m/s */
+    /* the run's own state (wm_walker_begin, wm_walker_advance) */
+    long magic;                        /* WM_WALKER_BEGUN once begun */
+    wm_rk4 stepper;                    /* RK4 or ROS2 (its ctx and work rebound at each advance) */
+    wm_walker_books books;
+    wm_walker_result acc;              /* the result's sums so far (means not yet taken) */
+    unsigned long discrete;            /* the discrete state ROS2's Jacobian was formed in */
+    long taken, samples;               /* steps and control samples so far */
+    int steps_per_control, ended;      /* ended: the walker fell or a status stopped the run */
+    wm_real x0, mass, dtc;             /* the hips' start, the walker's mass, the control period */
+    /* the model's structure the run began with (an advance refuses another) */
+    wm_real h, control_dt;
+    int knee_kind, cmg_on, walkmech_on, ros2_on;
 } wm_walker_work;
 /* The run's observer: called once per control period with the time, the state, the biped's
    outputs and the stimulations (2 x 7); may be NULL. */
@@ -949,14 +982,35 @@ WM_API wm_status wm_walker_init(const wm_walker_t *w, wm_real *y);
    events and the metrics of each stance in *res. Ends early when the walker falls (res->fell)
    or a status stops it (res->status, also returned). WM_EINVAL (NULL w, k or res), the
    check's status, WM_EDOMAIN (a negative or non-finite duration), WM_ERANGE (over 1e9 control
-   samples), WM_ENONFINITE (a non-finite y0). k is the caller's scratch (about 60 KB in double). */
+   samples), WM_ENONFINITE (a non-finite y0). k is the caller's scratch (about 80 KB in double). */
 WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real duration,
                                wm_walker_work *k, wm_walker_result *res, wm_walker_observer obs,
                                void *obs_ctx);
+/* The same run in pieces: wm_walker_begin starts it in k (from the model's initial state, y0
+   NULL, or y0; statuses as wm_walker_run's), wm_walker_advance continues it to t_goal s (the
+   control samples before t_goal; nothing when it is already there) and writes the result so
+   far to *res, as wm_walker_run would at that duration; begin then advance to T gives
+   wm_walker_run's run of T, bitwise, in any number of advances. A copy of k (a struct copy) is
+   a checkpoint: advanced, it goes on as k would, so a study branches one run many times (a
+   trip scan: the obstacle set after a checkpoint before it is touched gives the run that had it
+   from the start). The model of an advance may differ from the begin's in its numbers (gains,
+   the obstacle, the CMG's controller) but not in its structure: WM_EDOMAIN for another h,
+   control_dt, knee_kind, cmg.on, walkmech.on or ros2, or a non-finite t_goal (the result so far
+   in *res); WM_EINVAL for a NULL or a k that wm_walker_begin did not begin; the check's
+   status. A run that fell or stopped on a status stays ended: its advances return its result
+   and status. */
+#define WM_WALKER_BEGUN 0x57414C4BL /* "WALK": the work's mark of a begun run */
+WM_API wm_status wm_walker_begin(const wm_walker_t *w, const wm_real *y0, wm_walker_work *k);
+WM_API wm_status wm_walker_advance(const wm_walker_t *w, wm_walker_work *k, wm_real t_goal,
+                                   wm_walker_result *res, wm_walker_observer obs, void *obs_ctx);
 /* Timmers eq 3 of a run (wm_gait_cost with Table I's weights); by_distance != 0 measures the
    share not walked by distance. Finite for every input (1e30 for a NULL). */
 WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, wm_real duration,
                               int by_distance);
+/* Timmers eq 3 with Table I's fall-prevention weights (epsilon 15 on the run's Delta H,
+   r->dh_max): the cost his fall-gain search minimised, of a run of `duration` s (a trip's, to
+   its end); as wm_walker_cost otherwise (by time). */
+WM_API wm_real wm_walker_fall_cost(const wm_walker_t *w, const wm_walker_result *r, wm_real duration);
 
 #ifndef WM_DECLARATIONS_ONLY
 /* =============================================================================================
@@ -3985,32 +4039,13 @@ static inline wm_real wm_walker_walkmech_mode_(wm_walker_work *k, const wm_real 
     return released;
 }
 
-/* The gait events and stance metrics of one control sample (wm_walker_run): a contact change
-   that lasts WM_WALKER_DEBOUNCE samples is an event (a foot that bounces off the ground for a
-   few ms neither ends nor starts a stance), dated to its first sample. */
-typedef struct wm_walker_books_ {
-    int down[2], run[2];
-    wm_real pa_max[2], imp[2][3];
-    wm_real ankle_at_change[2]; /* the ankle at the first sample of a contact change */
-    wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
-    wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
-    wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
-    /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
-    wm_real wm_g, wm_from, wm_lost, wm_knee, wm_storage;
-    int wm_swing;       /* the prosthetic leg between toe-off and heel strike */
-    int wm_touch;       /* its foot touches the ground there: 1 a scuff, 2 the stance's contact
-                           (at toe-off, or its bounce) */
-    int wm_last;        /* the kind of the last contact that ended (0: none yet) */
-    int wm_pending;     /* the swing's contacts that ended, bounces merged */
-    wm_real wm_since_end; /* s since the last of them ended */
-} wm_walker_books_;
 
 /* Two contacts of a swinging foot closer than this are one (a bounce), s: our choice, longer
    than a landing's bounces (a few ms to about 20 ms on the WalkMECH amputee) */
 #define WM_WALKER_BOUNCE_S WM_R(0.05)
 
 static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work *k, wm_real t,
-                                     wm_real dtc, wm_real mass, wm_walker_books_ *b,
+                                     wm_real dtc, wm_real mass, wm_walker_books *b,
                                      wm_walker_result *res)
 {
     const wm_biped_out *o = &k->out;
@@ -4079,7 +4114,7 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
    the mode, then in push-off (CL engaged) the ankle's positive work and what the three
    elements gave back (CL's release is a loss, not a return), the stance knee's largest flexion
    before heel-off; at toe-off the push-off's totals to the result (after four touchdowns). */
-static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_ *b, wm_walker_result *res, wm_real h)
+static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books *b, wm_walker_result *res, wm_real h)
 {
     const wm_walker_walkmech_t *d = &k->model->walkmech;
     const int was = k->walkmech_mode.cl.engaged;
@@ -4151,7 +4186,7 @@ static inline void wm_walker_walkmech_books_(wm_walker_work *k, wm_walker_books_
 
 /* The run's start: the work's fields, the knee the biped sees, the gimbal, the controller's
    first sample (the delays seeded with the initial sensors). */
-static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k, wm_walker_books_ *b,
+static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k, wm_walker_books *b,
                                          wm_walker_result *res)
 {
     wm_status st;
@@ -4205,9 +4240,6 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     return WM_OK;
 }
 
-/* One run of `duration` s from the model's initial state (y0 NULL) or y0: RK4 at h, the
-   contact and knee states updated every step, the controller every control_dt. Records the
-   gait events and the metrics of each stance. */
 /* The discrete state ROS2's kept Jacobian depends on: each contact point's stick state, the
    points in contact of each foot, the 3R60's element, WalkMECH's linkage and slider latches (a
    change forms a new Jacobian). */
@@ -4225,100 +4257,11 @@ static inline unsigned long wm_walker_discrete_(const wm_walker_work *k, const w
     return sig;
 }
 
-WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real duration,
-                               wm_walker_work *k, wm_walker_result *res, wm_walker_observer obs,
-                               void *obs_ctx)
+/* The result of the run so far: the sums of k->acc with their means taken. */
+static void wm_walker_result_of_(const wm_walker_work *k, wm_walker_result *res)
 {
-    unsigned long discrete = 0;
-    wm_real t = WM_R(0.0), x0, mass, dtc, n_real;
-    wm_walker_books_ b;
-    wm_rk4 rk;
-    wm_status st;
-    int leg, i, steps_per_control, n_steps, step;
-    long taken = 0;
-    if (!w || !k || !res) return WM_EINVAL;
-    wm_bodies_zero_(res, sizeof *res);
-    if ((st = wm_walker_check(w)) != WM_OK) return res->status = st;
-    if (!wm_isfinite(duration) || duration < WM_R(0.0)) return res->status = WM_EDOMAIN;
-    mass = wm_walker_mass(w);
-    /* wm_walker_check: h <= control_dt <= 2 ms, so 1 <= steps_per_control <= 2000 */
-    steps_per_control = WM_CAST(int, w->control_dt / w->h + WM_R(0.5));
-    dtc = w->h * WM_CAST(wm_real, steps_per_control);
-    n_real = duration / dtc + WM_R(0.5);
-    if (!(n_real < WM_R(1e9))) return res->status = WM_ERANGE; /* over 1e9 control samples */
-    n_steps = WM_CAST(int, n_real);
-    if (y0) {
-        for (i = 0; i < WM_WALKER_STATES; ++i) k->y[i] = y0[i];
-        if (!wm_all_finite_(k->y, WM_WALKER_STATES)) return res->status = WM_ENONFINITE;
-    } else if ((st = wm_walker_init(w, k->y)) != WM_OK) {
-        return res->status = st;
-    }
-    if ((st = wm_walker_start_(w, k, &b, res)) != WM_OK) return res->status = st;
-    if (w->ros2) { /* the biped's positions, then their rates, lead the state */
-        rk = wm_ros2_make_mechanical(WM_WALKER_STATES, WM_BIPED_DOF, WM_BIPED_DOF, wm_walker_rhs_, NULL, k, k->ros2);
-        rk.jac_reuse = w->jac_reuse;
-    } else {
-        rk = wm_rk4_make(WM_WALKER_STATES, wm_walker_rhs_, k, k->rk);
-    }
-    x0 = k->y[0];
-    for (step = 0; step < n_steps; ++step) {
-        wm_real p_met = WM_R(0.0);
-        /* the controller: sensors at t, stimulations held until the next sample */
-        if ((st = wm_walker_eval_(k, t, k->y, k->rk, &k->out)) != WM_OK) break; /* torques, outputs at t */
-        for (leg = 0; leg < 2; ++leg) {
-            p_met += wm_walker_sensors_(k, k->y, &k->out, k->stim[leg], leg, &k->in[leg]);
-            if ((st = wm_reflex_step(&w->reflex[leg], &k->reflex[leg], &k->in[leg], k->stim[leg])) != WM_OK)
-                break;
-            if (w->stand.kp > WM_R(0.0)) wm_walker_stand_(k, &k->out, leg);
-        }
-        if (st != WM_OK) break;
-        if (k->obstacle_force > WM_R(0.0) && res->t_collision < WM_R(0.0)) res->t_collision = t;
-        if (w->cmg.on) wm_walker_cmg_control_(k, t, k->y, &k->out, k->in, res);
-        if (obs) obs(obs_ctx, t, k->y, &k->out, WM_CAST(const wm_real(*)[WM_WALKER_MUSCLES], k->stim));
-        /* the books of this sample: metabolic energy, stops, gait events, stance metrics */
-        res->metabolic += p_met * dtc;
-        for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) res->stop_torque += wm_fabs(k->stop[i]) * dtc;
-        wm_walker_events_(w, k, t, dtc, mass, &b, res);
-        if (res->n_td[0] + res->n_td[1] >= 4) {
-            res->trunk_lean_mean += k->in[0].trunk;
-            ++res->quality_samples;
-        }
-        k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0); /* the next control period's */
-        if (w->knee_kind == WM_WALKER_KNEE_3R60) { /* the stance element engages at a touchdown near extension */
-            if (!k->in[0].contact) k->r3r60.loaded = 0;
-            else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
-        }
-        { /* the knee's element switched: a new Jacobian */
-            const unsigned long now = wm_walker_discrete_(k, &k->step_out);
-            if (now != discrete) wm_ros2_refresh(&rk);
-            discrete = now;
-        }
-        /* RK4 over the control period */
-        for (i = 0; i < steps_per_control && st == WM_OK; ++i) {
-            if (w->cmg.on && (st = wm_walker_gimbal_step_(k, k->y, w->h)) != WM_OK) break;
-            st = wm_rk4_step(&rk, t, w->h, k->y, k->y);
-            ++taken;
-            t = WM_CAST(wm_real, taken) * w->h; /* by count: no drift in float */
-            if (st == WM_OK) { /* the discrete state, and the feet's force at every step */
-                unsigned long now;
-                wm_biped_update_out(&k->sim, t, k->y, &k->step_out);
-                if (w->walkmech.on) wm_walker_walkmech_books_(k, &b, res, w->h);
-                if ((now = wm_walker_discrete_(k, &k->step_out)) != discrete) wm_ros2_refresh(&rk);
-                discrete = now;
-                for (leg = 0; leg < 2; ++leg) {
-                    const wm_real f = k->step_out.grf[leg].z / (mass * w->body.gravity);
-                    if (f > k->grf_peak[leg]) k->grf_peak[leg] = f;
-                    if (f > res->peak_force_bw) res->peak_force_bw = f;
-                }
-            }
-        }
-        if (st != WM_OK) break;
-        if (k->y[1] < w->fall_height || k->y[1] > w->fly_height || wm_fabs(k->y[2]) > WM_R(1.0)) {
-            res->fell = 1;
-            break;
-        }
-    }
-    res->status = st;
+    int i;
+    *res = k->acc;
     if (res->quality_samples) res->trunk_lean_mean /= WM_CAST(wm_real, res->quality_samples);
     if (res->quality_toe_offs) {
         res->toe_off_ankle /= WM_CAST(wm_real, res->quality_toe_offs);
@@ -4331,11 +4274,182 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
         res->walkmech_from_storage /= WM_CAST(wm_real, res->walkmech_pushoffs);
         res->walkmech_cl_lost /= WM_CAST(wm_real, res->walkmech_pushoffs);
     }
-    res->t_end = t;
-    res->distance = k->y[0] - x0;
-    res->speed = t > WM_R(0.0) ? res->distance / t : WM_R(0.0);
+    res->t_end = WM_CAST(wm_real, k->taken) * k->h;
+    res->distance = k->y[0] - k->x0;
+    res->speed = res->t_end > WM_R(0.0) ? res->distance / res->t_end : WM_R(0.0);
     for (i = 0; i < WM_WALKER_STATES; ++i) res->y[i] = k->y[i];
-    return st;
+}
+
+/* The work's pointers into itself and to the model (a copied work's point at the original). */
+static void wm_walker_bind_(const wm_walker_t *w, wm_walker_work *k)
+{
+    k->model = w;
+    k->sim.model = &w->body;
+    k->sim.tau = k->tau;
+    k->sim.work = &k->eval;
+    k->r3r60.r3r60 = &w->knee;
+    k->knee = w->knee_kind == WM_WALKER_KNEE_3R60 ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
+    k->sim.knee = w->knee_kind == WM_WALKER_KNEE_INTACT || w->knee_kind == WM_WALKER_KNEE_WALKMECH ? NULL : &k->knee;
+    k->stepper.ctx = k;
+    k->stepper.work = w->ros2 ? k->ros2 : k->rk;
+}
+
+WM_API wm_status wm_walker_begin(const wm_walker_t *w, const wm_real *y0, wm_walker_work *k)
+{
+    wm_status st;
+    int i;
+    if (!w || !k) return WM_EINVAL;
+    k->magic = 0;
+    wm_bodies_zero_(&k->acc, sizeof k->acc);
+    if ((st = wm_walker_check(w)) != WM_OK) return k->acc.status = st;
+    if (y0) {
+        for (i = 0; i < WM_WALKER_STATES; ++i) k->y[i] = y0[i];
+        if (!wm_all_finite_(k->y, WM_WALKER_STATES)) return k->acc.status = WM_ENONFINITE;
+    } else if ((st = wm_walker_init(w, k->y)) != WM_OK) {
+        return k->acc.status = st;
+    }
+    k->mass = wm_walker_mass(w);
+    /* wm_walker_check: h <= control_dt <= 2 ms, so 1 <= steps_per_control <= 2000 */
+    k->steps_per_control = WM_CAST(int, w->control_dt / w->h + WM_R(0.5));
+    k->dtc = w->h * WM_CAST(wm_real, k->steps_per_control);
+    k->h = w->h;
+    k->control_dt = w->control_dt;
+    k->knee_kind = WM_CAST(int, w->knee_kind);
+    k->cmg_on = w->cmg.on;
+    k->walkmech_on = w->walkmech.on;
+    k->ros2_on = w->ros2;
+    if ((st = wm_walker_start_(w, k, &k->books, &k->acc)) != WM_OK) return k->acc.status = st;
+    if (w->ros2) { /* the biped's positions, then their rates, lead the state */
+        k->stepper = wm_ros2_make_mechanical(WM_WALKER_STATES, WM_BIPED_DOF, WM_BIPED_DOF, wm_walker_rhs_, NULL,
+                                             k, k->ros2);
+        k->stepper.jac_reuse = w->jac_reuse;
+    } else {
+        k->stepper = wm_rk4_make(WM_WALKER_STATES, wm_walker_rhs_, k, k->rk);
+    }
+    k->x0 = k->y[0];
+    k->taken = k->samples = 0;
+    k->discrete = 0;
+    k->ended = 0;
+    k->magic = WM_WALKER_BEGUN;
+    return WM_OK;
+}
+
+WM_API wm_status wm_walker_advance(const wm_walker_t *w, wm_walker_work *k, wm_real t_goal,
+                                   wm_walker_result *res, wm_walker_observer obs, void *obs_ctx)
+{
+    wm_walker_result *acc;
+    wm_real t, n_real;
+    wm_status st = WM_OK;
+    long target;
+    int leg, i;
+    if (!w || !k || !res) return WM_EINVAL;
+    if (k->magic != WM_WALKER_BEGUN) {
+        wm_bodies_zero_(res, sizeof *res);
+        return res->status = WM_EINVAL;
+    }
+    acc = &k->acc;
+    if (!wm_isfinite(t_goal)) {
+        wm_walker_result_of_(k, res);
+        return res->status = WM_EDOMAIN;
+    }
+    if (w->h < k->h || w->h > k->h || w->control_dt < k->control_dt || w->control_dt > k->control_dt ||
+        WM_CAST(int, w->knee_kind) != k->knee_kind ||
+        w->cmg.on != k->cmg_on || w->walkmech.on != k->walkmech_on || w->ros2 != k->ros2_on) {
+        wm_walker_result_of_(k, res); /* another model's structure: the run is not its */
+        return res->status = WM_EDOMAIN;
+    }
+    if ((st = wm_walker_check(w)) != WM_OK) {
+        wm_walker_result_of_(k, res);
+        return res->status = st;
+    }
+    n_real = t_goal / k->dtc + WM_R(0.5);
+    if (!(n_real < WM_R(1e9))) { /* over 1e9 control samples */
+        wm_walker_result_of_(k, res);
+        return res->status = WM_ERANGE;
+    }
+    target = n_real > WM_R(0.0) ? WM_CAST(long, n_real) : 0;
+    wm_walker_bind_(w, k);
+    t = WM_CAST(wm_real, k->taken) * w->h;
+    while (!k->ended && k->samples < target) {
+        wm_real p_met = WM_R(0.0);
+        /* the controller: sensors at t, stimulations held until the next sample */
+        if ((st = wm_walker_eval_(k, t, k->y, k->rk, &k->out)) != WM_OK) break; /* torques, outputs at t */
+        for (leg = 0; leg < 2; ++leg) {
+            p_met += wm_walker_sensors_(k, k->y, &k->out, k->stim[leg], leg, &k->in[leg]);
+            if ((st = wm_reflex_step(&w->reflex[leg], &k->reflex[leg], &k->in[leg], k->stim[leg])) != WM_OK)
+                break;
+            if (w->stand.kp > WM_R(0.0)) wm_walker_stand_(k, &k->out, leg);
+        }
+        if (st != WM_OK) break;
+        if (k->obstacle_force > WM_R(0.0) && acc->t_collision < WM_R(0.0)) acc->t_collision = t;
+        if (w->cmg.on) wm_walker_cmg_control_(k, t, k->y, &k->out, k->in, acc);
+        if (obs) obs(obs_ctx, t, k->y, &k->out, WM_CAST(const wm_real(*)[WM_WALKER_MUSCLES], k->stim));
+        /* the books of this sample: metabolic energy, stops, gait events, stance metrics */
+        acc->metabolic += p_met * k->dtc;
+        for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) acc->stop_torque += wm_fabs(k->stop[i]) * k->dtc;
+        wm_walker_events_(w, k, t, k->dtc, k->mass, &k->books, acc);
+        if (acc->n_td[0] + acc->n_td[1] >= 4) {
+            acc->trunk_lean_mean += k->in[0].trunk;
+            ++acc->quality_samples;
+        }
+        k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0); /* the next control period's */
+        if (w->knee_kind == WM_WALKER_KNEE_3R60) { /* the stance element engages at a touchdown near extension */
+            if (!k->in[0].contact) k->r3r60.loaded = 0;
+            else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
+        }
+        { /* the knee's element switched: a new Jacobian */
+            const unsigned long now = wm_walker_discrete_(k, &k->step_out);
+            if (now != k->discrete) wm_ros2_refresh(&k->stepper);
+            k->discrete = now;
+        }
+        /* the steps of the control period */
+        for (i = 0; i < k->steps_per_control && st == WM_OK; ++i) {
+            if (w->cmg.on && (st = wm_walker_gimbal_step_(k, k->y, w->h)) != WM_OK) break;
+            st = wm_rk4_step(&k->stepper, t, w->h, k->y, k->y);
+            ++k->taken;
+            t = WM_CAST(wm_real, k->taken) * w->h; /* by count: no drift in float */
+            if (st == WM_OK) { /* the discrete state, and the feet's force at every step */
+                unsigned long now;
+                wm_biped_update_out(&k->sim, t, k->y, &k->step_out);
+                if (w->walkmech.on) wm_walker_walkmech_books_(k, &k->books, acc, w->h);
+                if ((now = wm_walker_discrete_(k, &k->step_out)) != k->discrete) wm_ros2_refresh(&k->stepper);
+                k->discrete = now;
+                for (leg = 0; leg < 2; ++leg) {
+                    const wm_real f = k->step_out.grf[leg].z / (k->mass * w->body.gravity);
+                    if (f > k->grf_peak[leg]) k->grf_peak[leg] = f;
+                    if (f > acc->peak_force_bw) acc->peak_force_bw = f;
+                }
+            }
+        }
+        ++k->samples;
+        if (st != WM_OK) break;
+        if (k->y[1] < w->fall_height || k->y[1] > w->fly_height || wm_fabs(k->y[2]) > WM_R(1.0)) {
+            acc->fell = 1;
+            break;
+        }
+    }
+    if (st != WM_OK || acc->fell) {
+        k->ended = 1;
+        if (st != WM_OK) acc->status = st;
+    }
+    wm_walker_result_of_(k, res);
+    return res->status;
+}
+
+WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real duration,
+                               wm_walker_work *k, wm_walker_result *res, wm_walker_observer obs,
+                               void *obs_ctx)
+{
+    wm_status st;
+    if (!w || !k || !res) return WM_EINVAL;
+    wm_bodies_zero_(res, sizeof *res);
+    if ((st = wm_walker_check(w)) != WM_OK) return res->status = st;
+    if (!wm_isfinite(duration) || duration < WM_R(0.0)) return res->status = WM_EDOMAIN;
+    if (!(duration / (w->h * WM_CAST(wm_real, WM_CAST(int, w->control_dt / w->h + WM_R(0.5)))) + WM_R(0.5) <
+          WM_R(1e9)))
+        return res->status = WM_ERANGE; /* over 1e9 control samples */
+    if ((st = wm_walker_begin(w, y0, k)) != WM_OK) return res->status = st;
+    return wm_walker_advance(w, k, duration, res, obs, obs_ctx);
 }
 
 /* Timmers eq 3 (wm_gait_cost) with Table I's weights (epsilon 0: the CMG term off): the cost
@@ -4345,10 +4459,10 @@ WM_API wm_status wm_walker_run(const wm_walker_t *w, const wm_real *y0, wm_real 
    - 1)+ (our variant for a search: a walker that stands still for the whole run then costs as
    much as one that falls at once). A failed run (a status other than WM_OK), a NULL or a
    non-finite term costs 1e5 duration / t_end + 1e6: every run gets a finite cost. */
-WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, wm_real duration,
-                              int by_distance)
+static wm_real wm_walker_cost_(const wm_walker_t *w, const wm_walker_result *r, wm_real duration,
+                               int by_distance, int fall_prevention)
 {
-    const wm_gait_cost_weights weights = wm_gait_cost_weights_default(0);
+    const wm_gait_cost_weights weights = wm_gait_cost_weights_default(fall_prevention);
     wm_gait_cost_terms c;
     wm_real d, t_end, j = WM_R(0.0);
     if (!w || !r || !wm_isfinite(duration) || !(duration >= WM_R(0.0))) return WM_R(1e30);
@@ -4358,7 +4472,7 @@ WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, w
     c.v_avg = r->speed;
     c.v_ref = w->v_ref;
     c.stop_torque_sum = r->stop_torque;
-    c.dh_max = WM_R(0.0);
+    c.dh_max = fall_prevention ? r->dh_max : WM_R(0.0);
     if (by_distance) { /* delta (t_sim / t_end - 1) = delta max(v_ref T / d - 1, 0) */
         c.t_sim = WM_R(1.0) + wm_walker_fmax_(w->v_ref * duration / d - WM_R(1.0), WM_R(0.0));
         c.t_end = WM_R(1.0);
@@ -4369,6 +4483,17 @@ WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, w
     if (r->status != WM_OK || wm_gait_cost(&weights, &c, &j) != WM_OK)
         j = WM_R(1e5) * duration / t_end + WM_R(1e6);
     return wm_isfinite(j) ? j : WM_R(1e30);
+}
+
+WM_API wm_real wm_walker_cost(const wm_walker_t *w, const wm_walker_result *r, wm_real duration,
+                              int by_distance)
+{
+    return wm_walker_cost_(w, r, duration, by_distance, 0);
+}
+
+WM_API wm_real wm_walker_fall_cost(const wm_walker_t *w, const wm_walker_result *r, wm_real duration)
+{
+    return wm_walker_cost_(w, r, duration, 0, 1);
 }
 
 #endif /* WM_DECLARATIONS_ONLY */

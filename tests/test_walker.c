@@ -275,6 +275,66 @@ static void test_rerun(void)
     CHECK(res_a.metabolic > WM_R(0.0));
 }
 
+/* The run in pieces (wm_walker_begin, wm_walker_advance): the same run bitwise, and a copied
+   work a checkpoint that goes on as its original. */
+static wm_walker_work work_c;
+static void test_advance(void)
+{
+    const wm_walker_t w = published();
+    wm_walker_t v = w;
+    wm_walker_result r;
+    SECTION("walker run in pieces, checkpoints");
+    CHECK_EQ_INT(wm_walker_run(&w, NULL, WM_R(0.8), &work_a, &res_a, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(wm_walker_begin(&w, NULL, &work_b), WM_OK);
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(0.0), &res_b, NULL, NULL), WM_OK);
+    CHECK(res_b.t_end == WM_R(0.0) && res_b.distance == WM_R(0.0));
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(0.3), &res_b, NULL, NULL), WM_OK);
+    CHECK_NEAR((double)res_b.t_end, 0.3, 1e-4);
+    work_c = work_b; /* the checkpoint at 0.3 s */
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(0.3), &res_b, NULL, NULL), WM_OK); /* there already */
+    CHECK_NEAR((double)res_b.t_end, 0.3, 1e-4);
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(0.8), &res_b, NULL, NULL), WM_OK);
+    CHECK(!memcmp(res_a.y, res_b.y, sizeof res_a.y));
+    CHECK(res_a.t_end == res_b.t_end && res_a.metabolic == res_b.metabolic && res_a.stop_torque == res_b.stop_torque);
+    CHECK(res_a.n_td[0] == res_b.n_td[0] && res_a.td[0][0] == res_b.td[0][0]);
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_c, WM_R(0.8), &r, NULL, NULL), WM_OK);
+    CHECK(!memcmp(res_a.y, r.y, sizeof r.y) && r.metabolic == res_a.metabolic);
+    /* refusals: another structure, a bad goal, a work never begun; the result so far kept */
+    v.h = WM_R(5e-5);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    CHECK(r.t_end == res_b.t_end);
+    v = w;
+    v.knee_kind = WM_WALKER_KNEE_3R60;
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v = w;
+    v.reflex[0].kp = WM_R(NAN);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_begin(&v, NULL, &work_c), WM_ENONFINITE);
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_c, WM_R(1.0), &r, NULL, NULL), WM_EINVAL); /* not begun */
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(NAN), &r, NULL, NULL), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(1e30), &r, NULL, NULL), WM_ERANGE);
+    CHECK_EQ_INT(wm_walker_advance(NULL, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EINVAL);
+    CHECK_EQ_INT(wm_walker_begin(&w, NULL, NULL), WM_EINVAL);
+    /* a run that fell stays ended: with fall_height above the hips the walker "falls" at the
+       first sample, and an advance after it changes nothing */
+    v = w;
+    v.fall_height = WM_R(1.2);
+    CHECK_EQ_INT(wm_walker_begin(&v, NULL, &work_c), WM_OK);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_c, WM_R(1.0), &r, NULL, NULL), WM_OK);
+    CHECK_EQ_INT(r.fell, 1);
+    {
+        const wm_real t_fell = r.t_end;
+        CHECK_EQ_INT(wm_walker_advance(&v, &work_c, WM_R(2.0), &r, NULL, NULL), WM_OK);
+        CHECK(r.fell && r.t_end == t_fell);
+    }
+    /* Timmers eq 3 with Table I's fall weights: the gait's cost plus epsilon 15 times Delta H
+       (a finished run: the other terms alike) */
+    res_b.dh_max = WM_R(0.25);
+    CHECK_NEAR((double)wm_walker_fall_cost(&w, &res_b, WM_R(0.8)),
+               (double)wm_walker_cost(&w, &res_b, WM_R(0.8), 0) + 15.0 * 0.25, TOL(1e-9, 1e-4));
+    CHECK(wm_walker_fall_cost(NULL, &res_b, WM_R(0.8)) == WM_R(1e30));
+}
+
 /* The joint angles at each control sample of a run (its observer). */
 #define ROS2_SAMPLES 2001
 typedef struct angles_rec {
@@ -828,6 +888,7 @@ int main(void)
     test_torque_and_stops();
     test_cost_and_params();
     test_rerun();
+    test_advance();
     test_ros2();
     test_amputee();
     test_cmg();

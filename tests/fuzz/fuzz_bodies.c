@@ -293,7 +293,10 @@ static void fuzz_walker(fz_t *f)
     if (st != WM_OK) { /* a model the check refuses is refused by every entry point */
         FZ_MUST(wm_walker_init(&m, y) == st);
         FZ_MUST(wm_walker_run(&m, NULL, WM_R(0.001), &k, &r, NULL, NULL) == st);
+        FZ_MUST(wm_walker_begin(&m, NULL, &k) == st);
+        FZ_MUST(wm_walker_advance(&m, &k, WM_R(0.001), &r, NULL, NULL) == WM_EINVAL); /* not begun */
         FZ_MUST(fz_finite(wm_walker_cost(&m, &r, WM_R(1.0), fz_int(f, 0, 1))));
+        FZ_MUST(fz_finite(wm_walker_fall_cost(&m, &r, WM_R(1.0))));
         return;
     }
     FZ_MUST(wm_walker_init(&m, y) == WM_OK);
@@ -306,6 +309,19 @@ static void fuzz_walker(fz_t *f)
     if (st == WM_OK)
         for (i = 0; i < WM_WALKER_STATES; ++i) FZ_MUST(fz_finite(r.y[i]));
     FZ_MUST(fz_finite(wm_walker_cost(&m, &r, fz_range(f, 0, 20), fz_int(f, 0, 1))));
+    FZ_MUST(fz_finite(wm_walker_fall_cost(&m, &r, fz_range(f, 0, 20))));
+    /* the same run in two advances to any goal: the run's status, and a second advance to a
+       goal already reached changes nothing */
+    if (wm_walker_begin(&m, y, &k) == WM_OK) {
+        wm_walker_result r2;
+        const wm_real goal = fz_real(f);
+        const wm_status s1 = wm_walker_advance(&m, &k, goal, &r2, NULL, NULL);
+        FZ_MUST(s1 <= WM_OK && (s1 == r2.status || s1 == WM_EDOMAIN || s1 == WM_ERANGE));
+        if (s1 == WM_OK && !r2.fell) {
+            const wm_real t_end = r2.t_end;
+            FZ_MUST(wm_walker_advance(&m, &k, goal, &r2, NULL, NULL) == WM_OK && r2.t_end == t_end);
+        }
+    }
     {
         wm_vec2 v, a, q = wm_walker_leg_point(&m, r.y, NULL, fz_int(f, -1, 2), fz_int(f, -1, 3),
                                               wm_vec2_make(fz_range(f, -0.1, 0.1), fz_range(f, -0.5, 0)), &v, &a);
