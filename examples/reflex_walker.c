@@ -22,13 +22,21 @@
                         model options by name over the published set; by default the shipped
                         data/ file of the walker when no --published flag is given)
           reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]
+                        [--fall-gains FILE] [--fall-serve] [--gamma0 DEG] [--trip-feet B]
                         [--trip-threshold A] [--y-right] [out.csv]
                         the CMG case study (Timmers sec II-E): an obstacle trips the intact
                         leg at P (0.7) of its first swing after T s, its top D (0.03 m) over
                         the ball then; the run with the walk controller only, then with the
                         fall controller after the detection (out.csv: the gimbal, torques,
-                        |dH|, ground forces); --trip-scan: 6 strides x 4 phases, recoveries;
-                        --y-right: the shank's y axis to the right (tau_AP's other sense)
+                        |dH|, ground forces); --trip-scan: 6 strides x 4 phases, recoveries
+                        with Timmers's printed fall gains and with those of --fall-gains FILE
+                        ("name value" lines: kps kpe kpa kpad alpha_ref_t leg_clearance
+                        delta_alpha alpha_dot_max); --fall-serve: the fall-gain search's server
+                        on that scan (8 gains a line on stdin, "cost recovered trips" out:
+                        examples/python/fall_search.py); --gamma0: the gimbal's neutral
+                        angle (Timmers: -70 deg); --trip-feet: the feet the scan's box stops
+                        (bit 0 the prosthetic, bit 1 the intact; 3); --y-right: the shank's y axis to the right
+                        (tau_AP's other sense)
           reflex_walker --list [--published]          the parameters, "name value" a line
           reflex_walker --cost S [--amputee | --walkmech] [--by-distance] [--terrains N] [--params FILE]
                         the optimiser's server:
@@ -350,6 +358,7 @@ static int trip_n;
 typedef struct trip_ctx {
     FILE *csv, *view; /* the CSV, and its _view.csv for examples/view/view.py */
     int n;
+    const wm_walker_work *k; /* the run's work */
 } trip_ctx;
 
 /* The left ball's path (to place the obstacle) and, with a CSV, the gimbal each sample. */
@@ -357,8 +366,9 @@ static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_
                          const wm_real stim[2][WM_WALKER_MUSCLES])
 {
     trip_ctx *c = (trip_ctx *)ctx;
-    const wm_walker_gimbal *g = &work.gimbal;
-    const wm_vec2 ball = wm_mb_point(work.eval.kin, 6, work.model->body.contact[1], NULL);
+    const wm_walker_work *k = c->k;
+    const wm_walker_gimbal *g = &k->gimbal;
+    const wm_vec2 ball = wm_mb_point(k->eval.kin, 6, k->model->body.contact[1], NULL);
     (void)stim;
     if (trip_n < TRIP_MAX) {
         trip_t[trip_n] = (double)t;
@@ -367,16 +377,16 @@ static void trip_observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_
         ++trip_n;
     }
     if (c->csv) {
-        const double H = (double)(wm_cmg_inertia_ss(&work.model->cmg.cmg) * work.model->cmg.cmg.omega);
+        const double H = (double)(wm_cmg_inertia_ss(&k->model->cmg.cmg) * k->model->cmg.cmg.omega);
         fprintf(c->csv, "%.4f,%.5f,%.5f,%.3f,%.5f,%.4f,%.4f,%.4f,%d,%.2f,%.2f,%.2f,%.2f,%.1f,%.5f,%.1f\n",
                 (double)t, (double)y[0], (double)y[1], (double)(-y[2] / WM_DEG), (double)(g->gamma / WM_DEG),
                 (double)g->gamma_dot, (double)g->tau_gm, (double)g->tau_ap, (int)g->mode,
                 (double)o->grf[0].z, (double)o->grf[1].z, (double)o->grf[0].x, (double)o->grf[1].x,
                 (double)g->trip.magnitude,
                 g->trip.detected ? 2.0 * H * fabs(sin(0.5 * (double)(g->gamma - g->gamma_detect))) : 0.0,
-                (double)work.obstacle_force);
+                (double)k->obstacle_force);
     }
-    if (c->view && c->n % 5 == 0) view_biped_row(c->view, (double)t, work.eval.kin, &work.model->body, o);
+    if (c->view && c->n % 5 == 0) view_biped_row(c->view, (double)t, k->eval.kin, &k->model->body, o);
     ++c->n;
 }
 
@@ -394,7 +404,7 @@ static int trip_run(const wm_walker_t *base, double duration, int fall_control, 
                     const char *label)
 {
     wm_walker_t w = *base;
-    trip_ctx c = {NULL, NULL, 0};
+    trip_ctx c = {NULL, NULL, 0, &work};
     w.cmg.fall_control = fall_control;
     if ((c.csv = cli_open_out(csv_path)) != NULL)
         fprintf(c.csv, "t,x,z,trunk_deg,gamma_deg,gamma_dot,tau_gm,tau_ap,mode,fz_R,fz_L,fx_R,fx_L,"
@@ -428,7 +438,7 @@ static double trip_clear = 0.03; /* the box's top over the ball's height then, m
 static int place_obstacle(wm_walker_t *w, double t_trip, double phase)
 {
     wm_walker_t probe = *w;
-    trip_ctx c = {NULL, NULL, 0};
+    trip_ctx c = {NULL, NULL, 0, &work};
     int i, n;
     probe.obstacle.height = WM_R(0.0);
     trip_n = 0;
@@ -452,10 +462,157 @@ static int place_obstacle(wm_walker_t *w, double t_trip, double phase)
     return 1;
 }
 
+/* ---- the trip scan on checkpoints (wm_walker_begin / wm_walker_advance) ----
+   A scan's trips are swings x phases: the intact foot's TRIP_SWINGS swings from its first
+   lift-off after t_from, the box's face where the ball is at each phase of a swing
+   (place_obstacle's rule), and a trip recovered when the walker still walks TRIP_AFTER s after
+   the ball reaches the box. One run without the box gives the swings and the ball's path; the
+   run is then checkpointed TRIP_LEAD s before each trip's contact, where nothing has touched the
+   box yet, and each trip continues from its checkpoint with the box in place: the run that had
+   the box from the start (the same to the printed digits: measured on the shipped set's 24
+   trips), at a seventh of the cost, so that a fall-gain search evaluates every trip for every
+   candidate. */
+#define TRIP_SWINGS 6
+#define TRIP_PHASES 4
+#define TRIP_N (TRIP_SWINGS * TRIP_PHASES)
+#define TRIP_LEAD 0.1  /* s before the contact: the ball 5-10 cm behind the box's face */
+#define TRIP_AFTER 3.0 /* s after the contact that a recovered walker walks on (the falls come
+                          0.6-1.4 s after it) */
+static const double trip_phases[TRIP_PHASES] = {0.6, 0.7, 0.8, 0.9};
+static wm_walker_work trip_base, trip_check[TRIP_N], trip_branch;
+static wm_walker_obstacle_t trip_box[TRIP_N];
+static double trip_end[TRIP_N];
+static int trip_count;
+static int trip_feet = 3; /* the feet the box stops (bit 0 the prosthetic, bit 1 the intact: --trip-feet) */
+
+/* The scan's trips from t_from: trip_count checkpoints and boxes; 0 if none could be placed. */
+static int trip_prepare(const wm_walker_t *w, double t_from)
+{
+    wm_walker_t probe = *w;
+    wm_walker_result r;
+    trip_ctx c = {NULL, NULL, 0, &trip_base};
+    int k, j, n0;
+    probe.obstacle.height = WM_R(0.0);
+    trip_n = 0;
+    (void)wm_walker_begin(&probe, NULL, &trip_base);
+    (void)wm_walker_advance(&probe, &trip_base, (wm_real)(t_from + 1.3 * TRIP_SWINGS + 3.0), &result,
+                            trip_observe, &c);
+    trip_simulated += (double)result.t_end;
+    (void)wm_walker_begin(&probe, NULL, &trip_base);
+    trip_count = 0;
+    for (n0 = 0; n0 < result.n_lo[1] && (double)result.lo[1][n0] < t_from; ++n0) {}
+    for (k = 0; k < TRIP_SWINGS; ++k) {
+        const int n = n0 + k;
+        int i;
+        if (n >= result.n_lo[1]) break;
+        for (i = 0; i < result.n_td[1] && result.td[1][i] <= result.lo[1][n]; ++i) {}
+        if (i >= result.n_td[1]) break;
+        for (j = 0; j < TRIP_PHASES; ++j) {
+            const double t_c = (double)result.lo[1][n] + trip_phases[j] * (double)(result.td[1][i] - result.lo[1][n]);
+            wm_walker_obstacle_t *box = &trip_box[trip_count];
+            int s = 0;
+            while (s + 1 < trip_n && trip_t[s] < t_c) ++s;
+            *box = w->obstacle;
+            box->x = (wm_real)trip_ball[0][s];
+            box->height = (wm_real)(trip_ball[1][s] + trip_clear);
+            box->width = WM_R(0.1);
+            box->feet = trip_feet;
+            if ((double)trip_base.taken * (double)w->h > t_c - TRIP_LEAD) /* trips out of order */
+                (void)wm_walker_begin(&probe, NULL, &trip_base);
+            (void)wm_walker_advance(&probe, &trip_base, (wm_real)(t_c - TRIP_LEAD), &r, NULL, NULL);
+            trip_simulated += (double)r.t_end;
+            trip_check[trip_count] = trip_base;
+            trip_end[trip_count] = t_c + TRIP_AFTER;
+            ++trip_count;
+        }
+    }
+    return trip_count;
+}
+
+/* Trip k from its checkpoint with the gains g (fall control on or off): 1 if it walked on to
+   the trip's end; the run's result in `result`. */
+static int trip_branch_run(const wm_walker_t *w, int k, const wm_cmg_gains_t *g, int fall_control)
+{
+    wm_walker_t v = *w;
+    v.obstacle = trip_box[k];
+    v.cmg.gains = *g;
+    v.cmg.fall_control = fall_control;
+    trip_branch = trip_check[k];
+    (void)wm_walker_advance(&v, &trip_branch, (wm_real)trip_end[k], &result, NULL, NULL);
+    trip_simulated += (double)result.t_end - (double)trip_check[k].taken * (double)w->h;
+    return !result.fell && result.status == WM_OK;
+}
+
+/* The fall gains a search moves (Timmers's D-11 gains, and our threshold and rate limit). */
+#define FALL_GAINS 8
+static const char *const fall_gain_names[FALL_GAINS] = {"kps", "kpe", "kpa", "kpad", "alpha_ref_t",
+                                                        "leg_clearance", "delta_alpha", "alpha_dot_max"};
+static wm_real *fall_gain_(wm_cmg_gains_t *g, int i)
+{
+    wm_real *f[FALL_GAINS];
+    f[0] = &g->kps, f[1] = &g->kpe, f[2] = &g->kpa, f[3] = &g->kpad, f[4] = &g->alpha_ref_t;
+    f[5] = &g->leg_clearance, f[6] = &g->delta_alpha, f[7] = &g->alpha_dot_max;
+    return f[i];
+}
+static int fall_gains_set_(void *obj, const char *name, double v)
+{
+    int i;
+    for (i = 0; i < FALL_GAINS; ++i)
+        if (!strcmp(name, fall_gain_names[i])) {
+            *fall_gain_((wm_cmg_gains_t *)obj, i) = (wm_real)v;
+            return 1;
+        }
+    return 0;
+}
+
+/* The scan with gains g: recoveries (fall control on), and the mean of eq 3 with its Delta H
+   term over the trips (Timmers's fall-prevention weights: wm_walker_fall_cost). */
+static int trip_scan_gains(const wm_walker_t *w, const wm_cmg_gains_t *g, double *cost, int verbose)
+{
+    int k, rec = 0;
+    *cost = 0.0;
+    for (k = 0; k < trip_count; ++k) {
+        const int ok = trip_branch_run(w, k, g, 1);
+        rec += ok;
+        *cost += (double)wm_walker_fall_cost(w, &result, (wm_real)trip_end[k]) / trip_count;
+        if (verbose)
+            printf("  trip %2d: box %2.0f cm at x = %.3f m  collision %6.3f s  %s at %6.3f s  |dH| %5.3f N m s\n",
+                   k, (double)trip_box[k].height * 100.0, (double)trip_box[k].x, (double)result.t_collision,
+                   ok ? "walking" : "fell   ", (double)result.t_end, (double)result.dh_max);
+    }
+    return rec;
+}
+
+/* --fall-serve: one line of FALL_GAINS gains in, "cost recovered trips" out. */
+static int serve_fall_costs(const wm_walker_t *w)
+{
+    char line[4096];
+    while (fgets(line, sizeof line, stdin)) {
+        wm_cmg_gains_t g = w->cmg.gains;
+        char *s = line, *end;
+        int i;
+        for (i = 0; i < FALL_GAINS; ++i, s = end) {
+            *fall_gain_(&g, i) = (wm_real)strtod(s, &end);
+            if (end == s) break;
+        }
+        if (i < FALL_GAINS) printf("nan 0 %d\n", trip_count);
+        else if (wm_cmg_gains_check(&g) != WM_OK) printf("%.17g 0 %d\n", 1e7, trip_count);
+        else {
+            double cost;
+            const int rec = trip_scan_gains(w, &g, &cost, 0);
+            printf("%.17g %d %d\n", cost, rec, trip_count);
+        }
+        fflush(stdout);
+    }
+    return 0;
+}
+
 /* The case study: the walk controller's parasitic torque over a run without an obstacle, then
    the trip with and without the fall controller; --trip-scan: strides and phases, counting
-   the recoveries. */
-static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, const char *csv_path)
+   the recoveries (with the printed gains, and with --fall-gains' too); --fall-serve: the
+   fall-gain search's server on the scan. */
+static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, const char *csv_path,
+                      const char *fall_gains, int serve)
 {
     const double after = 5.0;
     int with, without;
@@ -463,22 +620,32 @@ static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, con
         fprintf(stderr, "--trip needs --cmg\n");
         return 1;
     }
-    if (scan) {
-        int n = 0, rec_with = 0, rec_without = 0, k, j;
-        const double phases[4] = {0.6, 0.7, 0.8, 0.9};
-        printf("trip scan: 6 strides from %.1f s x 4 phases of the intact leg's swing\n", t_trip);
-        for (k = 0; k < 6; ++k)
-            for (j = 0; j < 4; ++j) {
-                wm_walker_t v = *w;
-                const double t0 = t_trip + 1.3 * k;
-                if (!place_obstacle(&v, t0, phases[j])) continue;
-                ++n;
-                rec_with += trip_run(&v, t0 + after, 1, NULL, "with fall control");
-                rec_without += trip_run(&v, t0 + after, 0, NULL, "walk control only");
-            }
-        printf("trips = %d\n", n);
-        printf("recovered_with_fall_control = %d\n", rec_with);
+    if (scan || serve) {
+        const wm_cmg_gains_t printed = w->cmg.gains;
+        wm_cmg_gains_t found = printed;
+        double cost;
+        int k, rec_printed, rec_without = 0;
+        if (fall_gains && params_read(fall_gains, fall_gains_set_, &found, "the fall controller") < 0) return 1;
+        if (!trip_prepare(w, t_trip)) {
+            fprintf(stderr, "no intact-leg swing after %.2f s\n", t_trip);
+            return 1;
+        }
+        if (serve) return serve_fall_costs(w);
+        printf("trip scan: %d swings of the intact leg from %.1f s x %d phases of each (%d trips; recovered: "
+               "walking %.0f s after the contact)\n", TRIP_SWINGS, t_trip, TRIP_PHASES, trip_count, TRIP_AFTER);
+        printf("with Timmers's printed fall gains:\n");
+        rec_printed = trip_scan_gains(w, &printed, &cost, 1);
+        for (k = 0; k < trip_count; ++k) rec_without += trip_branch_run(w, k, &printed, 0);
+        printf("trips = %d\n", trip_count);
+        printf("recovered_printed_gains = %d\n", rec_printed);
+        printf("fall_cost_printed_gains = %.4f\n", cost);
         printf("recovered_walk_control_only = %d\n", rec_without);
+        if (fall_gains) {
+            printf("with the fall gains of %s:\n", fall_gains);
+            k = trip_scan_gains(w, &found, &cost, 1);
+            printf("recovered_searched_gains = %d\n", k);
+            printf("fall_cost_searched_gains = %.4f\n", cost);
+        }
         printf("simulated_s = %.1f s\n", trip_simulated);
         return 0;
     }
@@ -507,6 +674,7 @@ static const char usage[] =
     "usage: reflex_walker [out.csv] [--amputee | --cmg | --walkmech] [--published | --published-table1]\n"
     "                     [--params FILE] [--duration S] [--terrain K]\n"
     "       reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]\n"
+    "                     [--fall-gains FILE] [--fall-serve] [--gamma0 DEG] [--trip-feet B]\n"
     "                     [--trip-threshold A] [--y-right] [out.csv]\n"
     "       reflex_walker --list [--published]\n"
     "       reflex_walker --cost S [--amputee | --walkmech] [--by-distance] [--terrains N] [--params FILE]\n"
@@ -518,8 +686,9 @@ int main(int argc, char **argv)
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
     int i, published = 0, table1 = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, walkmech = 0, strides, n_terrains = 1, terrain_k = 0;
-    int trip_scan = 0;
-    double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0;
+    int trip_scan = 0, fall_serve = 0;
+    const char *fall_gains = NULL;
+    double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0, gamma0_deg = NAN;
     int y_right = 0;
     log_ctx lc = {NULL, NULL, 0, {0.0, 0.0}};
     clock_t c0;
@@ -539,6 +708,17 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--trip")) t_trip = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-phase")) trip_phase = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-scan")) trip_scan = 1;
+        else if (!strcmp(argv[i], "--fall-gains") && i + 1 < argc) fall_gains = argv[++i];
+        else if (!strcmp(argv[i], "--fall-serve")) fall_serve = 1;
+        else if (!strcmp(argv[i], "--trip-feet")) {
+            const double b = cli_number_arg(argc, argv, i++, usage);
+            if (b != 1.0 && b != 2.0 && b != 3.0) {
+                fprintf(stderr, "reflex_walker: --trip-feet takes 1, 2 or 3\n%s", usage);
+                return 2;
+            }
+            trip_feet = (int)b;
+        }
+        else if (!strcmp(argv[i], "--gamma0")) gamma0_deg = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-threshold")) trip_threshold = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-clear")) trip_clear = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--y-right")) y_right = 1;
@@ -564,6 +744,7 @@ int main(int argc, char **argv)
             (void)wm_walker_use_walkmech(&w, &leg);
         }
         if (cmg && trip_threshold > 0.0) w.cmg.trip.threshold = (wm_real)trip_threshold;
+        if (cmg && !isnan(gamma0_deg)) w.cmg.cmg.gamma0 = (wm_real)(gamma0_deg * (double)WM_DEG);
         w.cmg.y_right = y_right;
     }
     if (table1) { /* the paper's Table 1 as SCONE quotes it, in place of Geyer's file */
@@ -573,18 +754,18 @@ int main(int argc, char **argv)
     if (!params && !published)
         params = cmg ? "data/amputee_cmg_params.txt" : walkmech ? "data/amputee_walkmech_params.txt"
                  : amputee ? "data/amputee_params.txt" : "data/walker_params.txt";
-    if (published && !list && cost_duration <= 0.0)
+    if (published && !list && cost_duration <= 0.0 && !fall_serve)
         printf("parameters: Geyer & Herr 2010's published set (%s, nms_model_MechInit)\n",
                table1 ? "the paper's Table 1 as SCONE's GH2010 controller quotes it: wm_reflex_table1"
                       : "Geyer's nms_model_ControlInit: wm_reflex_default");
     if (params) { /* a file over the published set: parameters and model options by name */
         const int n = walker_params_read(params, &w);
         if (n < 0) return 1;
-        if (cost_duration <= 0.0 && !list)
+        if (cost_duration <= 0.0 && !list && !fall_serve)
             printf("parameters: %s (%d names set; the walker has %d parameters)\n", params, n,
                    wm_walker_params_count(&w));
     }
-    if (cost_duration <= 0.0 && !list) {
+    if (cost_duration <= 0.0 && !list && !fall_serve) {
         printf("model options:");
         for (i = 0; i < WM_WALKER_OPTIONS; ++i)
             printf(" %s %g", wm_walker_option_name(i), (double)wm_walker_option_get(&w, i));
@@ -599,7 +780,7 @@ int main(int argc, char **argv)
             printf("%s %.17g\n", wm_walker_option_name(i), (double)wm_walker_option_get(&w, i));
         return 0;
     }
-    if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path);
+    if (t_trip >= 0.0) return trip_study(&w, t_trip, trip_phase, trip_scan, csv_path, fall_gains, fall_serve);
     if (csv_path) {
         lc.csv = cli_open_out(csv_path);
         {

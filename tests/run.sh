@@ -189,7 +189,7 @@ if want shared; then
     if ! have python3; then
         skip shared python3 python3
     else
-        timeout 300 sh tests/python/run.sh >build/shared.log 2>&1
+        timeout 600 sh tests/python/run.sh >build/shared.log 2>&1
         tally shared build/shared.log $?
     fi
 fi
@@ -461,6 +461,20 @@ if want reproducible; then
     # ... and on Timmers's first rough terrain it falls (README: at 11.5 s)
     example_numbers reflex_walker_walkmech_terrain "./build/examples/reflex_walker --walkmech --terrain 1" \
         walked_s=11.531:0.01
+    # the CMG's trip scan (README "The CMG case study"): the search's 24 trips with Timmers's
+    # printed fall gains and the shipped searched ones, then 24 held-out trips
+    example_numbers reflex_walker_trip_scan \
+        "./build/examples/reflex_walker --cmg --trip 3 --trip-scan --fall-gains data/amputee_cmg_fall_gains.txt" \
+        trips=24 recovered_printed_gains=0 recovered_walk_control_only=0 recovered_searched_gains=0 \
+        fall_cost_printed_gains=25015.49:0.1 fall_cost_searched_gains=24916.60:0.1
+    example_numbers reflex_walker_trip_scan_held_out \
+        "./build/examples/reflex_walker --cmg --trip 12 --trip-scan --fall-gains data/amputee_cmg_fall_gains.txt" \
+        trips=24 recovered_printed_gains=0 recovered_searched_gains=0 \
+        fall_cost_printed_gains=10981.80:0.1 fall_cost_searched_gains=10964.66:0.1
+    # ... and the neutral angle's gaits (README: at 0 and -35 deg it falls, at -90 it walks)
+    example_numbers reflex_walker_gamma0_0 "./build/examples/reflex_walker --cmg --gamma0 0" walked_s=5.435:0.01
+    example_numbers reflex_walker_gamma0_m35 "./build/examples/reflex_walker --cmg --gamma0 -35" walked_s=5.010:0.01
+    example_numbers reflex_walker_gamma0_m90 "./build/examples/reflex_walker --cmg --gamma0 -90" walked_s=20.000
 fi
 
 # The README's table of departures, one at a time on the published set: each row's walked time

@@ -135,6 +135,14 @@ if $py -c 'import cmaes, numpy' 2>/dev/null; then
         grep -q -- '--walkmech --device 0.1 --speed 1 --float' build/amputee_walkmech_params_quick.txt &&
         grep -q '^walked_20s_run_s = ' $b/reflex_walkmech_quick.log
     res "reflex_optimize.py --walkmech --device --speed --float (one generation)" $?
+    # the CMG's fall-gain search on the trip scan: one generation of four, written to build/
+    # (data/ untouched)
+    shipped=$(cat data/*.txt | cksum)
+    $py examples/python/fall_search.py --quick --pool 2 --out build/fall_gains_quick.txt >$b/fall_quick.log 2>&1 &&
+        grep -q '^fall_search_trips = 24$' $b/fall_quick.log && grep -q '^kps ' build/fall_gains_quick.txt &&
+        grep -q '^fall_search_printed_recovered = 0$' $b/fall_quick.log &&
+        [ "$(cat data/*.txt | cksum)" = "$shipped" ]
+    res "fall_search.py --quick (CMA-ES on the CMG's fall gains, one generation)" $?
     if command -v mpirun >/dev/null 2>&1 && $py -c 'import mpi4py' 2>/dev/null; then
         timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 $py tests/python/test_optimize.py --mpi \
             >$b/optimize_mpi.log 2>&1
