@@ -10,11 +10,13 @@
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
    --amputee: Timmers's transfemoral amputee with the 3R60 (data/amputee_params.txt); --cmg: with
-   his CMG (data/amputee_cmg_params.txt); --walkmech: the amputee with WalkMECH in place of the
+   his CMG (data/amputee_cmg_params.txt); --cmg-inactive: the same walker with the CMG's mass and
+   inertia in the shank but no gyroscope (Timmers's "inactive CMG", Tables II-III's C_I); --walkmech: the amputee with WalkMECH in place of the
    3R60 (wm_walker_use_walkmech of the WalkMECH leg's device; data/amputee_walkmech_params.txt),
    which adds the push-off share from storage beside Unal et al.'s 76 %.
 
-   Usage: reflex_walker [out.csv] [--amputee | --cmg | --walkmech] [--published | --published-table1]
+   Usage: reflex_walker [out.csv] [--amputee | --cmg | --cmg-inactive | --walkmech]
+                        [--published | --published-table1]
                         [--params FILE] [--duration S] [--terrain K]
                         (K: 0 flat, 1-3 Timmers's rough terrains; --published: Geyer & Herr
                         2010's model and gains as Geyer's files have them, --published-table1 the
@@ -670,8 +672,23 @@ static int trip_study(wm_walker_t *w, double t_trip, double phase, int scan, con
     return 0;
 }
 
+/* The shank-foot of leg `leg` as a pendulum about its knee (Timmers D-14: omega = sqrt(m g d / I),
+   I about the knee by the parallel-axis theorem, D-15..D-22), the knee straight and the foot at
+   its neutral angle; the prosthetic shank includes the CMG when it carries one (rad/s). */
+static double shank_foot_omega(const wm_walker_t *w, int leg)
+{
+    const wm_segment_t *sh = &w->body.shank[leg], *ft = &w->body.foot[leg];
+    const wm_vec2 r_foot = wm_vec2_add(sh->distal, ft->com);
+    const double mx = (double)(sh->mass * sh->com.x + ft->mass * r_foot.x);
+    const double mz = (double)(sh->mass * sh->com.z + ft->mass * r_foot.z);
+    const double I = (double)(sh->inertia + sh->mass * wm_vec2_dot(sh->com, sh->com) + ft->inertia +
+                              ft->mass * wm_vec2_dot(r_foot, r_foot));
+    return I > 0.0 ? sqrt((double)w->body.gravity * sqrt(mx * mx + mz * mz) / I) : 0.0;
+}
+
 static const char usage[] =
-    "usage: reflex_walker [out.csv] [--amputee | --cmg | --walkmech] [--published | --published-table1]\n"
+    "usage: reflex_walker [out.csv] [--amputee | --cmg | --cmg-inactive | --walkmech]\n"
+    "                     [--published | --published-table1]\n"
     "                     [--params FILE] [--duration S] [--terrain K]\n"
     "       reflex_walker --cmg --trip T [--trip-phase P] [--trip-clear D] [--trip-scan]\n"
     "                     [--fall-gains FILE] [--fall-serve] [--gamma0 DEG] [--trip-feet B]\n"
@@ -686,7 +703,7 @@ int main(int argc, char **argv)
     const char *csv_path = NULL, *params = NULL;
     double duration = 20.0, cost_duration = 0.0, gait[2][GAIT_N], wall, mass;
     int i, published = 0, table1 = 0, list = 0, by_distance = 0, amputee = 0, cmg = 0, walkmech = 0, strides, n_terrains = 1, terrain_k = 0;
-    int trip_scan = 0, fall_serve = 0;
+    int trip_scan = 0, fall_serve = 0, cmg_inactive = 0;
     const char *fall_gains = NULL;
     double t_trip = -1.0, trip_phase = 0.7, trip_threshold = -1.0, gamma0_deg = NAN;
     int y_right = 0;
@@ -704,6 +721,7 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--by-distance")) by_distance = 1;
         else if (!strcmp(argv[i], "--amputee")) amputee = 1;
         else if (!strcmp(argv[i], "--cmg")) amputee = cmg = 1;
+        else if (!strcmp(argv[i], "--cmg-inactive")) amputee = cmg = cmg_inactive = 1;
         else if (!strcmp(argv[i], "--walkmech")) amputee = walkmech = 1;
         else if (!strcmp(argv[i], "--trip")) t_trip = cli_number_arg(argc, argv, i++, usage);
         else if (!strcmp(argv[i], "--trip-phase")) trip_phase = cli_number_arg(argc, argv, i++, usage);
@@ -739,6 +757,7 @@ int main(int argc, char **argv)
     if (amputee) {
         (void)wm_walker_amputee(&w);
         if (cmg) (void)wm_walker_add_cmg(&w);
+        if (cmg_inactive) w.cmg.on = 0; /* its mass and inertia in the shank, no gyroscope */
         if (walkmech) { /* the WalkMECH leg's device (its defaults: docs/readings.md) in place of the 3R60 */
             const wm_walkmech_leg_t leg = wm_walkmech_leg_default();
             (void)wm_walker_use_walkmech(&w, &leg);
@@ -848,6 +867,11 @@ int main(int argc, char **argv)
     printf("swing_knee_peak_flexion_deg = %.2f deg (mean of %d swings)\n",
            (double)(result.swing_knee_peak / WM_DEG), result.quality_swings);
     printf("stance_ankle_work_J = %.2f J (positive ankle work a stance)\n", (double)result.stance_ankle_work);
+    if (amputee && !walkmech) { /* Timmers D-14..D-23: 5.22 intact, 4.74 prosthetic, 5.27 with the CMG */
+        printf("intact_shank_foot_omega = %.3f rad/s (Timmers 5.22)\n", shank_foot_omega(&w, 1));
+        printf("prosthetic_shank_foot_omega = %.3f rad/s (Timmers %s)\n", shank_foot_omega(&w, 0),
+               cmg ? "5.27 with the CMG" : "4.74");
+    }
     if (w.cmg.on) { /* the walk controller alone (no obstacle): its parasitic torque */
         printf("cmg_tau_ap_walk_peak = %.4f N m (planar: D-8's -w_z is 0 and D-7 cancels the rest)\n",
                (double)result.ap_walk_peak);

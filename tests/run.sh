@@ -471,6 +471,17 @@ if want reproducible; then
         "./build/examples/reflex_walker --cmg --trip 12 --trip-scan --fall-gains data/amputee_cmg_fall_gains.txt" \
         trips=24 recovered_printed_gains=0 recovered_searched_gains=0 \
         fall_cost_printed_gains=10981.80:0.1 fall_cost_searched_gains=10964.66:0.1
+    # the amputee's asymmetries without the CMG, with it inactive and active (README "The CMG's
+    # effect on the gait's symmetry"), and the shank-foot natural frequencies of each
+    for case in "--amputee 4.6496 -3.6186 11.7481 -17.7969 22.1788 78.3272 41.5917 38.0144 4.553" \
+                "--cmg-inactive 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003" \
+                "--cmg 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003"; do
+        set -- $case
+        example_numbers "reflex_walker_asi$1" "./build/examples/reflex_walker $1" walked_s=20.000 \
+            asi_stance_s=$2:0.01 asi_swing_s=$3:0.01 asi_double_stance_s=$4:0.01 asi_step_time_s=$5:0.01 \
+            asi_step_length_m=$6:0.01 asi_braking_impulse=$7:0.01 asi_propelling_impulse=$8:0.01 \
+            asi_vertical_impulse=$9:0.01 prosthetic_shank_foot_omega=${10}:0.001 intact_shank_foot_omega=5.059:0.001
+    done
     # ... and the neutral angle's gaits (README: at 0 and -35 deg it falls, at -90 it walks)
     example_numbers reflex_walker_gamma0_0 "./build/examples/reflex_walker --cmg --gamma0 0" walked_s=5.435:0.01
     example_numbers reflex_walker_gamma0_m35 "./build/examples/reflex_walker --cmg --gamma0 -35" walked_s=5.010:0.01
