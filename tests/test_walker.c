@@ -307,6 +307,26 @@ static void test_advance(void)
     v.knee_kind = WM_WALKER_KNEE_3R60;
     CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
     v = w;
+    v.h = WM_R(1e-5);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v = w;
+    v.control_dt = WM_R(2e-3);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v.control_dt = WM_R(5e-4);
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v = w;
+    v.cmg.on = 1;
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v = w;
+    v.walkmech.on = 1;
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    v = w;
+    v.ros2 = 1;
+    CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_EDOMAIN);
+    /* a goal behind the run (or before its start) is reached already */
+    CHECK_EQ_INT(wm_walker_advance(&w, &work_b, WM_R(-1.0), &r, NULL, NULL), WM_OK);
+    CHECK(r.t_end == res_b.t_end);
+    v = w;
     v.reflex[0].kp = WM_R(NAN);
     CHECK_EQ_INT(wm_walker_advance(&v, &work_b, WM_R(1.0), &r, NULL, NULL), WM_ENONFINITE);
     CHECK_EQ_INT(wm_walker_begin(&v, NULL, &work_c), WM_ENONFINITE);
@@ -474,7 +494,7 @@ static double body_momentum(const wm_walker_t *w, const wm_real *y)
 static void test_cmg(void)
 {
     wm_walker_t w = amputee(), v;
-    wm_walker_books_ books;
+    wm_walker_books books;
     wm_real y[WM_WALKER_STATES], y1[WM_WALKER_STATES], dy[WM_WALKER_STATES];
     wm_biped_out o;
     wm_vec2 p, vel, acc, pm, vm, F;
@@ -723,7 +743,7 @@ static void test_walkmech_walker(void)
 {
     static wm_walker_t w, v;
     wm_walkmech_leg_t leg = wm_walkmech_leg_default();
-    wm_walker_books_ books;
+    wm_walker_books books;
     static wm_real y[WM_WALKER_STATES], dy[WM_WALKER_STATES];
     wm_biped_out o;
     int i;
