@@ -314,9 +314,12 @@ static void fuzz_walker(fz_t *f)
        goal already reached changes nothing */
     if (wm_walker_begin(&m, y, &k) == WM_OK) {
         wm_walker_result r2;
-        const wm_real goal = fz_real(f);
-        const wm_status s1 = wm_walker_advance(&m, &k, goal, &r2, NULL, NULL);
-        FZ_MUST(s1 <= WM_OK && (s1 == r2.status || s1 == WM_EDOMAIN || s1 == WM_ERANGE));
+        const wm_real goal = fz_range(f, -0.01, 0.002); /* a few samples: a long goal is a long run */
+        wm_status s1;
+        FZ_MUST(wm_walker_advance(&m, &k, WM_R(NAN), &r2, NULL, NULL) == WM_EDOMAIN);
+        FZ_MUST(wm_walker_advance(&m, &k, WM_R(1e30), &r2, NULL, NULL) == WM_ERANGE);
+        s1 = wm_walker_advance(&m, &k, goal, &r2, NULL, NULL);
+        FZ_MUST(s1 <= WM_OK && s1 == r2.status);
         if (s1 == WM_OK && !r2.fell) {
             const wm_real t_end = r2.t_end;
             FZ_MUST(wm_walker_advance(&m, &k, goal, &r2, NULL, NULL) == WM_OK && r2.t_end == t_end);
