@@ -216,10 +216,20 @@ WM_API wm_status wm_platform_advance(wm_platform_sim *s, wm_real *t, wm_real t_g
    (friction WM_BIPED_FRICTION_GEYER, his nms_model_MechInit): a point lands sliding,
    F_t = -mu N sgn(v); it sticks when |v| < v_stick, its anchor x0 where it is, and then
    F_t = -k_tangent dx (1 + sgn(dx) v / v_relax), dx = x - x0; it slides again when
-   |F_t| > mu_stick N. */
+   |F_t| > mu_stick N.
+   The prosthetic knee's second joint (stance_joint 1: the 3R60's stance flexion, Timmers App. B):
+   a revolute joint at the right thigh's distal point between the thigh and a knee chassis
+   (its own segment), on which the shank turns about the knee's axis at the chassis's distal
+   point. Its coordinate q[9] = sigma, the stance
+   flexion (theta_thigh_R - theta_chassis, the one relative coordinate of q; 0 and unmoving when
+   stance_joint is 0), is resisted by the sim's knee (wm_knee_stance_torque) and stance_stop;
+   the knee of the interface acts on the knee's own flexion kappa = knee_R - sigma, and the
+   right knee's generator (its tracking and limit) on the whole flexion knee_R = theta_thigh_R -
+   theta_shank_R. The multibody frames of the parts: wm_biped_frame. */
 #define WM_BIPED_CONTACTS 5
-#define WM_BIPED_DOF 9
-#define WM_BIPED_STATES 18
+#define WM_BIPED_DOF 10
+#define WM_BIPED_STATES 20
+#define WM_BIPED_STANCE 9 /* q's index of the stance flexion sigma */
 typedef enum wm_biped_generator {
     WM_BIPED_HIP_R = 0, WM_BIPED_KNEE_R, WM_BIPED_ANKLE_R,
     WM_BIPED_HIP_L, WM_BIPED_KNEE_L, WM_BIPED_ANKLE_L,
@@ -251,6 +261,11 @@ typedef struct wm_biped_t {
     wm_real v_stick;                    /* Geyer's law: slide -> stick below this |v|, m/s, > 0 */
     wm_real v_relax;                    /* Geyer's law: the stick spring's relaxation speed, m/s, > 0 */
     wm_limit_t limit[WM_BIPED_GENERATORS - 1]; /* soft limits of the six joints (none by default) */
+    int stance_joint;                   /* 1: the right knee's second joint (see above); 0 none */
+    wm_segment_t chassis;               /* its body (stance_joint 1): mass >= 0, inertia > 0, com
+                                           in its frame (origin on the stance joint's axis), distal
+                                           the knee's axis */
+    wm_limit_t stance_stop;             /* the stops on sigma (stance_joint 1) */
     wm_real gravity;                    /* m/s^2 */
     /* the ground: flat at z = 0 (terrain NULL), or Timmers's rough terrain (wm_terrain_rough's
        tiles: terrain_n heights after terrain_flat m of flat ground, tiles of terrain_tile m;
@@ -281,11 +296,21 @@ typedef struct wm_biped_contact_state {
     int anchored[2][WM_BIPED_CONTACTS];
 } wm_biped_contact_state;
 
-/* Scratch for one evaluation (caller-owned, its content between calls means nothing). */
+/* The parts of a leg, for wm_biped_frame. */
+typedef enum wm_biped_part {
+    WM_BIPED_THIGH = 0, WM_BIPED_SHANK, WM_BIPED_FOOT,
+    WM_BIPED_CHASSIS        /* the right knee's chassis (stance_joint 1 only) */
+} wm_biped_part;
+
+/* Scratch for one evaluation (caller-owned, its content between calls means nothing). Its
+   multibody's coordinates are in the tree's order (the chassis's absolute angle after the
+   right thigh's where it has one), not q's. */
 typedef struct wm_biped_work {
-    wm_mb_body_t body[6];
+    wm_mb_body_t body[7];
     wm_mb_t mb;
-    wm_mb_frame kin[WM_MB_FRAMES(6)];
+    wm_mb_frame kin[WM_MB_FRAMES(7)];
+    wm_real q[WM_BIPED_DOF], qd[WM_BIPED_DOF]; /* y's positions and rates in the tree's order */
+    wm_real qdd_y[WM_BIPED_DOF];               /* the last evaluation's accelerations, q's order */
     wm_real Q[WM_BIPED_DOF], qdd[WM_BIPED_DOF], qdd_unit[WM_BIPED_DOF];
     wm_real fd[WM_MB_FD_WORK_LEN(WM_BIPED_DOF)];
     wm_real Q_hold[WM_BIPED_DOF], Q_hold_unit[WM_BIPED_DOF]; /* a hip path's holding forces */
@@ -307,6 +332,11 @@ typedef struct wm_biped_out {
     wm_real joint[WM_BIPED_GENERATORS], joint_rate[WM_BIPED_GENERATORS]; /* generator coordinates */
     wm_real tau[WM_BIPED_GENERATORS];   /* generator torques applied (limits and knee included) */
     wm_real tau_knee, tau_rest;         /* the interface knee's torque and the rest torque on it */
+    wm_real knee, knee_rate;            /* the interface knee's flexion kappa and its rate (the
+                                           right knee's coordinate less sigma) */
+    wm_real stance, stance_rate;        /* sigma and its rate (0 without a stance joint) */
+    wm_real tau_stance;                 /* the torque on sigma (stance element and stops), flexion
+                                           sense, N m */
     wm_vec2 grf[2];                     /* the ground's force on each foot, N */
     wm_real cop_x[2];                   /* its centre of pressure (the ankle's x when unloaded) */
     int contacts[2];                    /* points in contact */
@@ -323,7 +353,7 @@ typedef struct wm_biped_out {
 /* External loads on the biped (a push, an obstacle, a device on a segment): a callback that
    adds generalised forces to Q (WM_BIPED_DOF) with wm_mb_add_point_force and
    wm_mb_add_frame_torque on the biped's tree `mb` at the kinematics `kin` (frames: 0 the HAT,
-   3 leg + 1 the thigh, 3 leg + 2 the shank, 3 leg + 3 the foot), and the power of its forces
+   the parts' wm_biped_frame; Q in the tree's order, see wm_biped_work), and the power of its forces
    into the body to *power (which comes in at 0). A status other than WM_OK ends the
    evaluation with it. */
 typedef wm_status (*wm_biped_load_fn)(void *ctx, const wm_mb_t *mb, const wm_mb_frame *kin,
@@ -336,7 +366,13 @@ typedef wm_status (*wm_biped_load_fn)(void *ctx, const wm_mb_t *mb, const wm_mb_
    Herr 2010's sliding friction 0.8; a stiff, nearly critically damped anchor for a foot);
    the anchored law, Geyer's law's own constants as his file has them (mu_stick 0.9, v_stick
    0.01 m/s, v_relax 0.03 m/s);
-   no joint limits; gravity 9.81 m/s^2; flat ground. */
+   no joint limits; no stance joint, its chassis the 3R60's middle links (Timmers Table B-2's
+   rigid sets 6-7, 9-10 and 11-12, between the socket's set 1-4 and the shank's 13-16: our
+   reading of the topology; 0.2316 kg, their inertias about their own centres summed, 1.58e-4
+   kg m^2, the centre on the axis: their places are not printed) and stops on sigma at 0 and
+   15 deg (the 3R60's stance flexion range, about 15 deg: Timmers sec IV; 5000 N m/rad and
+   2 N m s/rad, our assumption: about critical on the chassis); gravity 9.81 m/s^2; flat
+   ground. */
 WM_API wm_biped_t wm_biped_default(void);
 /* The Toronto MHSc thesis's own biped (Table 6-1: its amputee subject's segment lengths and
    masses, the prosthetic shank and foot on the right): HAT 0.59 m / 59.38 kg, thighs 0.44 m /
@@ -350,6 +386,9 @@ WM_API wm_biped_t wm_biped_default(void);
    limits, gravity) as wm_biped_default. */
 WM_API wm_biped_t wm_biped_toronto(void);
 WM_API wm_status wm_biped_check(const wm_biped_t *m);
+/* The multibody frame of a part of leg 0 (right) or 1 (left) in the biped's kinematics (0 is
+   the HAT's); -1 for NULL, a leg or part out of range, or the chassis of a model without it. */
+WM_API int wm_biped_frame(const wm_biped_t *m, int leg, wm_biped_part part);
 /* Fills *t with the defaults (in place: the struct is 1.2 KB in double): every reference 0
    (with w = 2 pi, a 1 s stride when harmonics are added), every gain 0. WM_EINVAL for NULL. */
 WM_API wm_status wm_biped_tracking_default(wm_biped_tracking *t);
@@ -620,7 +659,7 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
                the weight of the leg below the sheet), the trailing leg's stimulations mixed by
                its load (wm_reflex_t.trailing_mix, the Geyer-lab Simulink library's);
      steps     RK4 at 20 us (h; Geyer's stiff ground law needs h under about 50 us).
-   y = (biped q, qd: 18; l_CE[leg][muscle]: 14; a[leg][muscle]: 14; WalkMECH's slider: 1), leg 0
+   y = (biped q, qd: 20; l_CE[leg][muscle]: 14; a[leg][muscle]: 14; WalkMECH's slider: 1), leg 0
    right, 1 left.
    Limits: Geyer's walking controller has no standing balance: set down on both feet the
    walker does not stand. wm_walker_stand_t adds one (our addition, off by default). */
@@ -636,11 +675,15 @@ WM_API wm_real wm_walkmech_leg_energy(const wm_walkmech_sim *s, const wm_real *y
 /* The prosthetic knee on the right leg (wm_walker_t.knee_kind). */
 typedef enum wm_walker_knee_kind {
     WM_WALKER_KNEE_INTACT = 0,  /* no prosthesis: the right knee is the muscles' */
-    WM_WALKER_KNEE_3R60,        /* wm_walker_t.knee is a 3R60 (WM_KNEE_3R60) that the walker
-                                   switches between its stance and swing elements on the one
-                                   knee joint (wm_walker_amputee) */
+    WM_WALKER_KNEE_3R60,        /* wm_walker_t.knee is a 3R60 (WM_KNEE_3R60) with both its joints
+                                   (Timmers App. B; wm_walker_amputee): its swing element and
+                                   friction on the knee's joint, its stance element on the
+                                   biped's stance joint (body.stance_joint 1) */
     WM_WALKER_KNEE_INTERFACE,   /* wm_walker_t.knee acts as it is (any knee of the interface) */
-    WM_WALKER_KNEE_WALKMECH     /* the WalkMECH leg (wm_walker_t.walkmech, wm_walker_use_walkmech) */
+    WM_WALKER_KNEE_WALKMECH,    /* the WalkMECH leg (wm_walker_t.walkmech, wm_walker_use_walkmech) */
+    WM_WALKER_KNEE_3R60_SWITCH  /* a departure: the 3R60 reduced to one joint that the walker
+                                   switches between the stance and swing elements
+                                   (wm_walker_3r60_switch; docs/readings.md) */
 } wm_walker_knee_kind;
 
 /* WalkMECH as the amputee's prosthetic leg (wm_walker_use_walkmech: Unal et al. 2010's device
@@ -835,7 +878,7 @@ typedef struct wm_walker_gimbal {
     wm_real gamma_detect;               /* the gimbal angle at the detection, rad */
 } wm_walker_gimbal;
 
-/* The 3R60 switch of WM_WALKER_KNEE_3R60 (in the run's work: the model stays const). */
+/* The 3R60 switch of WM_WALKER_KNEE_3R60_SWITCH (in the run's work: the model stays const). */
 typedef struct wm_walker_3r60 {
     const wm_knee_t *r3r60;   /* the model's 3R60 */
     int loaded;               /* the foot on the ground: the stance element acts */
@@ -916,9 +959,16 @@ WM_API wm_status wm_walker_default(wm_walker_t *w);
    than its delay line holds at control_dt, WM_DELAY_MAX_SAMPLES - 2 samples); and the
    biped's, muscles', reflexes' and knee's own checks' statuses. */
 WM_API wm_status wm_walker_check(const wm_walker_t *w);
-/* The transfemoral amputee of Timmers's model: the right leg prosthetic with the 3R60
-   (WM_WALKER_KNEE_3R60), a passive foot, the residual hip's three muscles. WM_EINVAL (NULL). */
+/* The transfemoral amputee of Timmers's model: the right leg prosthetic with the 3R60 and
+   both its joints (WM_WALKER_KNEE_3R60), a passive foot, the residual hip's three muscles.
+   WM_EINVAL (NULL). */
 WM_API wm_status wm_walker_amputee(wm_walker_t *w);
+/* A departure for a walker with the 3R60 (knee_kind WM_WALKER_KNEE_3R60 or _SWITCH): on 1, the
+   3R60 reduced to the biped's one knee joint, switched between its stance and swing elements
+   (WM_WALKER_KNEE_3R60_SWITCH, the model the amputee sets of 2026-12-13 to 12-20 were found
+   on; docs/readings.md "The 3R60's two joints"); on 0, both joints again. The option
+   "ebs_switch" of a parameter file. WM_EINVAL (NULL), WM_EDOMAIN (no 3R60). */
+WM_API wm_status wm_walker_3r60_switch(wm_walker_t *w, int on);
 /* Makes an amputee walker's prosthetic leg WalkMECH (wm_walker_walkmech_t) from the WalkMECH
    leg `leg` (wm_walkmech_leg_default, or a set found for it): its device elements, stops and
    rail; its shank's and foot's masses and inertias; its knee's alignment (the ankle ahead of
@@ -961,8 +1011,10 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
    the value rounded, NaN and values outside 1..1000 left for wm_walker_check to refuse as
    0). Geyer's configuration (wm_walker_default) is h 2e-5, load_grf 0, trailing_mix 1,
    seeded_delays 0, rolling_start 0, anchored_stick 0, ros2 0 (jac_reuse 16, unused),
-   lean_at_takeoff 0; the shipped optimised sets name the options they were found with. */
-#define WM_WALKER_OPTIONS 9
+   lean_at_takeoff 0; "ebs_switch" (wm_walker_3r60_switch: 1 the one-joint 3R60, 0 both joints;
+   on a walker without the 3R60 it does nothing); the shipped optimised sets name the options
+   they were found with. */
+#define WM_WALKER_OPTIONS 10
 WM_API const char *wm_walker_option_name(int i); /* "?" out of range */
 WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i); /* 0 for NULL or out of range */
 /* The body's mass, kg (0 for NULL). */
@@ -1458,12 +1510,28 @@ WM_API wm_biped_t wm_biped_default(void)
         m.limit[i] = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
         m.limit[i].has_lo = m.limit[i].has_hi = 0;
     }
+    m.stance_joint = 0;
+    m.chassis.mass = WM_R(0.1238) + WM_R(0.0495) + WM_R(0.0583);    /* Table B-2 */
+    m.chassis.inertia = WM_R(1.18e-4) + WM_R(4.13e-6) + WM_R(3.59e-5); /* Table B-2 */
+    m.chassis.com = m.chassis.distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    m.stance_stop.has_lo = m.stance_stop.has_hi = 1;
+    m.stance_stop.lo = WM_R(0.0);
+    m.stance_stop.hi = WM_R(15.0) * WM_DEG;
+    m.stance_stop.k = WM_R(5000.0);
+    m.stance_stop.c = WM_R(2.0);
     m.gravity = WM_R(9.81);
     m.terrain = NULL;
     m.terrain_n = 0;
     m.terrain_flat = WM_R(0.0);
     m.terrain_tile = WM_R(1.0);
     return m;
+}
+
+/* The knee's axis relative to the thigh's distal point in the chassis's frame: the chassis's
+   distal point on the right leg of a model with the stance joint, else none. */
+static inline wm_vec2 wm_biped_knee_offset_(const wm_biped_t *m, int leg)
+{
+    return leg == 0 && m->stance_joint == 1 ? m->chassis.distal : wm_vec2_make(WM_R(0.0), WM_R(0.0));
 }
 
 /* A segment of length len and mass m hanging from its proximal joint (up < 0: the HAT, which
@@ -1531,6 +1599,14 @@ WM_API wm_status wm_biped_check(const wm_biped_t *m)
     if ((st = wm_hunt_crossley_check(&m->ground)) != WM_OK) return st;
     for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i)
         if ((st = wm_limit_check(&m->limit[i])) != WM_OK) return st;
+    /* the stance joint's parts, checked whether it is on or not */
+    if ((st = wm_limit_check(&m->stance_stop)) != WM_OK) return st;
+    if (!wm_isfinite(m->chassis.mass) || !wm_isfinite(m->chassis.inertia) || !wm_isfinite(m->chassis.com.x) ||
+        !wm_isfinite(m->chassis.com.z) || !wm_isfinite(m->chassis.distal.x) || !wm_isfinite(m->chassis.distal.z))
+        return WM_ENONFINITE;
+    if (m->stance_joint != 0 && m->stance_joint != 1) return WM_EDOMAIN;
+    if (m->stance_joint && (m->chassis.mass < WM_R(0.0) || !(m->chassis.inertia > WM_R(0.0))))
+        return WM_EDOMAIN; /* its inertia is the chassis's own row of the mass matrix */
     for (i = 0; i < WM_BIPED_CONTACTS; ++i)
         if (!wm_isfinite(m->contact[i].x) || !wm_isfinite(m->contact[i].z)) return WM_ENONFINITE;
     if (!wm_isfinite(m->mu) || !wm_isfinite(m->k_tangent) || !wm_isfinite(m->c_tangent) ||
@@ -1628,7 +1704,8 @@ WM_API wm_status wm_biped_stand(const wm_biped_t *m, wm_real x, wm_real *y)
     /* the longer leg's hip-to-sole drop with every angle 0: its lowest contact point on z = 0 */
     for (k = 0; k < 2 * m->n_contacts; ++k) {
         const int leg = k / m->n_contacts;
-        const wm_real drop = -(m->thigh[leg].distal.z + m->shank[leg].distal.z + m->contact[k % m->n_contacts].z);
+        const wm_real drop = -(m->thigh[leg].distal.z + wm_biped_knee_offset_(m, leg).z + m->shank[leg].distal.z +
+                               m->contact[k % m->n_contacts].z);
         if (k == 0 || drop > y[1]) y[1] = drop;
     }
     return WM_OK;
@@ -1652,6 +1729,8 @@ WM_API wm_status wm_biped_pose(const wm_biped_t *m, const wm_real *coord, const 
     y[WM_BIPED_DOF + 2] = rate[WM_BIPED_HAT];
     for (leg = 0; leg < 2; ++leg) {
         const int th = 3 + 3 * leg, g = 3 * leg;
+        /* hip to knee axis (sigma 0: the chassis turns with the thigh) */
+        const wm_vec2 upper = wm_vec2_add(m->thigh[leg].distal, wm_biped_knee_offset_(m, leg));
         wm_vec2 ankle, v;
         y[th] = coord[g] + y[2]; /* hip flexion is thigh - HAT */
         y[th + 1] = y[th] - coord[g + 1];
@@ -1660,10 +1739,8 @@ WM_API wm_status wm_biped_pose(const wm_biped_t *m, const wm_real *coord, const 
         y[WM_BIPED_DOF + th + 1] = y[WM_BIPED_DOF + th] - rate[g + 1];
         y[WM_BIPED_DOF + th + 2] = y[WM_BIPED_DOF + th + 1] + rate[g + 2];
         /* the ankle relative to the hips, and its velocity with the hips still */
-        ankle = wm_vec2_add(wm_vec2_rotate(m->thigh[leg].distal, y[th]),
-                            wm_vec2_rotate(m->shank[leg].distal, y[th + 1]));
-        v = wm_vec2_add(wm_vec2_scale(wm_vec2_rotate(wm_vec2_make(-m->thigh[leg].distal.z,
-                                                                  m->thigh[leg].distal.x), y[th]),
+        ankle = wm_vec2_add(wm_vec2_rotate(upper, y[th]), wm_vec2_rotate(m->shank[leg].distal, y[th + 1]));
+        v = wm_vec2_add(wm_vec2_scale(wm_vec2_rotate(wm_vec2_make(-upper.z, upper.x), y[th]),
                                       y[WM_BIPED_DOF + th]),
                         wm_vec2_scale(wm_vec2_rotate(wm_vec2_make(-m->shank[leg].distal.z,
                                                                   m->shank[leg].distal.x), y[th + 1]),
@@ -1681,10 +1758,25 @@ WM_API wm_status wm_biped_pose(const wm_biped_t *m, const wm_real *coord, const 
     return WM_OK;
 }
 
+/* The body index of a part in the tree (c: the model has the chassis; leg, part in range). */
+static inline int wm_biped_body_index_(int c, int leg, int part)
+{
+    if (part == WM_BIPED_CHASSIS) return 1;
+    return leg == 0 ? (part == WM_BIPED_THIGH ? 0 : part + c) : 3 + c + part;
+}
+
+WM_API int wm_biped_frame(const wm_biped_t *m, int leg, wm_biped_part part)
+{
+    if (!m || (leg != 0 && leg != 1) || WM_CAST(unsigned, part) > WM_CAST(unsigned, WM_BIPED_CHASSIS)) return -1;
+    if (part == WM_BIPED_CHASSIS && (leg != 0 || m->stance_joint != 1)) return -1;
+    return wm_biped_body_index_(m->stance_joint == 1, leg, WM_CAST(int, part)) + 1;
+}
+
 /* The biped as a multibody tree in the scratch: the HAT the floating base, bodies thigh_R,
-   shank_R, foot_R, thigh_L, shank_L, foot_L (parents before children). */
+   (chassis_R,) shank_R, foot_R, thigh_L, shank_L, foot_L (parents before children). */
 static void wm_biped_tree_(const wm_biped_t *m, wm_biped_work *w)
 {
+    const int c = m->stance_joint == 1;
     int leg, k;
     for (leg = 0; leg < 2; ++leg) {
         const wm_segment_t *seg[3];
@@ -1692,16 +1784,25 @@ static void wm_biped_tree_(const wm_biped_t *m, wm_biped_work *w)
         seg[1] = &m->shank[leg];
         seg[2] = &m->foot[leg];
         for (k = 0; k < 3; ++k) {
-            wm_mb_body_t *b = &w->body[3 * leg + k];
-            b->parent = k == 0 ? -1 : 3 * leg + k - 1;
+            wm_mb_body_t *b = &w->body[wm_biped_body_index_(c, leg, k)];
+            b->parent = k == 0 ? -1 : wm_biped_body_index_(c, leg, k) - 1;
             b->joint = k == 0 ? wm_vec2_make(WM_R(0.0), WM_R(0.0)) : seg[k - 1]->distal;
             b->mass = seg[k]->mass;
             b->inertia = seg[k]->inertia;
             b->com = seg[k]->com;
         }
     }
+    if (c) { /* the chassis on the right thigh's distal point, the shank on its origin */
+        wm_mb_body_t *b = &w->body[1];
+        b->parent = 0;
+        b->joint = m->thigh[0].distal;
+        b->mass = m->chassis.mass;
+        b->inertia = m->chassis.inertia;
+        b->com = m->chassis.com;
+        w->body[2].joint = m->chassis.distal;
+    }
     w->mb = wm_mb_default();
-    w->mb.n = 6;
+    w->mb.n = 6 + c;
     w->mb.body = w->body;
     w->mb.base = WM_MB_FLOATING;
     w->mb.base_mass = m->hat.mass;
@@ -1720,13 +1821,36 @@ static inline wm_real wm_biped_coord_(int g, const wm_real *q)
     return q[th + 2] - q[th + 1];            /* ankle dorsiflexion */
 }
 
-/* Adds generator g's torque tau (its coordinate's positive sense) to Q. */
-static inline void wm_biped_add_generator_(const wm_mb_t *mb, int g, wm_real tau, wm_real *Q)
+/* y's positions (or rates) q in the tree's order qt (c: the model has the chassis, whose
+   absolute angle is theta_thigh_R - sigma), and the tree's accelerations back in q's order. */
+static inline void wm_biped_to_tree_(int c, const wm_real *q, wm_real *qt)
+{
+    int k;
+    for (k = 0; k < 4; ++k) qt[k] = q[k];
+    if (c) qt[4] = q[3] - q[WM_BIPED_STANCE];
+    for (k = 4; k < 9; ++k) qt[k + c] = q[k];
+}
+
+static inline void wm_biped_from_tree_(int c, const wm_real *qt, wm_real *q)
+{
+    int k;
+    for (k = 0; k < 4; ++k) q[k] = qt[k];
+    for (k = 4; k < 9; ++k) q[k] = qt[k + c];
+    q[WM_BIPED_STANCE] = c ? qt[3] - qt[4] : WM_R(0.0);
+}
+
+/* Adds generator g's torque tau (its coordinate's positive sense) to Q (tree order, c as above). */
+static inline void wm_biped_add_generator_(const wm_mb_t *mb, int c, int g, wm_real tau, wm_real *Q)
 {
     const int leg = g >= WM_BIPED_HIP_L ? 1 : 0, j = g - 3 * leg;
-    if (g == WM_BIPED_HAT) wm_mb_add_frame_torque(mb, 0, tau, Q);
-    else if (j == 1) wm_mb_add_joint_torque(mb, 3 * leg + 1, -tau, Q); /* flexion: shank clockwise */
-    else wm_mb_add_joint_torque(mb, 3 * leg + j, tau, Q);             /* hip on the thigh, ankle on the foot */
+    if (g == WM_BIPED_HAT) {
+        wm_mb_add_frame_torque(mb, 0, tau, Q);
+    } else if (j == 1 && leg == 0 && c) { /* across both joints: on the shank, back on the thigh */
+        wm_mb_add_frame_torque(mb, wm_biped_body_index_(c, 0, WM_BIPED_SHANK) + 1, -tau, Q);
+        wm_mb_add_frame_torque(mb, wm_biped_body_index_(c, 0, WM_BIPED_THIGH) + 1, tau, Q);
+    } else { /* flexion: the shank clockwise; the hip on the thigh, the ankle on the foot */
+        wm_mb_add_joint_torque(mb, wm_biped_body_index_(c, leg, j), j == 1 ? -tau : tau, Q);
+    }
 }
 
 /* Contact point k of foot `leg`: its world position and velocity, penetration and normal force. */
@@ -1734,7 +1858,7 @@ static inline wm_real wm_biped_point_(const wm_biped_t *m, const wm_biped_work *
                                       wm_vec2 *p, wm_vec2 *v)
 {
     wm_real ground = WM_R(0.0);
-    *p = wm_mb_point(w->kin, 3 * leg + 3, m->contact[k], v); /* the foot is frame 3 leg + 3 */
+    *p = wm_mb_point(w->kin, wm_biped_body_index_(m->stance_joint == 1, leg, WM_BIPED_FOOT) + 1, m->contact[k], v);
     if (m->terrain)
         ground = wm_terrain_height(m->terrain, m->terrain_n, m->terrain_flat, m->terrain_tile, p->x);
     return wm_contact_hunt_crossley(&m->ground, ground - p->z, -v->z).f;
@@ -1769,7 +1893,7 @@ static void wm_biped_body_(const wm_biped_work *w, wm_biped_out *o)
     o->mass = w->mb.base_mass;
     o->com = wm_vec2_scale(wm_mb_point(w->kin, 0, w->mb.base_com, &o->com_velocity), o->mass);
     o->com_velocity = wm_vec2_scale(o->com_velocity, o->mass);
-    for (k = 0; k < 6; ++k) {
+    for (k = 0; k < w->mb.n; ++k) {
         wm_vec2 v, p = wm_mb_point(w->kin, k + 1, w->body[k].com, &v);
         o->com = wm_vec2_add(o->com, wm_vec2_scale(p, w->body[k].mass));
         o->com_velocity = wm_vec2_add(o->com_velocity, wm_vec2_scale(v, w->body[k].mass));
@@ -1794,8 +1918,8 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     wm_biped_out o;
     wm_real a1, *hold;
     wm_status st;
-    int g, leg, k;
-    static const int prescribed_hips[WM_BIPED_DOF] = {1, 1, 0, 0, 0, 0, 0, 0, 0};
+    int g, leg, k, c, shank, knee_top;
+    static const int prescribed_hips[WM_BIPED_DOF] = {1, 1, 0, 0, 0, 0, 0, 0, 0, 0};
     const int *hip;
     if (!s || !s->model || !s->work || !y) return WM_EINVAL;
     m = s->model;
@@ -1804,11 +1928,17 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     hold = s->hip_path ? w->Q_hold : NULL;
     /* the structure only (the numbers are wm_biped_check's): no index leaves the arrays */
     if (m->n_contacts < 1 || m->n_contacts > WM_BIPED_CONTACTS) return WM_EDOMAIN;
+    if (m->stance_joint != 0 && m->stance_joint != 1) return WM_EDOMAIN;
     if (!wm_isfinite(t)) return WM_ENONFINITE;
     for (k = 0; k < WM_BIPED_STATES; ++k)
         if (!wm_isfinite(y[k])) return WM_ENONFINITE;
+    c = m->stance_joint;
+    shank = wm_biped_body_index_(c, 0, WM_BIPED_SHANK); /* the knee's joint: shank on its parent */
+    knee_top = 3 + shank - 1;                            /* that parent's angle in the tree */
     wm_biped_tree_(m, w);
-    wm_mb_kinematics_raw_(&w->mb, NULL, y, y + WM_BIPED_DOF, w->kin); /* a tree of ours, y finite */
+    wm_biped_to_tree_(c, y, w->q);
+    wm_biped_to_tree_(c, y + WM_BIPED_DOF, w->qd);
+    wm_mb_kinematics_raw_(&w->mb, NULL, w->q, w->qd, w->kin); /* a tree of ours, y finite */
     for (k = 0; k < WM_BIPED_DOF; ++k) w->Q[k] = WM_R(0.0);
     /* the generators (eq 4), the constant torques and the joints' soft limits */
     o.p_generators = WM_R(0.0);
@@ -1823,8 +1953,20 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
         }
         if (g < WM_BIPED_HAT) tau += wm_limit_torque(&m->limit[g], o.joint[g], o.joint_rate[g]).f;
         o.tau[g] = tau;
-        wm_biped_add_generator_(&w->mb, g, tau, w->Q);
+        wm_biped_add_generator_(&w->mb, c, g, tau, w->Q);
         o.p_generators += tau * o.joint_rate[g];
+    }
+    /* the stance joint: the knee's stance element and the stops on sigma (Timmers App. B) */
+    o.stance = y[WM_BIPED_STANCE];
+    o.stance_rate = y[WM_BIPED_DOF + WM_BIPED_STANCE];
+    o.knee = o.joint[WM_BIPED_KNEE_R] - o.stance;
+    o.knee_rate = o.joint_rate[WM_BIPED_KNEE_R] - o.stance_rate;
+    o.tau_stance = WM_R(0.0);
+    if (c) {
+        o.tau_stance = wm_limit_torque(&m->stance_stop, o.stance, o.stance_rate).f;
+        if (s->knee) o.tau_stance += wm_knee_stance_torque(s->knee, o.stance, o.stance_rate).f;
+        wm_mb_add_joint_torque(&w->mb, 1, -o.tau_stance, w->Q); /* flexion: the chassis clockwise */
+        o.p_generators += o.tau_stance * o.stance_rate;
     }
     /* the ground */
     o.p_ground = WM_R(0.0);
@@ -1837,13 +1979,15 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
             const wm_real n = wm_biped_point_(m, w, leg, k, &p, &v);
             if (!(n > WM_R(0.0))) continue;
             F = wm_vec2_make(wm_biped_tangent_(m, &s->contact, leg, k, n, p, v), n);
-            wm_mb_add_point_force(&w->mb, w->kin, 3 * leg + 3, m->contact[k], F, w->Q);
+            wm_mb_add_point_force(&w->mb, w->kin, wm_biped_body_index_(c, leg, WM_BIPED_FOOT) + 1,
+                                  m->contact[k], F, w->Q);
             o.grf[leg] = wm_vec2_add(o.grf[leg], F);
             moment += n * p.x;
             o.p_ground += F.x * v.x + F.z * v.z;
             ++o.contacts[leg];
         }
-        o.cop_x[leg] = o.grf[leg].z > WM_R(0.0) ? moment / o.grf[leg].z : w->kin[3 * leg + 3].o.x;
+        o.cop_x[leg] = o.grf[leg].z > WM_R(0.0) ? moment / o.grf[leg].z
+                                                : w->kin[wm_biped_body_index_(c, leg, WM_BIPED_FOOT) + 1].o.x;
     }
     /* the external loads */
     o.p_external = WM_R(0.0);
@@ -1852,7 +1996,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     for (k = 0; k < WM_BIPED_DOF; ++k)
         if (!wm_isfinite(w->Q[k])) return WM_ERANGE;
     /* the accelerations; with a knee of the interface, again with a unit flexion torque on the
-       right knee (affine in it: the rest torque a sticking knee holds) */
+       right knee's own joint (affine in it: the rest torque a sticking knee holds) */
     if (s->hip_path) { /* the hips' x and z on their path (Toronto MHSc sec 7.1) */
         wm_vec2 a;
         (void)wm_biped_hip_path_eval(s->hip_path, t, NULL, &a);
@@ -1863,7 +2007,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
         return st;
     o.tau_knee = o.tau_rest = WM_R(0.0);
     if (s->knee) {
-        wm_biped_add_generator_(&w->mb, WM_BIPED_KNEE_R, WM_R(1.0), w->Q);
+        wm_mb_add_joint_torque(&w->mb, shank, -WM_R(1.0), w->Q); /* flexion: the shank clockwise */
         /* the same mass matrix, factorised above, and a finite force: it cannot fail where the
            first solve did not; a1 = e' M^-1 e > 0 for the unit flexion force e (an underflow
            would show as a non-finite rest torque, refused below) */
@@ -1871,13 +2015,13 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
                                      hold ? w->Q_hold_unit : NULL, w->fd);
         for (k = 0; k < WM_BIPED_DOF; ++k) w->qdd_unit[k] -= w->qdd[k];
         for (k = 0; hold && k < 2; ++k) w->Q_hold_unit[k] -= w->Q_hold[k];
-        a1 = w->qdd_unit[3] - w->qdd_unit[4];
-        o.tau_knee = wm_knee_torque_affine(s->knee, &s->knee_state, o.joint[WM_BIPED_KNEE_R],
-                                           o.joint_rate[WM_BIPED_KNEE_R], w->qdd[3] - w->qdd[4], a1, &o.tau_rest);
+        a1 = w->qdd_unit[knee_top] - w->qdd_unit[3 + shank];
+        o.tau_knee = wm_knee_torque_affine(s->knee, &s->knee_state, o.knee, o.knee_rate,
+                                           w->qdd[knee_top] - w->qdd[3 + shank], a1, &o.tau_rest);
         for (k = 0; k < WM_BIPED_DOF; ++k) w->qdd[k] += o.tau_knee * w->qdd_unit[k];
         for (k = 0; hold && k < 2; ++k) w->Q_hold[k] += o.tau_knee * w->Q_hold_unit[k];
         o.tau[WM_BIPED_KNEE_R] += o.tau_knee;
-        o.p_generators += o.tau_knee * o.joint_rate[WM_BIPED_KNEE_R];
+        o.p_generators += o.tau_knee * o.knee_rate;
     }
     /* the drive's power: its holding forces (the prescribed rows of Q_hold less the forces
        applied there) at the hips' velocity */
@@ -1889,7 +2033,8 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     if (out) wm_biped_body_(w, &o);
     /* outputs that overflow (one test each: an Inf or NaN makes the sum non-finite) */
     if (!wm_all_finite_(w->qdd, WM_CAST(size_t, WM_BIPED_DOF)) ||
-        !wm_isfinite(o.energy + o.p_generators + o.p_ground + o.p_external + o.tau_knee + o.tau_rest))
+        !wm_isfinite(o.energy + o.p_generators + o.p_ground + o.p_external + o.tau_knee + o.tau_rest +
+                     o.tau_stance))
         return WM_ERANGE;
     /* far from the origin the centres of pressure and of mass (sums of force or mass times x)
        can overflow where the dynamics do not */
@@ -1897,10 +2042,12 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
                             o.com_velocity.z))
         return WM_ERANGE;
     if (out) *out = o;
+    wm_biped_from_tree_(c, w->qdd, w->qdd_y); /* sigma stays where it is without the joint */
     if (dy)
         for (k = 0; k < WM_BIPED_DOF; ++k) {
             dy[k] = y[WM_BIPED_DOF + k];
-            dy[WM_BIPED_DOF + k] = w->qdd[k];
+            dy[WM_BIPED_DOF + k] = w->qdd_y[k];
+            if (k == WM_BIPED_STANCE && !c) dy[k] = WM_R(0.0);
         }
     return WM_OK;
 }
@@ -1954,9 +2101,7 @@ WM_API void wm_biped_update_out(wm_biped_sim *s, wm_real t, const wm_real *y, wm
             if (wm_fabs(f) > lim)
                 s->contact.anchor[leg][k] = p.x + (f > WM_R(0.0) ? lim : -lim) / s->model->k_tangent;
         }
-    if (s->knee)
-        wm_knee_update(s->knee, &s->knee_state, o.joint[WM_BIPED_KNEE_R],
-                       o.joint_rate[WM_BIPED_KNEE_R], o.tau_rest);
+    if (s->knee) wm_knee_update(s->knee, &s->knee_state, o.knee, o.knee_rate, o.tau_rest);
 }
 
 /* Eq 5 at one sample of a run: the coordinates against the references or the target row
@@ -3148,14 +3293,15 @@ WM_API wm_status wm_walker_use_walkmech(wm_walker_t *w, const wm_walkmech_leg_t 
                                    w->body.thigh[0].distal.z + w->body.shank[0].distal.z + d->rail_z);
     d->c2_rest = leg->c2_rest - rest_leg + rest_walker;
     w->knee_kind = WM_WALKER_KNEE_WALKMECH;
+    w->body.stance_joint = 0; /* the device's knee is one joint */
     w->ankle_k[0] = w->ankle_c[0] = WM_R(0.0); /* C3 and the device's stop are the ankle's */
     return WM_OK;
 }
 
-/* The 3R60 for the amputee walker, on the biped's one knee joint. The real knee flexes in
-   stance about a second joint (sigma, its EBS: at most about 15 deg, resisted by the stance
-   element, Timmers App. B) while its polycentric geometry keeps the knee joint extended; the
-   biped has one knee joint, so the walker switches it: from a touchdown with the knee within
+/* The 3R60's one-joint reduction (WM_WALKER_KNEE_3R60_SWITCH, a departure). The real knee
+   flexes in stance about a second joint (sigma, its EBS: at most about 15 deg, resisted by the
+   stance element, Timmers App. B) while its polycentric geometry keeps the knee joint extended;
+   on the biped's one knee joint the walker switches: from a touchdown with the knee within
    the stance-flexion range until the foot lifts (`loaded`, set by wm_walker_run each control
    sample; a foot that lands with the knee flexed further buckles it) the knee's flexion is the
    stance flexion (wm_knee_stance_torque, the stance element) with a stop at 15 deg; in swing it is
@@ -3182,7 +3328,7 @@ static inline wm_force wm_walker_3r60_torque_(void *ctx, wm_real kappa, wm_real 
     return f;
 }
 
-/* The knee the biped sees for WM_WALKER_KNEE_3R60: a user knee of the interface over the
+/* The knee the biped sees for WM_WALKER_KNEE_3R60_SWITCH: a user knee of the interface over the
    model's 3R60 and the run's switch state p. */
 static inline wm_knee_t wm_walker_knee_3r60_(wm_walker_3r60 *p)
 {
@@ -3200,8 +3346,11 @@ static inline wm_knee_t wm_walker_knee_3r60_(wm_walker_3r60 *p)
 /* The transfemoral amputee of Timmers's model on this body: the right leg prosthetic, its
    thigh the residual limb with the socket (Timmers Table A-1: 7.5 kg, 0.15 kg m^2; the knee
    axis kept 0.5 m below the hip, our assumption), the shank a pylon (0.2 kg, 0.002 kg m^2)
-   carrying the 3R60 (WM_WALKER_KNEE_3R60: the model's `knee`, its stance switch in the run's
-   work; set knee_kind to WM_WALKER_KNEE_INTERFACE and knee to any other knee), a prosthetic foot
+   carrying the 3R60 with both its joints (WM_WALKER_KNEE_3R60, Timmers App. B: the biped's
+   stance joint on, its chassis wm_biped_default's, the stance element on sigma; the swing
+   element and friction on the knee's joint with stiff stops at 0 and 140 deg, 5000 N m/rad
+   and 50 N m s/rad, our assumption; set knee_kind to WM_WALKER_KNEE_INTERFACE, stance_joint
+   to 0 and knee to any other knee), a prosthetic foot
    (0.55 kg) on a passive ankle of 400 N m/rad and 2 N m s/rad (our assumption: a stiff
    SACH-like foot); the residual hip keeps Timmers Table C-3's amputated-side HFL, GLU and HAM
    (mono-articular) with their Table C-2 attachments (his HAB and HAD act out of the plane,
@@ -3228,12 +3377,29 @@ WM_API wm_status wm_walker_amputee(wm_walker_t *w)
         w->geometry[0][slot[i]] = *wm_muscle_geometry(amp[i]);
         w->present[0][slot[i]] = 1;
     }
-    w->knee_kind = WM_WALKER_KNEE_3R60;
     w->knee = wm_knee_default(WM_KNEE_3R60);
-    w->knee.stop.has_lo = w->knee.stop.has_hi = 0; /* the switch's stops act instead */
+    w->knee_kind = WM_WALKER_KNEE_3R60;
+    (void)wm_walker_3r60_switch(w, 0);
     w->ankle_k[0] = WM_R(400.0);
     w->ankle_c[0] = WM_R(2.0);
     w->amputee = 1;
+    return WM_OK;
+}
+
+WM_API wm_status wm_walker_3r60_switch(wm_walker_t *w, int on)
+{
+    if (!w) return WM_EINVAL;
+    if (w->knee.kind != WM_KNEE_3R60 ||
+        (w->knee_kind != WM_WALKER_KNEE_3R60 && w->knee_kind != WM_WALKER_KNEE_3R60_SWITCH))
+        return WM_EDOMAIN;
+    w->knee_kind = on ? WM_WALKER_KNEE_3R60_SWITCH : WM_WALKER_KNEE_3R60;
+    w->body.stance_joint = on ? 0 : 1;
+    /* the switch's own stops, or the knee joint's: at 0 and 140 deg (our assumption) */
+    w->knee.stop.has_lo = w->knee.stop.has_hi = on ? 0 : 1;
+    w->knee.stop.lo = WM_R(0.0);
+    w->knee.stop.hi = WM_R(140.0) * WM_DEG;
+    w->knee.stop.k = WM_R(5000.0);
+    w->knee.stop.c = WM_R(50.0);
     return WM_OK;
 }
 
@@ -3296,7 +3462,7 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
         if (!wm_isfinite(w->ankle_k[i]) || !wm_isfinite(w->ankle_c[i])) return WM_ENONFINITE;
         if (w->ankle_k[i] < WM_R(0.0) || w->ankle_c[i] < WM_R(0.0)) return WM_EDOMAIN;
     }
-    if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_WALKMECH)) return WM_EDOMAIN;
+    if (WM_CAST(unsigned, w->knee_kind) > WM_CAST(unsigned, WM_WALKER_KNEE_3R60_SWITCH)) return WM_EDOMAIN;
     /* WalkMECH, checked whether on or not */
     if ((st = wm_walkmech_check(&w->walkmech.dev)) != WM_OK) return st;
     if ((st = wm_limit_check(&w->walkmech.knee_stop)) != WM_OK) return st;
@@ -3315,7 +3481,13 @@ WM_API wm_status wm_walker_check(const wm_walker_t *w)
         (w->seeded_delays != 0 && w->seeded_delays != 1) || (w->rolling_start != 0 && w->rolling_start != 1) ||
         (w->ros2 != 0 && w->ros2 != 1) || w->jac_reuse < 1 || w->jac_reuse > 1000)
         return WM_EDOMAIN;
-    if (w->knee_kind == WM_WALKER_KNEE_3R60 && w->knee.kind != WM_KNEE_3R60) return WM_EDOMAIN;
+    if ((w->knee_kind == WM_WALKER_KNEE_3R60 || w->knee_kind == WM_WALKER_KNEE_3R60_SWITCH) &&
+        w->knee.kind != WM_KNEE_3R60)
+        return WM_EDOMAIN;
+    /* the stance joint is the two-joint 3R60's, or a knee of the interface's */
+    if (w->body.stance_joint != (w->knee_kind == WM_WALKER_KNEE_3R60) &&
+        !(w->knee_kind == WM_WALKER_KNEE_INTERFACE && w->body.stance_joint == 1))
+        return WM_EDOMAIN;
     if (!wm_isfinite(w->pose.speed) || !wm_isfinite(w->pose.trunk) || !wm_isfinite(w->control_dt) ||
         !wm_isfinite(w->h) || !wm_isfinite(w->fall_height) || !wm_isfinite(w->fly_height) ||
         !wm_isfinite(w->v_ref))
@@ -3441,7 +3613,7 @@ WM_API const char *wm_walker_option_name(int i)
 {
     static const char *const names[WM_WALKER_OPTIONS] = {"h", "load_grf", "trailing_mix", "seeded_delays",
                                                          "rolling_start", "anchored_stick", "ros2",
-                                                         "jac_reuse", "lean_at_takeoff"};
+                                                         "jac_reuse", "lean_at_takeoff", "ebs_switch"};
     return i >= 0 && i < WM_WALKER_OPTIONS ? names[i] : "?";
 }
 
@@ -3458,6 +3630,7 @@ WM_API wm_real wm_walker_option_get(const wm_walker_t *w, int i)
     case 6: return WM_CAST(wm_real, w->ros2);
     case 7: return WM_CAST(wm_real, w->jac_reuse);
     case 8: return WM_CAST(wm_real, w->reflex[1].lean_at_takeoff);
+    case 9: return w->knee_kind == WM_WALKER_KNEE_3R60_SWITCH ? WM_R(1.0) : WM_R(0.0);
     default: return WM_R(0.0);
     }
 }
@@ -3485,6 +3658,8 @@ WM_API int wm_walker_param_set_named(wm_walker_t *w, const char *name, wm_real v
     else if (wm_same_name_("ros2", name)) w->ros2 = wm_walker_flag_(v);
     else if (wm_same_name_("lean_at_takeoff", name))
         w->reflex[0].lean_at_takeoff = w->reflex[1].lean_at_takeoff = wm_walker_flag_(v);
+    else if (wm_same_name_("ebs_switch", name))
+        (void)wm_walker_3r60_switch(w, wm_walker_flag_(v)); /* nothing without the 3R60 */
     else if (wm_same_name_("jac_reuse", name))
         w->jac_reuse = v >= WM_R(0.5) && v < WM_R(1000.5) ? WM_CAST(int, v + WM_R(0.5)) : 0;
     else if (wm_same_name_("anchored_stick", name)) {
@@ -3508,7 +3683,7 @@ WM_API wm_real wm_walker_mass(const wm_walker_t *w)
     if (!w) return WM_R(0.0);
     b = &w->body;
     return b->hat.mass + b->thigh[0].mass + b->shank[0].mass + b->foot[0].mass + b->thigh[1].mass +
-           b->shank[1].mass + b->foot[1].mass;
+           b->shank[1].mass + b->foot[1].mass + (b->stance_joint == 1 ? b->chassis.mass : WM_R(0.0));
 }
 
 /* ---- the dynamics ---- */
@@ -3574,8 +3749,9 @@ WM_API wm_vec2 wm_walker_leg_point(const wm_walker_t *w, const wm_real *y, const
 {
     const wm_segment_t *chain[3];
     const wm_real *q = y, *qd;
-    wm_vec2 p, vel, acc;
-    int i;
+    wm_vec2 p, vel, acc, arm[4];
+    wm_real ang[4], om[4], al[4];
+    int i, n;
     if (!w || !y || leg < 0 || leg > 1 || seg < 0 || seg > 2) { /* nothing: zeros */
         p = wm_vec2_make(WM_R(0.0), WM_R(0.0));
         if (v) *v = p;
@@ -3589,16 +3765,30 @@ WM_API wm_vec2 wm_walker_leg_point(const wm_walker_t *w, const wm_real *y, const
     chain[1] = &w->body.shank[leg];
     chain[2] = &w->body.foot[leg];
     acc = qdd ? wm_vec2_make(qdd[0], qdd[1]) : wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    /* the links from the hips: thigh, the chassis where the model has one (at theta_thigh -
+       sigma), shank, foot, each as far as seg, ending at `local` */
+    n = 0;
     for (i = 0; i <= seg; ++i) {
         const int j = 3 + 3 * leg + i;
-        const wm_real c = wm_cos(q[j]), s = wm_sin(q[j]);
-        const wm_vec2 r0 = i < seg ? chain[i]->distal : local;
-        const wm_vec2 r = wm_vec2_make(c * r0.x - s * r0.z, s * r0.x + c * r0.z);
+        ang[n] = q[j];
+        om[n] = qd[j];
+        al[n] = qdd ? qdd[j] : WM_R(0.0);
+        arm[n++] = i < seg ? chain[i]->distal : local;
+        if (i == 0 && seg > 0 && leg == 0 && w->body.stance_joint == 1) {
+            ang[n] = q[j] - q[WM_BIPED_STANCE];
+            om[n] = qd[j] - qd[WM_BIPED_STANCE];
+            al[n] = qdd ? qdd[j] - qdd[WM_BIPED_STANCE] : WM_R(0.0);
+            arm[n++] = w->body.chassis.distal;
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        const wm_real c = wm_cos(ang[i]), s = wm_sin(ang[i]);
+        const wm_vec2 r = wm_vec2_make(c * arm[i].x - s * arm[i].z, s * arm[i].x + c * arm[i].z);
         p = wm_vec2_add(p, r);
-        vel = wm_vec2_add(vel, wm_vec2_scale(wm_vec2_perp(r), qd[j]));
+        vel = wm_vec2_add(vel, wm_vec2_scale(wm_vec2_perp(r), om[i]));
         if (qdd) /* alpha x r - w^2 r */
-            acc = wm_vec2_add(acc, wm_vec2_sub(wm_vec2_scale(wm_vec2_perp(r), qdd[j]),
-                                               wm_vec2_scale(r, qd[j] * qd[j])));
+            acc = wm_vec2_add(acc, wm_vec2_sub(wm_vec2_scale(wm_vec2_perp(r), al[i]),
+                                               wm_vec2_scale(r, om[i] * om[i])));
     }
     if (v) *v = vel;
     if (a) *a = acc;
@@ -3638,9 +3828,10 @@ static inline wm_force wm_walker_c2_(const wm_walker_t *w, const wm_mb_frame *ki
 {
     const wm_walker_walkmech_t *d = &w->walkmech;
     wm_real len;
-    *top = wm_mb_point(kin, 1, d->c2_top, v_top);
-    *bottom = wm_mb_point(kin, 3, wm_vec2_make(u, d->rail_z), v_bottom);
-    *rail = wm_vec2_make(kin[3].c, kin[3].s); /* the foot's x axis */
+    const int thigh = wm_biped_frame(&w->body, 0, WM_BIPED_THIGH), foot = wm_biped_frame(&w->body, 0, WM_BIPED_FOOT);
+    *top = wm_mb_point(kin, thigh, d->c2_top, v_top);
+    *bottom = wm_mb_point(kin, foot, wm_vec2_make(u, d->rail_z), v_bottom);
+    *rail = wm_vec2_make(kin[foot].c, kin[foot].s); /* the foot's x axis */
     len = wm_vec2_norm(wm_vec2_sub(*top, *bottom));
     *x = len - d->c2_rest;
     *dir = len > WM_R(0.0) ? wm_vec2_scale(wm_vec2_sub(*top, *bottom), WM_R(1.0) / len)
@@ -3687,8 +3878,9 @@ static inline wm_status wm_walker_load_(void *ctx, const wm_mb_t *mb, const wm_m
     (void)y;
     if (w->cmg.on) {
         const wm_real on_angle = w->cmg.y_right ? k->gimbal.tau_ap : -k->gimbal.tau_ap;
-        wm_mb_add_frame_torque(mb, 2, on_angle, Q);
-        *power += on_angle * kin[2].w;
+        const int shank = wm_biped_frame(&w->body, 0, WM_BIPED_SHANK);
+        wm_mb_add_frame_torque(mb, shank, on_angle, Q);
+        *power += on_angle * kin[shank].w;
     }
     if (w->walkmech.on) { /* C2 between the thigh and the slider; the slider's rate */
         wm_real x;
@@ -3696,8 +3888,10 @@ static inline wm_status wm_walker_load_(void *ctx, const wm_mb_t *mb, const wm_m
         const wm_force c2 = wm_walker_c2_(w, kin, y[WM_WALKER_SLIDER], &x, &dir, &rail, &top, &bottom, &vt, &vb);
         const wm_vec2 fb = wm_vec2_scale(dir, c2.f); /* on the slider; its opposite on the thigh */
         const wm_real f_along = wm_vec2_dot(fb, rail);
-        wm_mb_add_point_force(mb, kin, 3, wm_vec2_make(y[WM_WALKER_SLIDER], w->walkmech.rail_z), fb, Q);
-        wm_mb_add_point_force(mb, kin, 1, w->walkmech.c2_top, wm_vec2_scale(fb, -WM_R(1.0)), Q);
+        wm_mb_add_point_force(mb, kin, wm_biped_frame(&w->body, 0, WM_BIPED_FOOT),
+                              wm_vec2_make(y[WM_WALKER_SLIDER], w->walkmech.rail_z), fb, Q);
+        wm_mb_add_point_force(mb, kin, wm_biped_frame(&w->body, 0, WM_BIPED_THIGH), w->walkmech.c2_top,
+                              wm_vec2_scale(fb, -WM_R(1.0)), Q);
         k->slider_rate = wm_walker_slider_rate_(w, &k->walkmech_mode.slider, f_along, y[WM_WALKER_SLIDER]);
         /* its power into the body; the slider's motion along the rail is the rail's to drain */
         *power += wm_vec2_dot(fb, vb) - wm_vec2_dot(fb, vt);
@@ -3706,11 +3900,12 @@ static inline wm_status wm_walker_load_(void *ctx, const wm_mb_t *mb, const wm_m
     if (!(w->obstacle.height > WM_R(0.0))) return WM_OK;
     for (leg = 0; leg < 2; ++leg) {
         if (!(w->obstacle.feet & (1 << leg))) continue;
+        const int foot = wm_biped_frame(&w->body, leg, WM_BIPED_FOOT);
         for (c = 0; c < w->body.n_contacts; ++c) {
             wm_vec2 v, F;
-            const wm_vec2 p = wm_mb_point(kin, 3 * leg + 3, w->body.contact[c], &v);
+            const wm_vec2 p = wm_mb_point(kin, foot, w->body.contact[c], &v);
             if (!wm_walker_obstacle_force_(w, p, v, &F)) continue;
-            wm_mb_add_point_force(mb, kin, 3 * leg + 3, w->body.contact[c], F, Q);
+            wm_mb_add_point_force(mb, kin, foot, w->body.contact[c], F, Q);
             *power += F.x * v.x + F.z * v.z;
             k->obstacle_force += wm_sqrt(F.x * F.x + F.z * F.z);
         }
@@ -3899,7 +4094,7 @@ static inline wm_real wm_walker_sensors_(const wm_walker_work *k, const wm_real 
 static inline void wm_walker_stand_(wm_walker_work *k, const wm_biped_out *o, int leg)
 {
     const wm_walker_stand_t *b = &k->model->stand;
-    const wm_real ankle = k->eval.kin[3 * leg + 3].o.x; /* the foot's frame is at the ankle */
+    const wm_real ankle = k->eval.kin[wm_biped_frame(&k->model->body, leg, WM_BIPED_FOOT)].o.x; /* at the ankle */
     const wm_real u = wm_delay_push(&k->stand_delay[leg],
                                     b->kp * (o->com.x - ankle - b->x0) + b->kd * o->com_velocity.x);
     wm_real *stim = k->stim[leg];
@@ -3927,7 +4122,7 @@ static inline void wm_walker_cmg_control_(wm_walker_work *k, wm_real t, const wm
     wm_vec2 v, a, ankle, d, dv;
     wm_real u, uz, xcom;
     /* the trip detector */
-    (void)wm_walker_leg_point(w, y, k->eval.qdd, 1, 1, w->body.shank[1].com, &v, &a);
+    (void)wm_walker_leg_point(w, y, k->eval.qdd_y, 1, 1, w->body.shank[1].com, &v, &a);
     if (!g->trip.detected) {
         /* armed while the intact foot is off the ground (a trip is a swing's: our choice, for
            the touchdowns pass any threshold low enough for this walker's trips) */
@@ -4085,9 +4280,11 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
             if (b->down[leg] && res->n_td[leg] < WM_WALKER_MAX_EVENTS) {
                 const int n = res->n_td[leg]++;
                 res->td[leg][n] = t_event;
-                res->td_heel[leg][n] = wm_mb_point(k->eval.kin, 3 * leg + 3, w->body.contact[0], NULL).x;
+                res->td_heel[leg][n] = wm_mb_point(k->eval.kin, wm_biped_frame(&w->body, leg, WM_BIPED_FOOT),
+                                                   w->body.contact[0], NULL).x;
                 res->td_other_heel[leg][n] =
-                    wm_mb_point(k->eval.kin, 3 * (1 - leg) + 3, w->body.contact[0], NULL).x;
+                    wm_mb_point(k->eval.kin, wm_biped_frame(&w->body, 1 - leg, WM_BIPED_FOOT),
+                                w->body.contact[0], NULL).x;
                 b->pa_max[leg] = WM_R(0.0);
                 b->imp[leg][0] = b->imp[leg][1] = b->imp[leg][2] = WM_R(0.0);
             } else if (!b->down[leg] && res->n_lo[leg] < WM_WALKER_MAX_EVENTS) {
@@ -4197,7 +4394,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
     k->sim.tau = k->tau;
     k->r3r60.r3r60 = &w->knee;
     k->r3r60.loaded = 0;
-    k->knee = w->knee_kind == WM_WALKER_KNEE_3R60 ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
+    k->knee = w->knee_kind == WM_WALKER_KNEE_3R60_SWITCH ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
     k->sim.knee = w->knee_kind == WM_WALKER_KNEE_INTACT || w->knee_kind == WM_WALKER_KNEE_WALKMECH ? NULL : &k->knee;
     k->walkmech_mode = wm_walkmech_leg_mode_init();
     k->slider_rate = WM_R(0.0);
@@ -4288,7 +4485,7 @@ static void wm_walker_bind_(const wm_walker_t *w, wm_walker_work *k)
     k->sim.tau = k->tau;
     k->sim.work = &k->eval;
     k->r3r60.r3r60 = &w->knee;
-    k->knee = w->knee_kind == WM_WALKER_KNEE_3R60 ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
+    k->knee = w->knee_kind == WM_WALKER_KNEE_3R60_SWITCH ? wm_walker_knee_3r60_(&k->r3r60) : w->knee;
     k->sim.knee = w->knee_kind == WM_WALKER_KNEE_INTACT || w->knee_kind == WM_WALKER_KNEE_WALKMECH ? NULL : &k->knee;
     k->stepper.ctx = k;
     k->stepper.work = w->ros2 ? k->ros2 : k->rk;
@@ -4393,7 +4590,7 @@ WM_API wm_status wm_walker_advance(const wm_walker_t *w, wm_walker_work *k, wm_r
             ++acc->quality_samples;
         }
         k->grf_peak[0] = k->grf_peak[1] = WM_R(0.0); /* the next control period's */
-        if (w->knee_kind == WM_WALKER_KNEE_3R60) { /* the stance element engages at a touchdown near extension */
+        if (w->knee_kind == WM_WALKER_KNEE_3R60_SWITCH) { /* the stance element engages at a touchdown near extension */
             if (!k->in[0].contact) k->r3r60.loaded = 0;
             else if (!k->r3r60.loaded && k->in[0].knee <= WM_WALKER_EBS_MAX) k->r3r60.loaded = 1;
         }

@@ -177,7 +177,7 @@ static void test_cost_and_params(void)
     CHECK_NEAR(wm_walker_option_get(&v, 1), 1.0, 0.0);
     CHECK_NEAR(wm_walker_option_get(&v, 2), 0.0, 0.0);
     CHECK_EQ_INT(v.reflex[0].trailing_mix, 0);
-    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(9), "?"));
+    CHECK(!strcmp(wm_walker_option_name(1), "load_grf") && !strcmp(wm_walker_option_name(10), "?"));
     CHECK(!strcmp(wm_walker_option_name(6), "ros2") && !strcmp(wm_walker_option_name(7), "jac_reuse"));
     CHECK_NEAR(wm_walker_option_get(&v, 3), 0.0, 0.0); /* Geyer's TransportDelay start */
     CHECK_NEAR(wm_walker_option_get(&v, 4), 0.0, 0.0); /* and his translating start */
@@ -454,8 +454,8 @@ static void test_amputee(void)
 static double body_momentum(const wm_walker_t *w, const wm_real *y)
 {
     const wm_real *qd = y + WM_BIPED_DOF;
-    wm_vec2 p[7], v[7];
-    double m[7], I[7], om[7], M = 0.0, cx = 0.0, cz = 0.0, vx = 0.0, vz = 0.0, L = 0.0;
+    wm_vec2 p[8], v[8];
+    double m[8], I[8], om[8], M = 0.0, cx = 0.0, cz = 0.0, vx = 0.0, vz = 0.0, L = 0.0;
     const wm_real c = wm_cos(y[2]), s = wm_sin(y[2]);
     const wm_vec2 r = wm_vec2_make(c * w->body.hat.com.x - s * w->body.hat.com.z,
                                    s * w->body.hat.com.x + c * w->body.hat.com.z);
@@ -474,7 +474,14 @@ static double body_momentum(const wm_walker_t *w, const wm_real *y)
             I[i] = (double)g->inertia;
             om[i] = (double)qd[3 + 3 * leg + seg];
         }
-    for (i = 0; i < 7; ++i) {
+    /* the 3R60's chassis (its centre on the stance joint's axis, the right thigh's distal
+       point), turning at the thigh's rate less sigma's */
+    CHECK(w->body.chassis.com.x == 0 && w->body.chassis.com.z == 0);
+    p[7] = wm_walker_leg_point(w, y, NULL, 0, 0, w->body.thigh[0].distal, &v[7], NULL);
+    m[7] = w->body.stance_joint ? (double)w->body.chassis.mass : 0.0;
+    I[7] = w->body.stance_joint ? (double)w->body.chassis.inertia : 0.0;
+    om[7] = (double)qd[3] - (double)qd[WM_BIPED_STANCE];
+    for (i = 0; i < 8; ++i) {
         M += m[i];
         cx += m[i] * (double)p[i].x;
         cz += m[i] * (double)p[i].z;
@@ -485,7 +492,7 @@ static double body_momentum(const wm_walker_t *w, const wm_real *y)
     cz /= M;
     vx /= M;
     vz /= M;
-    for (i = 0; i < 7; ++i) /* (p - c) x m (v - v_c) + I w, counterclockwise in the x-z view */
+    for (i = 0; i < 8; ++i) /* (p - c) x m (v - v_c) + I w, counterclockwise in the x-z view */
         L += m[i] * (((double)p[i].x - cx) * ((double)v[i].z - vz) - ((double)p[i].z - cz) * ((double)v[i].x - vx)) +
              I[i] * om[i];
     return L;
@@ -522,8 +529,8 @@ static void test_cmg(void)
             const wm_vec2 at = wm_vec2_make(WM_R(0.03), WM_R(-0.1));
             double e = 1e-6;
             wm_vec2 va, vb;
-            p = wm_walker_leg_point(&w, y, work_a.eval.qdd, leg, seg, at, &vel, &acc);
-            pm = wm_mb_point(work_a.eval.kin, 3 * leg + 1 + seg, at, &vm);
+            p = wm_walker_leg_point(&w, y, work_a.eval.qdd_y, leg, seg, at, &vel, &acc);
+            pm = wm_mb_point(work_a.eval.kin, wm_biped_frame(&w.body, leg, (wm_biped_part)seg), at, &vm);
             CHECK_NEAR(p.x, pm.x, TOL(1e-12, 1e-5));
             CHECK_NEAR(p.z, pm.z, TOL(1e-12, 1e-5));
             CHECK_NEAR(vel.x, vm.x, TOL(1e-12, 1e-5));
@@ -628,7 +635,7 @@ static void test_obstacle(void)
     wm_real t_col;
     int i, same = 1;
     SECTION("walker: an obstacle acts from the collision on, and only then");
-    w.h = WM_R(1e-4); /* a quicker run (the collision, not the gait, is tested) */
+    w.h = WM_R(2e-5); /* the 3R60's chassis needs steps under about 40 us with RK4 */
     w.obstacle.x = WM_R(0.25);
     w.obstacle.width = WM_R(0.05);
     w.obstacle.height = WM_R(0.06);
