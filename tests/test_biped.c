@@ -13,6 +13,7 @@
 
 static wm_biped_tracking tracking;
 static wm_biped_work scratch;
+static double quad_dt = 1e-4; /* run's quadrature sub-period */
 
 static wm_biped_sim make_sim(const wm_biped_t *m, const wm_biped_tracking *tr)
 {
@@ -38,10 +39,10 @@ static int run(wm_biped_sim *s, wm_real *y, double t0, double t1, double h, doub
     double t = t0, p0;
     if (wm_biped_eval(s, (wm_real)t, y, NULL, &o) != WM_OK) return 0;
     p0 = (double)(o.p_generators + o.p_ground);
-    const long n = (long)((t1 - t0) / 1e-4 + 0.5);
+    const long n = (long)((t1 - t0) / quad_dt + 0.5), per_ms = (long)(1e-3 / quad_dt + 0.5);
     long i;
-    for (i = 1; i <= n; ++i) { /* fine sub-periods of 0.1 ms for the books' quadrature */
-        const double t_next = t0 + 1e-4 * (double)i;
+    for (i = 1; i <= n; ++i) { /* fine sub-periods (0.1 ms) for the books' quadrature */
+        const double t_next = t0 + quad_dt * (double)i;
         const wm_status st = wm_rk4_integrate(&r, (wm_real)t, (wm_real)t_next, (wm_real)h, y, NULL,
                                                NULL, WM_R(1e-9), NULL);
         if (st != WM_OK) {
@@ -52,7 +53,7 @@ static int run(wm_biped_sim *s, wm_real *y, double t0, double t1, double h, doub
         if (work_in) *work_in += 0.5 * (p0 + (double)(o.p_generators + o.p_ground)) * (t_next - t);
         p0 = (double)(o.p_generators + o.p_ground);
         t = t_next;
-        if (i % 10 == 0) wm_biped_update(s, (wm_real)t, y); /* the discrete state each 1 ms */
+        if (i % per_ms == 0) wm_biped_update(s, (wm_real)t, y); /* the discrete state each 1 ms */
     }
     return 1;
 }
@@ -884,6 +885,162 @@ static void test_toronto(void)
     CHECK(o.contacts[0] == 0 && o.contacts[1] == WM_BIPED_CONTACTS);
 }
 
+/* The prosthetic knee's second joint (stance_joint 1, the 3R60's stance flexion sigma): the
+   frames of the tree with the chassis; the chassis's own balance by hand (its centre on both
+   axes, the joints' forces pass through it and gravity has no arm: I_ch theta_ch'' = tau_knee -
+   tau_stance, the knee's flexion torque turning it forward and the stance torque back); the
+   stance torque the knee's stance element plus the stops; the books and the momentum theorem
+   in flight with the joint and a 3R60; a pose with the knee's axis off the stance joint's
+   keeps the stance ankle still; without the joint sigma does not move; the checks. */
+static void test_stance_joint(void)
+{
+    wm_biped_t m = wm_biped_default(), bad;
+    wm_biped_sim s;
+    wm_biped_out o, o0, o1;
+    wm_knee_t knee = wm_knee_default(WM_KNEE_3R60);
+    wm_real y[WM_BIPED_STATES], dy[WM_BIPED_STATES], coord[WM_BIPED_GENERATORS], rate[WM_BIPED_GENERATORS];
+    wm_force f;
+    wm_vec2 v;
+    double work_in = 0.0, sig, lhs, rhs;
+    int g;
+    SECTION("biped stance joint (the 3R60's two joints)");
+    /* the frames: 0 the HAT, then the tree's bodies in order */
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_THIGH), 1);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_FOOT), 3);
+    CHECK_EQ_INT(wm_biped_frame(&m, 1, WM_BIPED_THIGH), 4);
+    CHECK_EQ_INT(wm_biped_frame(&m, 1, WM_BIPED_FOOT), 6);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_CHASSIS), -1);
+    m.stance_joint = 1;
+    CHECK_EQ_INT(wm_biped_check(&m), WM_OK);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_THIGH), 1);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_CHASSIS), 2);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_SHANK), 3);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, WM_BIPED_FOOT), 4);
+    CHECK_EQ_INT(wm_biped_frame(&m, 1, WM_BIPED_SHANK), 6);
+    CHECK_EQ_INT(wm_biped_frame(&m, 1, WM_BIPED_CHASSIS), -1);
+    CHECK_EQ_INT(wm_biped_frame(&m, 2, WM_BIPED_THIGH), -1);
+    CHECK_EQ_INT(wm_biped_frame(&m, 0, (wm_biped_part)4), -1);
+    CHECK_EQ_INT(wm_biped_frame(NULL, 0, WM_BIPED_THIGH), -1);
+    /* Table B-2's middle links */
+    CHECK_NEAR(m.chassis.mass, 0.2316, TOL(1e-12, 1e-6));
+    CHECK_NEAR(m.chassis.inertia, 1.5803e-4, TOL(1e-12, 1e-8));
+    /* the chassis's balance, at a pose with every rate and sigma in the stance element's range */
+    CHECK_EQ_INT(wm_biped_tracking_default(&tracking), WM_OK);
+    s = make_sim(&m, &tracking);
+    s.knee = &knee;
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[1] += WM_R(1.0); /* in flight */
+    y[3] += WM_R(0.3);
+    y[4] += WM_R(0.1);
+    y[WM_BIPED_STANCE] = WM_R(0.08);
+    for (g = 0; g < WM_BIPED_DOF; ++g) y[WM_BIPED_DOF + g] = WM_R(0.1) * (wm_real)(g % 3) - WM_R(0.1);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK_NEAR(o.stance, 0.08, TOL(0.0, 1e-7));
+    CHECK_NEAR(o.knee, (double)(y[3] - y[4]) - 0.08, TOL(1e-15, 1e-6));
+    CHECK_NEAR(o.knee_rate, (double)(y[WM_BIPED_DOF + 3] - y[WM_BIPED_DOF + 4] - y[WM_BIPED_DOF + WM_BIPED_STANCE]),
+               TOL(1e-15, 1e-6));
+    f = wm_knee_stance_torque(&knee, o.stance, o.stance_rate); /* inside the stops: the element only */
+    CHECK_NEAR(o.tau_stance, f.f, TOL(1e-12, 1e-5));
+    CHECK(fabs((double)o.tau_stance) > 0.1);
+    lhs = (double)m.chassis.inertia * ((double)dy[WM_BIPED_DOF + 3] - (double)dy[WM_BIPED_DOF + WM_BIPED_STANCE]);
+    rhs = (double)o.tau_knee - (double)o.tau_stance;
+    CHECK_NEAR(lhs, rhs, TOL(1e-9, 1e-3) * (1.0 + fabs(rhs)));
+    /* past the 15 deg stop: the stop's k and c by hand on top of the element */
+    sig = 17.0 * 3.14159265358979323846 / 180.0;
+    y[WM_BIPED_STANCE] = (wm_real)sig;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK);
+    f = wm_knee_stance_torque(&knee, o.stance, o.stance_rate);
+    CHECK_NEAR(o.tau_stance, (double)f.f - 5000.0 * (sig - 15.0 * 3.14159265358979323846 / 180.0) -
+                                 2.0 * (double)o.stance_rate, TOL(1e-9, 1e-3));
+    s.knee = NULL; /* no knee: the stops alone, the knee's joint free */
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK_NEAR(o.tau_stance, -5000.0 * (sig - 15.0 * 3.14159265358979323846 / 180.0) - 2.0 * (double)o.stance_rate,
+               TOL(1e-9, 1e-3));
+    CHECK_NEAR(o.tau_knee, 0.0, 0.0);
+    s.knee = &knee;
+    /* in flight with springs at every joint: the centre of mass falls at g, the books close
+       (the stance element's and the knee's work in p_generators) */
+    for (g = 0; g < WM_BIPED_HAT; ++g) {
+        tracking.pd[g].kp = WM_R(100.0);
+        tracking.pd[g].kd = WM_R(1.0);
+        tracking.ref[g].a0 = WM_R(0.2) * (g % 2 ? WM_R(1.0) : WM_R(-1.0));
+    }
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[1] += WM_R(2.0);
+    y[WM_BIPED_DOF + 0] = WM_R(1.0);
+    y[WM_BIPED_DOF + WM_BIPED_STANCE] = WM_R(1.0); /* the chassis set moving */
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o0), WM_OK);
+    CHECK_NEAR(o0.mass, 80.0 + 0.2316, TOL(1e-12, 1e-4));
+    /* RK4 at 2 us: the chassis is light (1.6e-4 kg m^2) and its elements' damping high (the
+       stance element's 65579 N s/m, its Coulomb term regularised over 1e-5 m/s), modes of
+       1e5-3e5 1/s; at 10 us the books miss by 0.011 J in 5.8 */
+    quad_dt = 2e-6;
+    CHECK(run(&s, y, 0.0, 0.1, 2e-6, &work_in));
+    quad_dt = 1e-4;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.1), y, NULL, &o1), WM_OK);
+    CHECK(o1.contacts[0] == 0 && o1.contacts[1] == 0);
+    /* (float: 50,000 steps of rounding) */
+    CHECK_NEAR(o1.com_velocity.x, o0.com_velocity.x, TOL(1e-7, 1e-3));
+    CHECK_NEAR(o1.com_velocity.z, (double)o0.com_velocity.z - 9.81 * 0.1, TOL(1e-7, 1e-3));
+    CHECK_NEAR((double)(o1.energy - o0.energy), work_in, TOL(2e-3, 0.1));
+    CHECK(fabs(work_in) > 0.5);
+    CHECK(fabs((double)o1.stance) > 1e-3); /* sigma moved */
+    /* a pose on the right leg with the knee's axis 2 cm behind the stance joint's: that ankle
+       is still (the pose's velocity of the hips undoes the leg's) */
+    m.chassis.distal = wm_vec2_make(WM_R(-0.02), WM_R(-0.01));
+    for (g = 0; g < WM_BIPED_GENERATORS; ++g) {
+        coord[g] = WM_R(0.1) * (wm_real)(g + 1);
+        rate[g] = WM_R(0.5) - WM_R(0.2) * (wm_real)g;
+    }
+    CHECK_EQ_INT(wm_biped_pose(&m, coord, rate, 0, WM_R(0.0), WM_R(0.0), y), WM_OK);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o), WM_OK);
+    (void)wm_mb_point(scratch.kin, wm_biped_frame(&m, 0, WM_BIPED_FOOT), wm_vec2_make(0, 0), &v);
+    CHECK_NEAR(v.x, 0.0, TOL(1e-12, 1e-5));
+    CHECK_NEAR(v.z, 0.0, TOL(1e-12, 1e-5));
+    CHECK_NEAR(o.joint[WM_BIPED_KNEE_R], coord[WM_BIPED_KNEE_R], TOL(1e-12, 1e-6));
+    /* the lowest point on the ground, the offset counted: the right leg 1 cm the longer
+       (Timmers Table A-1's 0.46 m thigh and shank, the soles' points at the ankle's height) */
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    CHECK_NEAR(y[1], 0.46 + 0.01 + 0.46, TOL(1e-12, 1e-6));
+    /* without the joint, sigma stays where it is */
+    m = wm_biped_default();
+    s = make_sim(&m, &tracking);
+    CHECK_EQ_INT(wm_biped_stand(&m, WM_R(0.0), y), WM_OK);
+    y[WM_BIPED_STANCE] = WM_R(0.3);
+    y[WM_BIPED_DOF + WM_BIPED_STANCE] = WM_R(1.0);
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_OK);
+    CHECK(dy[WM_BIPED_STANCE] == WM_R(0.0) && dy[WM_BIPED_DOF + WM_BIPED_STANCE] == WM_R(0.0));
+    CHECK(o.tau_stance == WM_R(0.0));
+    /* the checks: the joint's flag, the chassis's inertia where it is used, NaN in each field */
+    bad = m;
+    bad.stance_joint = 2;
+    CHECK_EQ_INT(wm_biped_check(&bad), WM_EDOMAIN);
+    s.model = &bad;
+    CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, &o), WM_EDOMAIN);
+    bad = m;
+    bad.chassis.inertia = WM_R(0.0);
+    CHECK_EQ_INT(wm_biped_check(&bad), WM_OK); /* unused */
+    bad.stance_joint = 1;
+    CHECK_EQ_INT(wm_biped_check(&bad), WM_EDOMAIN);
+    bad.chassis.inertia = WM_R(1e-4);
+    bad.chassis.mass = WM_R(-1.0);
+    CHECK_EQ_INT(wm_biped_check(&bad), WM_EDOMAIN);
+    for (g = 0; g < 8; ++g) {
+        wm_real *field[8];
+        bad = m;
+        field[0] = &bad.chassis.mass;
+        field[1] = &bad.chassis.inertia;
+        field[2] = &bad.chassis.com.x;
+        field[3] = &bad.chassis.com.z;
+        field[4] = &bad.chassis.distal.x;
+        field[5] = &bad.chassis.distal.z;
+        field[6] = &bad.stance_stop.hi;
+        field[7] = &bad.stance_stop.c;
+        *field[g] = (wm_real)NAN;
+        CHECK(wm_biped_check(&bad) != WM_OK);
+    }
+}
+
 int main(void)
 {
     test_toronto();
@@ -900,5 +1057,6 @@ int main(void)
     test_problem_ros2();
     test_hip_path();
     test_error_paths();
+    test_stance_joint();
     return CHECK_DONE();
 }
