@@ -3357,6 +3357,7 @@ static inline wm_knee_t wm_walker_knee_3r60_(wm_walker_3r60 *p)
    his mono-articular RF is left out with the vasti it replaces), the other four muscles
    gone. Its hip laws have their own gains (the p_* parameters), starting from the intact
    leg's. */
+#define WM_WALKER_KNEE_BEHIND WM_R(0.02) /* m (our assumption) */
 WM_API wm_status wm_walker_amputee(wm_walker_t *w)
 {
     static const wm_muscle_id amp[3] = {WM_MUSCLE_AMP_HAM, WM_MUSCLE_AMP_GLU, WM_MUSCLE_AMP_HFL};
@@ -3369,6 +3370,13 @@ WM_API wm_status wm_walker_amputee(wm_walker_t *w)
     w->body.shank[0].mass = WM_R(0.2);
     w->body.shank[0].inertia = WM_R(0.002);
     w->body.shank[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.25));
+    /* the knee's axis 20 mm behind the stance joint's and the pylon leaning forward under it,
+       the ankle under the stance joint: a knee aligned behind the hip-ankle line, stable
+       under load as the 3R60's polycentric linkage makes it (our assumption: the linkage's
+       geometry is not printed) */
+    w->body.chassis.distal = wm_vec2_make(-WM_WALKER_KNEE_BEHIND, WM_R(0.0));
+    w->body.shank[0].distal = wm_vec2_make(WM_WALKER_KNEE_BEHIND, w->body.shank[0].distal.z);
+    w->body.shank[0].com.x = WM_R(0.5) * WM_WALKER_KNEE_BEHIND;
     w->body.foot[0].mass = WM_R(0.55);
     w->body.foot[0].inertia = WM_R(0.0016667);
     for (i = 0; i < WM_WALKER_MUSCLES; ++i) w->present[0][i] = 0;
@@ -3394,6 +3402,10 @@ WM_API wm_status wm_walker_3r60_switch(wm_walker_t *w, int on)
         return WM_EDOMAIN;
     w->knee_kind = on ? WM_WALKER_KNEE_3R60_SWITCH : WM_WALKER_KNEE_3R60;
     w->body.stance_joint = on ? 0 : 1;
+    /* the one joint has no offset: the pylon straight under the knee, as the sets found on
+       the switch had it */
+    w->body.shank[0].distal.x = on ? WM_R(0.0) : -w->body.chassis.distal.x;
+    w->body.shank[0].com.x = WM_R(0.5) * w->body.shank[0].distal.x;
     /* the switch's own stops, or the knee joint's: at 0 and 140 deg (our assumption) */
     w->knee.stop.has_lo = w->knee.stop.has_hi = on ? 0 : 1;
     w->knee.stop.lo = WM_R(0.0);

@@ -969,6 +969,8 @@ static void test_stance_joint(void)
     y[1] += WM_R(2.0);
     y[WM_BIPED_DOF + 0] = WM_R(1.0);
     y[WM_BIPED_DOF + WM_BIPED_STANCE] = WM_R(1.0); /* the chassis set moving */
+    m.chassis.distal = wm_vec2_make(WM_R(-0.02), WM_R(-0.01)); /* the knee's axis off the chassis's */
+    m.chassis.com = wm_vec2_make(WM_R(-0.01), WM_R(0.0));
     CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, NULL, &o0), WM_OK);
     CHECK_NEAR(o0.mass, 80.0 + 0.2316, TOL(1e-12, 1e-4));
     /* RK4 at 2 us: the chassis is light (1.6e-4 kg m^2) and its elements' damping high (the
@@ -985,6 +987,7 @@ static void test_stance_joint(void)
     CHECK_NEAR((double)(o1.energy - o0.energy), work_in, TOL(2e-3, 0.1));
     CHECK(fabs(work_in) > 0.5);
     CHECK(fabs((double)o1.stance) > 1e-3); /* sigma moved */
+    m.chassis.com = wm_vec2_make(WM_R(0.0), WM_R(0.0));
     /* a pose on the right leg with the knee's axis 2 cm behind the stance joint's: that ankle
        is still (the pose's velocity of the hips undoes the leg's) */
     m.chassis.distal = wm_vec2_make(WM_R(-0.02), WM_R(-0.01));

@@ -569,6 +569,9 @@ static void test_cmg(void)
     v.cmg.trip.threshold = WM_R(1e-9);
     v.cmg.fall_time = WM_R(1.0);
     v.fly_height = WM_R(10.0);
+    /* the chassis on the knee's axis: its fast modes (1e5-3e5 1/s, under-resolved at 20 us)
+       then turn it about its own centre and move no momentum (test_biped has the offset) */
+    v.body.chassis.distal.x = v.body.shank[0].distal.x = v.body.shank[0].com.x = WM_R(0.0);
     CHECK_EQ_INT(wm_walker_init(&v, y), WM_OK);
     y[1] += WM_R(3.0);
     y[WM_BIPED_DOF + 3] += WM_R(3.0); /* the prosthetic leg swinging forward: D-11's rate term */
