@@ -823,6 +823,10 @@ typedef struct wm_walker_result {
                                       (at every step), averaged over the stances */
     wm_real stance_peak_force_max; /* and the largest of them: the per-stride peak, BW */
     int quality_samples, quality_toe_offs, quality_swings; /* what the means are over */
+    /* the prosthetic (right) knee, over the same strides: each stance's largest stance
+       flexion sigma (0 without the stance joint) and each swing's largest knee flexion, rad */
+    wm_real prosthetic_stance_flexion, prosthetic_swing_flexion;
+    int prosthetic_stances, prosthetic_swings;
     int n_td[2], n_lo[2];          /* touchdowns and lift-offs of each leg */
     wm_real td[2][WM_WALKER_MAX_EVENTS], lo[2][WM_WALKER_MAX_EVENTS]; /* their times, s */
     wm_real td_heel[2][WM_WALKER_MAX_EVENTS];       /* the heel's x at touchdown, m */
@@ -891,6 +895,7 @@ typedef struct wm_walker_books {
     wm_real pa_max[2], imp[2][3];
     wm_real ankle_at_change[2]; /* the ankle at the first sample of a contact change */
     wm_real knee_peak[2];       /* the swing's largest knee flexion so far */
+    wm_real sigma_peak;         /* the prosthetic stance's largest stance flexion so far */
     wm_real ankle_work[2];      /* the stance's positive ankle work so far, J */
     wm_real force_peak[2];      /* the stance's largest vertical force so far, BW */
     /* WalkMECH's push-off so far (wm_walker_walkmech_books_) */
@@ -4267,6 +4272,7 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
         b->run[leg] = raw != b->down[leg] ? b->run[leg] + 1 : 0;
         if (b->run[leg] == 1) b->ankle_at_change[leg] = o->joint[3 * leg + 2];
         if (!b->down[leg] && o->joint[3 * leg + 1] > b->knee_peak[leg]) b->knee_peak[leg] = o->joint[3 * leg + 1];
+        if (leg == 0 && b->down[0] && o->stance > b->sigma_peak) b->sigma_peak = o->stance;
         if (raw && pa > WM_R(0.0)) b->ankle_work[leg] += pa * mass * dtc;
         if (k->grf_peak[leg] > b->force_peak[leg]) b->force_peak[leg] = k->grf_peak[leg];
         if (b->run[leg] >= WM_WALKER_DEBOUNCE) {
@@ -4276,7 +4282,15 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
             if (b->down[leg] && measured && res->n_lo[leg] > 0) { /* a swing ended */
                 res->swing_knee_peak += b->knee_peak[leg];
                 ++res->quality_swings;
+                if (leg == 0) {
+                    res->prosthetic_swing_flexion += b->knee_peak[0];
+                    ++res->prosthetic_swings;
+                }
             } else if (!b->down[leg] && measured) { /* a stance ended */
+                if (leg == 0) {
+                    res->prosthetic_stance_flexion += b->sigma_peak;
+                    ++res->prosthetic_stances;
+                }
                 res->toe_off_ankle += b->ankle_at_change[leg];
                 res->stance_ankle_work += b->ankle_work[leg];
                 res->stance_peak_force_mean += b->force_peak[leg];
@@ -4284,6 +4298,7 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
                 ++res->quality_toe_offs;
             }
             if (b->down[leg]) b->ankle_work[leg] = WM_R(0.0);
+            if (b->down[leg] && leg == 0) b->sigma_peak = WM_R(0.0);
             else { /* a swing starts: the next stance's peak counts from here (its impact
                       comes before its debounced touchdown) */
                 b->knee_peak[leg] = WM_R(-1e30);
@@ -4438,6 +4453,7 @@ static inline wm_status wm_walker_start_(const wm_walker_t *w, wm_walker_work *k
         b->ankle_at_change[leg] = b->ankle_work[leg] = b->force_peak[leg] = WM_R(0.0);
         b->knee_peak[leg] = WM_R(-1e30);
     }
+    b->sigma_peak = WM_R(0.0);
     b->wm_g = b->wm_from = b->wm_lost = b->wm_storage = WM_R(0.0);
     b->wm_knee = WM_R(-1e30);
     b->wm_swing = b->wm_touch = b->wm_last = b->wm_pending = 0;
@@ -4478,6 +4494,8 @@ static void wm_walker_result_of_(const wm_walker_work *k, wm_walker_result *res)
         res->stance_peak_force_mean /= WM_CAST(wm_real, res->quality_toe_offs);
     }
     if (res->quality_swings) res->swing_knee_peak /= WM_CAST(wm_real, res->quality_swings);
+    if (res->prosthetic_stances) res->prosthetic_stance_flexion /= WM_CAST(wm_real, res->prosthetic_stances);
+    if (res->prosthetic_swings) res->prosthetic_swing_flexion /= WM_CAST(wm_real, res->prosthetic_swings);
     if (res->walkmech_pushoffs) {
         res->walkmech_pushoff_g /= WM_CAST(wm_real, res->walkmech_pushoffs);
         res->walkmech_from_storage /= WM_CAST(wm_real, res->walkmech_pushoffs);

@@ -867,6 +867,16 @@ int main(int argc, char **argv)
     printf("swing_knee_peak_flexion_deg = %.2f deg (mean of %d swings)\n",
            (double)(result.swing_knee_peak / WM_DEG), result.quality_swings);
     printf("stance_ankle_work_J = %.2f J (positive ankle work a stance)\n", (double)result.stance_ankle_work);
+    if (amputee && !walkmech) { /* the 3R60's two flexions (Blumentritt et al. 1997: stance flexion up to 15 deg) */
+        if (w.body.stance_joint)
+            printf("prosthetic_stance_flexion_deg = %.2f deg (each stance's peak sigma, mean of %d; "
+                   "Blumentritt et al. 1997: up to 15)\n",
+                   (double)(result.prosthetic_stance_flexion / WM_DEG), result.prosthetic_stances);
+        else
+            printf("prosthetic_stance_flexion_deg = 0 deg (ebs_switch: the 3R60 on one switched joint)\n");
+        printf("prosthetic_swing_flexion_deg = %.2f deg (each swing's peak, mean of %d)\n",
+               (double)(result.prosthetic_swing_flexion / WM_DEG), result.prosthetic_swings);
+    }
     if (amputee && !walkmech) { /* Timmers D-14..D-23: 5.22 intact, 4.74 prosthetic, 5.27 with the CMG */
         printf("intact_shank_foot_omega = %.3f rad/s (Timmers 5.22)\n", shank_foot_omega(&w, 1));
         printf("prosthetic_shank_foot_omega = %.3f rad/s (Timmers %s)\n", shank_foot_omega(&w, 0),
