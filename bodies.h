@@ -1489,46 +1489,53 @@ WM_API wm_status wm_platform_advance(wm_platform_sim *s, wm_real *t, wm_real t_g
 }
 
 /* ---- the seven-segment biped ---- */
+/* wm_biped_default's model, in place (wm_biped_toronto builds on it without a second copy:
+   the struct is near 1 KB in double, the stack budget of a function at -O0). */
+static void wm_biped_default_into_(wm_biped_t *p)
+{
+    int i;
+    (void)wm_segment_seed004(WM_SEED004_HAT, &p->hat);
+    for (i = 0; i < 2; ++i) {
+        (void)wm_segment_seed004(WM_SEED004_THIGH_INTACT, &p->thigh[i]);
+        (void)wm_segment_seed004(WM_SEED004_SHANK_INTACT, &p->shank[i]);
+        (void)wm_segment_seed004(WM_SEED004_FOOT_INTACT, &p->foot[i]);
+    }
+    p->n_contacts = WM_BIPED_CONTACTS;
+    for (i = 0; i < WM_BIPED_CONTACTS; ++i) /* heel (-0.04 m) to ball (0.16 m) on the sole */
+        p->contact[i] = wm_vec2_make(WM_R(-0.04) + WM_R(0.05) * WM_CAST(wm_real, i), WM_R(0.0));
+    p->ground = wm_hunt_crossley_default();
+    p->mu = WM_R(0.8);
+    p->k_tangent = WM_BIPED_K_TANGENT;
+    p->c_tangent = WM_BIPED_C_TANGENT;
+    p->v_eps = WM_R(0.01);
+    p->friction = WM_BIPED_FRICTION_ANCHOR;
+    p->mu_stick = WM_R(0.9);  /* Geyer's nms_model_MechInit */
+    p->v_stick = WM_R(0.01);
+    p->v_relax = WM_R(0.03);
+    for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) {
+        p->limit[i] = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
+        p->limit[i].has_lo = p->limit[i].has_hi = 0;
+    }
+    p->stance_joint = 0;
+    p->chassis.mass = WM_R(0.1238) + WM_R(0.0495) + WM_R(0.0583);    /* Table B-2 */
+    p->chassis.inertia = WM_R(1.18e-4) + WM_R(4.13e-6) + WM_R(3.59e-5); /* Table B-2 */
+    p->chassis.com = p->chassis.distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
+    p->stance_stop.has_lo = p->stance_stop.has_hi = 1;
+    p->stance_stop.lo = WM_R(0.0);
+    p->stance_stop.hi = WM_R(15.0) * WM_DEG;
+    p->stance_stop.k = WM_R(5000.0);
+    p->stance_stop.c = WM_R(2.0);
+    p->gravity = WM_R(9.81);
+    p->terrain = NULL;
+    p->terrain_n = 0;
+    p->terrain_flat = WM_R(0.0);
+    p->terrain_tile = WM_R(1.0);
+}
+
 WM_API wm_biped_t wm_biped_default(void)
 {
     wm_biped_t m;
-    int i;
-    (void)wm_segment_seed004(WM_SEED004_HAT, &m.hat);
-    for (i = 0; i < 2; ++i) {
-        (void)wm_segment_seed004(WM_SEED004_THIGH_INTACT, &m.thigh[i]);
-        (void)wm_segment_seed004(WM_SEED004_SHANK_INTACT, &m.shank[i]);
-        (void)wm_segment_seed004(WM_SEED004_FOOT_INTACT, &m.foot[i]);
-    }
-    m.n_contacts = WM_BIPED_CONTACTS;
-    for (i = 0; i < WM_BIPED_CONTACTS; ++i) /* heel (-0.04 m) to ball (0.16 m) on the sole */
-        m.contact[i] = wm_vec2_make(WM_R(-0.04) + WM_R(0.05) * WM_CAST(wm_real, i), WM_R(0.0));
-    m.ground = wm_hunt_crossley_default();
-    m.mu = WM_R(0.8);
-    m.k_tangent = WM_BIPED_K_TANGENT;
-    m.c_tangent = WM_BIPED_C_TANGENT;
-    m.v_eps = WM_R(0.01);
-    m.friction = WM_BIPED_FRICTION_ANCHOR;
-    m.mu_stick = WM_R(0.9);  /* Geyer's nms_model_MechInit */
-    m.v_stick = WM_R(0.01);
-    m.v_relax = WM_R(0.03);
-    for (i = 0; i < WM_BIPED_GENERATORS - 1; ++i) {
-        m.limit[i] = wm_limit_preset_get(WM_LIMIT_SEED004_ANKLE);
-        m.limit[i].has_lo = m.limit[i].has_hi = 0;
-    }
-    m.stance_joint = 0;
-    m.chassis.mass = WM_R(0.1238) + WM_R(0.0495) + WM_R(0.0583);    /* Table B-2 */
-    m.chassis.inertia = WM_R(1.18e-4) + WM_R(4.13e-6) + WM_R(3.59e-5); /* Table B-2 */
-    m.chassis.com = m.chassis.distal = wm_vec2_make(WM_R(0.0), WM_R(0.0));
-    m.stance_stop.has_lo = m.stance_stop.has_hi = 1;
-    m.stance_stop.lo = WM_R(0.0);
-    m.stance_stop.hi = WM_R(15.0) * WM_DEG;
-    m.stance_stop.k = WM_R(5000.0);
-    m.stance_stop.c = WM_R(2.0);
-    m.gravity = WM_R(9.81);
-    m.terrain = NULL;
-    m.terrain_n = 0;
-    m.terrain_flat = WM_R(0.0);
-    m.terrain_tile = WM_R(1.0);
+    wm_biped_default_into_(&m);
     return m;
 }
 
@@ -1543,16 +1550,14 @@ static inline wm_vec2 wm_biped_knee_offset_(const wm_biped_t *m, int leg)
    stands on the hips), with Dempster's centre of mass (com_ratio of the length from the
    proximal joint) and radius of gyration about it (rg_ratio of the length) (Winter 2009
    Table 4.1). */
-static wm_segment_t wm_biped_dempster_(wm_real len, wm_real m, wm_real com_ratio, wm_real rg_ratio,
-                                       int up)
+static void wm_biped_dempster_(wm_segment_t *s, wm_real len, wm_real m, wm_real com_ratio, wm_real rg_ratio,
+                               int up)
 {
-    wm_segment_t s;
     const wm_real sign = up ? WM_R(1.0) : WM_R(-1.0), rg = rg_ratio * len;
-    s.mass = m;
-    s.inertia = m * rg * rg; /* I = m (rg L)^2 */
-    s.com = wm_vec2_make(WM_R(0.0), sign * com_ratio * len);
-    s.distal = wm_vec2_make(WM_R(0.0), sign * len);
-    return s;
+    s->mass = m;
+    s->inertia = m * rg * rg; /* I = m (rg L)^2 */
+    s->com = wm_vec2_make(WM_R(0.0), sign * com_ratio * len);
+    s->distal = wm_vec2_make(WM_R(0.0), sign * len);
 }
 
 WM_API wm_biped_t wm_biped_toronto(void)
@@ -1566,12 +1571,13 @@ WM_API wm_biped_t wm_biped_toronto(void)
        length from the heel (our assumption) */
     const wm_vec2 mt2 = wm_vec2_make(WM_R(0.8) * foot_len - heel, -ankle_h);
     const wm_real foot_rg = WM_R(0.475) * wm_vec2_norm(mt2);
-    wm_biped_t m = wm_biped_default();
+    wm_biped_t m;
     int leg, i;
-    m.hat = wm_biped_dempster_(WM_R(0.59), WM_R(59.38), WM_R(0.626), WM_R(0.496), 1); /* HAT: GTR to SJC */
+    wm_biped_default_into_(&m);
+    wm_biped_dempster_(&m.hat, WM_R(0.59), WM_R(59.38), WM_R(0.626), WM_R(0.496), 1); /* HAT: GTR to SJC */
     for (leg = 0; leg < 2; ++leg) {
-        m.thigh[leg] = wm_biped_dempster_(WM_R(0.44), WM_R(8.75), WM_R(0.433), WM_R(0.323), 0);
-        m.shank[leg] = wm_biped_dempster_(shank_len[leg], shank_m[leg], WM_R(0.433), WM_R(0.302), 0);
+        wm_biped_dempster_(&m.thigh[leg], WM_R(0.44), WM_R(8.75), WM_R(0.433), WM_R(0.323), 0);
+        wm_biped_dempster_(&m.shank[leg], shank_len[leg], shank_m[leg], WM_R(0.433), WM_R(0.302), 0);
         m.foot[leg].mass = foot_m[leg];
         m.foot[leg].inertia = foot_m[leg] * foot_rg * foot_rg;
         m.foot[leg].com = wm_vec2_scale(mt2, WM_R(0.5));

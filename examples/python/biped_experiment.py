@@ -126,7 +126,7 @@ def setup(wm, name):
             coord[g] = wm.wm_fourier_eval(f, 0.0, walkmech.ctypes.byref(d), None)
             rate[g] = d.value
     refs[6] = (0.0, 2 * math.pi / period, [], [])  # the HAT upright
-    y = wm.reals(18)
+    y = wm.reals(wm.WM_BIPED_STATES)
     wm.check(wm.wm_biped_pose(wm.wm_biped_toronto(), coord, rate, 1, 0.0, 1e-3, y))
     ranges = [max(np.ptp([wm.wm_fourier_eval(fits[g], duration * i / 40.0, None, None)
                           for i in range(41)]), 1e-3) for g in range(6)] + [0.2]

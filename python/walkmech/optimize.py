@@ -158,7 +158,7 @@ class BipedTrackingCost(object):
       gains:     {generator index: (kp, kd)} of every generator (the free ones' are replaced)
       free:      generator indices whose gains are the parameters
       refs:      {generator index: (a0, w, [a...], [b...])} Fourier references (rad, of time)
-      y0:        the initial state (18 values)
+      y0:        the initial state (WM_BIPED_STATES values)
       duration, h, n_samples, ranges (7 values; 0 leaves a coordinate out)
       target:    None (the references) or n_samples x 7 recorded coordinates
       knee:      None, or {"kind": wm_knee_kind, "atk_spring": wm_atk_spring}: a knee of the

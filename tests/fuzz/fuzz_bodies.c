@@ -188,6 +188,15 @@ static void fuzz_biped(fz_t *f)
         m.foot[fz_int(f, 0, 1)].mass = fz_real(f);
         m.ground.k = fz_real(f);
     }
+    if (fz_int(f, 0, 1)) { /* the prosthetic knee's stance joint and its chassis */
+        m.stance_joint = fz_int(f, -1, 2);
+        m.chassis.mass = fz_real(f);
+        m.chassis.inertia = fz_real(f);
+        m.chassis.distal = wm_vec2_make(fz_range(f, -0.05, 0.05), fz_range(f, -0.05, 0.05));
+        m.stance_stop.k = fz_real(f);
+    }
+    i = wm_biped_frame(fz_int(f, 0, 1) ? &m : NULL, fz_int(f, -1, 2), WM_CAST(wm_biped_part, fz_int(f, -1, 4)));
+    FZ_MUST(i >= -1 && i <= 7);
     if (fz_int(f, 0, 3) == 0) { /* rough ground */
         static wm_real tiles[4];
         for (i = 0; i < 4; ++i) tiles[i] = fz_range(f, -0.02, 0.02);
@@ -225,8 +234,8 @@ static void fuzz_biped(fz_t *f)
     FZ_MUST(wm_biped_rhs(fz_range(f, 0, 2), y, dy, &s) <= WM_OK);
     {
         fz_load l;
-        l.frame = fz_int(f, 0, 6);
-        l.couple_frame = fz_int(f, 0, 6);
+        l.frame = fz_int(f, 0, 7);
+        l.couple_frame = fz_int(f, 0, 7);
         l.at = wm_vec2_make(fz_real(f), fz_real(f));
         l.F = wm_vec2_make(fz_real(f), fz_real(f));
         l.M = fz_real(f);
@@ -279,7 +288,12 @@ static void fuzz_walker(fz_t *f)
         if (fz_int(f, 0, 3) == 0) m.walkmech.dev.c3_k = fz_real(f);
         if (fz_int(f, 0, 7) == 0) m.walkmech.on = fz_int(f, -1, 2);
     }
-    if (fz_int(f, 0, 3) == 0) m.knee_kind = WM_CAST(wm_walker_knee_kind, fz_int(f, -1, 3));
+    if (fz_int(f, 0, 3) == 0) { /* the 3R60's one-joint departure, or both joints */
+        const wm_status sw = wm_walker_3r60_switch(fz_int(f, 0, 1) ? &m : NULL, fz_int(f, 0, 1));
+        FZ_MUST(sw == WM_OK || sw == WM_EINVAL || sw == WM_EDOMAIN);
+    }
+    if (fz_int(f, 0, 3) == 0) m.knee_kind = WM_CAST(wm_walker_knee_kind, fz_int(f, -1, 5));
+    if (fz_int(f, 0, 7) == 0) m.body.stance_joint = fz_int(f, -1, 2);
     if (fz_int(f, 0, 1)) /* a model option by name, any value */
         (void)wm_walker_param_set_named(&m, wm_walker_option_name(fz_int(f, -1, WM_WALKER_OPTIONS)), fz_real(f));
     if (fz_int(f, 0, 1))

@@ -28,11 +28,12 @@ def flight_spec():
     """The biped 2 m up and moving, its joints on springs and dampers pulling to offsets: no
     contact, a smooth, cheap run; the right knee's gains are the parameters."""
     wm = walkmech.load()
-    y = wm.reals(18)
+    y = wm.reals(wm.WM_BIPED_STATES)
     wm.check(wm.wm_biped_stand(wm.wm_biped_default(), 0.0, y))
     y0 = list(y)
     y0[1] += 2.0
-    y0[9], y0[10], y0[11] = 1.2, 0.5, 0.4
+    dof = wm.WM_BIPED_DOF
+    y0[dof], y0[dof + 1], y0[dof + 2] = 1.2, 0.5, 0.4
     gains = {g: (200.0, 2.0) for g in range(6)}
     gains[6] = (0.0, 0.0)
     refs = {g: (0.3 * (1 if g % 2 else -1), 2 * math.pi, [0.1], [0.05]) for g in range(6)}
