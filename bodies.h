@@ -4303,9 +4303,10 @@ static inline void wm_walker_events_(const wm_walker_t *w, const wm_walker_work 
                 if (b->force_peak[leg] > res->stance_peak_force_max) res->stance_peak_force_max = b->force_peak[leg];
                 ++res->quality_toe_offs;
             }
-            if (b->down[leg]) b->ankle_work[leg] = WM_R(0.0);
-            if (b->down[leg] && leg == 0) b->sigma_peak = WM_R(0.0);
-            else { /* a swing starts: the next stance's peak counts from here (its impact
+            if (b->down[leg]) { /* a stance starts */
+                b->ankle_work[leg] = WM_R(0.0);
+                if (leg == 0) b->sigma_peak = WM_R(0.0);
+            } else { /* a swing starts: the next stance's peak counts from here (its impact
                       comes before its debounced touchdown) */
                 b->knee_peak[leg] = WM_R(-1e30);
                 b->force_peak[leg] = WM_R(0.0);

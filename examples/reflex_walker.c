@@ -172,7 +172,7 @@ static void observe(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *
                     (double)knee.z, (double)ankle.x, (double)ankle.z, (double)heel.x,
                     (double)heel.z, (double)ball.x, (double)ball.z);
         }
-        fprintf(c->csv, ",%.4f,%.4f\n", c->peak[0], c->peak[1]);
+        fprintf(c->csv, ",%.4f,%.4f,%.3f\n", c->peak[0], c->peak[1], (double)(o->stance / WM_DEG));
         c->peak[0] = c->peak[1] = 0.0;
         view_biped_row(c->view, (double)t, work.eval.kin, &work.model->body, o);
     }
@@ -810,7 +810,7 @@ int main(int argc, char **argv)
                         wm_walker_muscle_name(i % WM_WALKER_MUSCLES));
             fprintf(lc.csv, ",top_x,top_z,knee_R_x,knee_R_z,ankle_R_x,ankle_R_z,heel_R_x,heel_R_z,"
                             "ball_R_x,ball_R_z,knee_L_x,knee_L_z,ankle_L_x,ankle_L_z,heel_L_x,"
-                            "heel_L_z,ball_L_x,ball_L_z,fz_peak_R_bw,fz_peak_L_bw\n");
+                            "heel_L_z,ball_L_x,ball_L_z,fz_peak_R_bw,fz_peak_L_bw,stance_R\n");
         }
     }
     if (terrain_k < 0 || terrain_k > 3 || n_terrains < 1 || n_terrains > 4) {
