@@ -410,16 +410,16 @@ fi
 # Geyer & Herr 2010's published set walks 20 s in Geyer's configuration, and its gait is what
 # the README's table says (the measured values of 2026-12-19 within the tolerances here); the
 # paper's Table 1 set too, and the shipped set optimised on Geyer's model with the gait-quality
-# term (measured 2026-12-20). walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS
+# term (measured 2026-12-25). walker_gait LABEL "ARGS" SPEED PEAK LEAN TOE_OFF KNEE [HIP_RMS
 # KNEE_RMS ANKLE_RMS]: a 20 s run of reflex_walker ARGS against those numbers (m/s, BW within
 # GRF_TOL (0.4), deg; the RMS against Winter when given, each leg's within RMS_TOL (1.0) deg).
 # The stances' mean peak lies between
 # the run's peak and 0.8 BW: over a periodic stride each foot carries m g T / 2 in a stance of
 # about 0.6 T, a mean force of 0.83 BW, which its peak exceeds; STANCE, when set, is the measured
 # mean within GRF_TOL, STRIDE the per-stride peak within GRF_TOL. BANDS=1: the bands the gait
-# keeps are asserted as well (trunk lean 0-10 deg, swing knee 50-75 deg, positive ankle work in
-# stance); the shipped set misses the force's (1.5 BW) and the toe-off's (10 deg), which the
-# measured values above pin instead.
+# keeps are asserted as well (trunk lean 0-10 deg, toe-off plantarflexion at least 10 deg, swing
+# knee 50-75 deg, positive ankle work in stance); the shipped set misses the force's (1.5 BW) by
+# 0.003 BW, which the measured value above pins instead.
 walker_gait() {
     out=$($MAKE -s build/examples/reflex_walker >/dev/null 2>&1 &&
         ./build/examples/reflex_walker $2 --duration 20 build/walker_gait.csv)
@@ -433,6 +433,7 @@ walker_gait() {
         $1 == "trunk_lean_mean_deg" && bands { if ($3 < 0 || $3 > 10) bad = 1 }
         $1 == "swing_knee_peak_flexion_deg" && bands { if ($3 < 50 || $3 > 75) bad = 1 }
         $1 == "stance_ankle_work_J" && bands { nb++; if ($3 <= 0) bad = 1 }
+        $1 == "toe_off_plantarflexion_deg" && bands { if ($3 < 10) bad = 1 }
         $1 == "trunk_lean_mean_deg" { n++; if (!near($3, l, 1.0)) bad = 1 }
         $1 == "toe_off_plantarflexion_deg" { n++; if (!near($3, to, 1.0)) bad = 1 }
         $1 == "swing_knee_peak_flexion_deg" { n++; if (!near($3, k, 2.0)) bad = 1 }
@@ -451,7 +452,10 @@ walker_gait() {
 if want reproducible; then
     STANCE=3.47 walker_gait --published --published 1.002 4.63 8.1 5.6 62.4 9.2 11.4 6.85
     STANCE=3.57 walker_gait --published-table1 --published-table1 0.972 4.46 8.1 5.6 60.7
-    STANCE=1.447 STRIDE=1.599 GRF_TOL=0.05 BANDS=1 walker_gait data/walker_params.txt "" 1.088 2.38 5.85 8.99 66.8 9.85 20.1 4.49
+    STANCE=1.455 STRIDE=1.503 GRF_TOL=0.05 BANDS=1 walker_gait data/walker_params.txt "" 1.101 2.39 5.35 10.19 65.46 9.6 19.4 4.2
+    # ... and on Geyer's own stepper (RK4 at 20 us, README: "the set walks too")
+    mkdir -p build && sed 's/^ros2 .*/ros2 0/; s/^h .*/h 0.00002/' data/walker_params.txt > build/walker_params_rk4.txt
+    STANCE=1.498 STRIDE=1.638 GRF_TOL=0.05 walker_gait "RK4 at 20 us" "--params build/walker_params_rk4.txt" 1.101 2.41 5.33 10.22 65.40
     # WalkMECH on the amputee (README "WalkMECH against the paper"; measured 2026-12-25)
     STANCE=6.037 STRIDE=10.518 GRF_TOL=0.1 walker_gait data/amputee_walkmech_params.txt --walkmech 1.2008 10.518 12.34 10.15 85.61
     example_numbers reflex_walker_walkmech "./build/examples/reflex_walker --walkmech" \
@@ -539,9 +543,9 @@ if want reproducible; then
     if ${GCC:-gcc} -std=c99 -O2 -Wall -Wextra -Werror -DWM_FLOAT tests/walker_digest.c -o build/walker_published_float -lm; then
         # Geyer's published set: the same 20 s walk, its speed within 0.02 m/s of 1.000
         float_walk --published --published 20 1e9 0.98 1.02 "walks 20 s"
-        # the shipped healthy set: 20 s, its speed within 0.03 m/s of 1.068 (measured 1.068;
-        # double: 1.088)
-        float_walk data/walker_params.txt --walked 20 1e9 1.038 1.098 "walks 20 s"
+        # the shipped healthy set: 20 s, its speed within 0.03 m/s of 1.080 (measured 1.0795;
+        # double: 1.101)
+        float_walk data/walker_params.txt --walked 20 1e9 1.050 1.110 "walks 20 s"
         # the WalkMECH amputee's shipped set: it falls (README: on the edge of its basin), at
         # 8.56 s (measured 8.562 s, 1.1850 m/s; double walks 20 s at 1.2008)
         float_walk data/amputee_walkmech_params.txt --walkmech 8.5 8.62 1.175 1.195 "falls as measured"
