@@ -1929,7 +1929,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     wm_biped_out o;
     wm_real a1, *hold;
     wm_status st;
-    int g, leg, k, c, shank, knee_top;
+    int g, leg, k, c, nq, shank, knee_top;
     static const int prescribed_hips[WM_BIPED_DOF] = {1, 1, 0, 0, 0, 0, 0, 0, 0, 0};
     const int *hip;
     if (!s || !s->model || !s->work || !y) return WM_EINVAL;
@@ -1944,6 +1944,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     for (k = 0; k < WM_BIPED_STATES; ++k)
         if (!wm_isfinite(y[k])) return WM_ENONFINITE;
     c = m->stance_joint;
+    nq = WM_BIPED_DOF - 1 + c; /* the tree's coordinates: the base's 3, a body's 1 (6 or 7 bodies) */
     shank = wm_biped_body_index_(c, 0, WM_BIPED_SHANK); /* the knee's joint: shank on its parent */
     knee_top = 3 + shank - 1;                            /* that parent's angle in the tree */
     wm_biped_tree_(m, w);
@@ -2024,12 +2025,12 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
            would show as a non-finite rest torque, refused below) */
         (void)wm_mb_forward_dynamics(&w->mb, NULL, w->kin, w->Q, hip, w->qdd_unit,
                                      hold ? w->Q_hold_unit : NULL, w->fd);
-        for (k = 0; k < WM_BIPED_DOF; ++k) w->qdd_unit[k] -= w->qdd[k];
+        for (k = 0; k < nq; ++k) w->qdd_unit[k] -= w->qdd[k];
         for (k = 0; hold && k < 2; ++k) w->Q_hold_unit[k] -= w->Q_hold[k];
         a1 = w->qdd_unit[knee_top] - w->qdd_unit[3 + shank];
         o.tau_knee = wm_knee_torque_affine(s->knee, &s->knee_state, o.knee, o.knee_rate,
                                            w->qdd[knee_top] - w->qdd[3 + shank], a1, &o.tau_rest);
-        for (k = 0; k < WM_BIPED_DOF; ++k) w->qdd[k] += o.tau_knee * w->qdd_unit[k];
+        for (k = 0; k < nq; ++k) w->qdd[k] += o.tau_knee * w->qdd_unit[k];
         for (k = 0; hold && k < 2; ++k) w->Q_hold[k] += o.tau_knee * w->Q_hold_unit[k];
         o.tau[WM_BIPED_KNEE_R] += o.tau_knee;
         o.p_generators += o.tau_knee * o.knee_rate;
@@ -2043,7 +2044,7 @@ WM_API wm_status wm_biped_eval_loaded(const wm_biped_sim *s, wm_biped_load_fn lo
     o.mass = o.energy = WM_R(0.0);
     if (out) wm_biped_body_(w, &o);
     /* outputs that overflow (one test each: an Inf or NaN makes the sum non-finite) */
-    if (!wm_all_finite_(w->qdd, WM_CAST(size_t, WM_BIPED_DOF)) ||
+    if (!wm_all_finite_(w->qdd, WM_CAST(size_t, nq)) ||
         !wm_isfinite(o.energy + o.p_generators + o.p_ground + o.p_external + o.tau_knee + o.tau_rest +
                      o.tau_stance))
         return WM_ERANGE;

@@ -1042,6 +1042,23 @@ static void test_stance_joint(void)
         *field[g] = (wm_real)NAN;
         CHECK(wm_biped_check(&bad) != WM_OK);
     }
+    /* the scratch is scratch: a model without the stance joint evaluates the same in a work
+       that held a two-joint model's tree (its tenth coordinate's entries left non-finite here;
+       a work reused across models once carried them into an overflow) as in a clean one */
+    {
+        wm_biped_t one = wm_biped_default();
+        wm_real dy_clean[WM_BIPED_STATES];
+        s = make_sim(&one, &tracking);
+        s.knee = &knee;
+        CHECK_EQ_INT(wm_biped_stand(&one, WM_R(0.0), y), WM_OK);
+        y[WM_BIPED_DOF + 4] = WM_R(0.5); /* a shank swinging: a knee rate for the knee's torque */
+        memset(&scratch, 0, sizeof scratch);
+        CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy_clean, NULL), WM_OK);
+        scratch.qdd[WM_BIPED_DOF - 1] = (wm_real)NAN;
+        scratch.qdd_unit[WM_BIPED_DOF - 1] = (wm_real)INFINITY;
+        CHECK_EQ_INT(wm_biped_eval(&s, WM_R(0.0), y, dy, NULL), WM_OK);
+        CHECK(memcmp(dy, dy_clean, sizeof dy) == 0);
+    }
 }
 
 int main(void)
