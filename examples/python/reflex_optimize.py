@@ -97,6 +97,16 @@ class ScaledCost(object):
         return 0.5 * (self.walker(p) + self.walker_float(p))
 
 
+def checkpoint(out, names, p0, scale, x, f, duration, cost):
+    """The stage's best so far, to <out>.best (a search cut short keeps its progress)."""
+    opts = cost.walker.options()
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    optimize.write_parameters(out + ".best", list(names) + [n for n, _ in opts],
+                              list(p0 + x * scale) + [v for _, v in opts],
+                              comment="the search's best so far (cost %.6g on %g s runs); "
+                              "the search writes %s when it ends" % (f, duration, os.path.basename(out)))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--pool", type=int, default=os.cpu_count() or 1)
@@ -175,7 +185,9 @@ def main():
         sys.stdout.flush()
         r = optimize.minimize(ev, x, a.sigma, seed=a.seed, generations=generations,
                               bounds=None if a.free else box(names, p0, scale),
-                              log=lambda s: (print(s), sys.stdout.flush()))
+                              log=lambda s: (print(s), sys.stdout.flush()),
+                              on_best=lambda xb, fb, d=duration: checkpoint(a.out, names, p0, scale,
+                                                                              xb, fb, d, cost))
         if hasattr(ev, "close"):
             ev.close()
         if r.x is not None and r.cost <= cost(x):

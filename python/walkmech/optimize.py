@@ -52,9 +52,10 @@ class Result(object):
 
 
 def minimize(evaluator, x0, sigma0, seed=1, population=None, generations=100, bounds=None,
-             log=print, cost_tol=0.0):
+             log=print, cost_tol=0.0, on_best=None):
     """CMA-ES from x0 with step sigma0; stops after `generations`, when CMA-ES says so, or when
-    the best cost falls to cost_tol. Returns a Result."""
+    the best cost falls to cost_tol. on_best(x, cost), when given, sees each new best (a long
+    search's checkpoint). Returns a Result."""
     if cmaes is None:
         raise ImportError("walkmech.optimize needs python3-cmaes (apt-get install python3-cmaes)")
     opt = cmaes.CMA(mean=np.asarray(x0, dtype=float), sigma=float(sigma0), seed=int(seed),
@@ -73,6 +74,8 @@ def minimize(evaluator, x0, sigma0, seed=1, population=None, generations=100, bo
         k = int(np.argmin(fs))
         if fs[k] < best_f:
             best_x, best_f = np.array(xs[k]), fs[k]
+            if on_best:
+                on_best(best_x, best_f)
         history.append((g, best_f, float(np.median(fs)), float(opt._sigma), rate))
         if log:
             log("generation %3d  best %.6g  median %.6g  sigma %.3g  %.1f evaluations/s"
