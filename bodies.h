@@ -3369,7 +3369,11 @@ static inline wm_knee_t wm_walker_knee_3r60_(wm_walker_3r60 *p)
    his mono-articular RF is left out with the vasti it replaces), the other four muscles
    gone. Its hip laws have their own gains (the p_* parameters), starting from the intact
    leg's. */
-#define WM_WALKER_KNEE_BEHIND WM_R(0.02) /* m (our assumption) */
+/* m: derived from Ottobock's static alignment of transfemoral prostheses (the load line about
+   40 mm ahead of the knee's axis in standing: instructions for use of the 3R15 and 1E91 knees,
+   L.A.S.A.R. Posture), the load line taken through the stance joint and the ankle; the 3R60's
+   own linkage is not printed (docs/readings.md "The 3R60's two joints") */
+#define WM_WALKER_KNEE_BEHIND WM_R(0.04)
 WM_API wm_status wm_walker_amputee(wm_walker_t *w)
 {
     static const wm_muscle_id amp[3] = {WM_MUSCLE_AMP_HAM, WM_MUSCLE_AMP_GLU, WM_MUSCLE_AMP_HFL};
@@ -3382,10 +3386,10 @@ WM_API wm_status wm_walker_amputee(wm_walker_t *w)
     w->body.shank[0].mass = WM_R(0.2);
     w->body.shank[0].inertia = WM_R(0.002);
     w->body.shank[0].com = wm_vec2_make(WM_R(0.0), WM_R(-0.25));
-    /* the knee's axis 20 mm behind the stance joint's and the pylon leaning forward under it,
-       the ankle under the stance joint: a knee aligned behind the hip-ankle line, stable
-       under load as the 3R60's polycentric linkage makes it (our assumption: the linkage's
-       geometry is not printed) */
+    /* the knee's axis 40 mm behind the stance joint's and the pylon leaning forward under it,
+       the ankle under the stance joint: a knee aligned behind the load line, stable under
+       load as the 3R60's polycentric linkage makes it (the linkage's geometry is not printed:
+       the alignment rule above stands in for it) */
     w->body.chassis.distal = wm_vec2_make(-WM_WALKER_KNEE_BEHIND, WM_R(0.0));
     w->body.shank[0].distal = wm_vec2_make(WM_WALKER_KNEE_BEHIND, w->body.shank[0].distal.z);
     w->body.shank[0].com.x = WM_R(0.5) * WM_WALKER_KNEE_BEHIND;
