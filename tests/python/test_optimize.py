@@ -112,6 +112,13 @@ optimize.minimize(optimize.SerialEvaluator(target_cost), [2.0, 0.0], 0.3, seed=7
                   log=lines.append)
 check(len(lines) == 2 and "best" in lines[0] and "evaluations/s" in lines[0],
       "a progress line per generation")
+# the checkpoint: each new best, falling, the last of them the result's (cost and point)
+bests = []
+r = optimize.minimize(optimize.SerialEvaluator(target_cost), [2.0, 0.0], 0.3, seed=7, generations=4,
+                      log=None, on_best=lambda x, f: bests.append((np.array(x), f)))
+check(len(bests) >= 1 and all(b[1] < a[1] for a, b in zip(bests, bests[1:])) and
+      bests[-1][1] == r.cost and np.array_equal(bests[-1][0], r.x) and
+      target_cost(bests[-1][0]) == r.cost, "on_best sees each new best, the last the result's")
 
 # a cost served by a program over a pipe (ProgramCost): a Python server answers x0^2 + x1^2
 # and its line count
