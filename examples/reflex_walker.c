@@ -9,7 +9,9 @@
    Prints a line per simulated second, then the gait beside Timmers's healthy model M_H at
    1.2 m/s (Tables II and III; the first four steps left out, as Timmers does).
 
-   --amputee: Timmers's transfemoral amputee with the 3R60 (data/amputee_params.txt); --cmg: with
+   --amputee: Timmers's transfemoral amputee with the 3R60 on both its joints
+   (data/amputee_params.txt; data/amputee_switch_params.txt is the set found on its one-joint
+   reduction, which that file names: ebs_switch 1); --cmg: with
    his CMG (data/amputee_cmg_params.txt); --cmg-inactive: the same walker with the CMG's mass and
    inertia in the shank but no gyroscope (Timmers's "inactive CMG", Tables II-III's C_I); --walkmech: the amputee with WalkMECH in place of the
    3R60 (wm_walker_use_walkmech of the WalkMECH leg's device; data/amputee_walkmech_params.txt),

@@ -301,7 +301,8 @@ if want reproducible; then
         total_fail=$((total_fail + 1))
     fi
     # the shipped parameter files reproduce the 20 s run their header records (cost to %.6g)
-    for f in data/walker_params.txt data/amputee_params.txt data/amputee_cmg_params.txt data/amputee_walkmech_params.txt; do
+    for f in data/walker_params.txt data/amputee_params.txt data/amputee_switch_params.txt \
+             data/amputee_cmg_params.txt data/amputee_walkmech_params.txt; do
         [ -f "$f" ] || continue
         want=$(sed -n 's/.*a 20 s run: cost \([^,]*\),.*/\1/p' "$f")
         flag=""; case $f in *cmg*) flag=--cmg ;; *walkmech*) flag=--walkmech ;; *amputee*) flag=--amputee ;; esac
@@ -477,14 +478,32 @@ if want reproducible; then
         fall_cost_printed_gains=10981.80:0.1 fall_cost_searched_gains=10964.66:0.1
     # the amputee's asymmetries without the CMG, with it inactive and active (README "The CMG's
     # effect on the gait's symmetry"), and the shank-foot natural frequencies of each
-    for case in "--amputee 4.6496 -3.6186 11.7481 -17.7969 22.1788 78.3272 41.5917 38.0144 4.553" \
-                "--cmg-inactive 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003" \
-                "--cmg 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003"; do
+    # (all three on the 3R60's one-joint switch, where the CMG's set was found)
+    for case in "--amputee data/amputee_switch_params.txt 4.6496 -3.6186 11.7481 -17.7969 22.1788 78.3272 41.5917 38.0144 4.553" \
+                "--cmg-inactive data/amputee_cmg_params.txt 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003" \
+                "--cmg data/amputee_cmg_params.txt 17.8305 -18.2238 10.4668 -8.3965 12.1369 64.4373 78.7978 46.9354 5.003"; do
         set -- $case
-        example_numbers "reflex_walker_asi$1" "./build/examples/reflex_walker $1" walked_s=20.000 \
-            asi_stance_s=$2:0.01 asi_swing_s=$3:0.01 asi_double_stance_s=$4:0.01 asi_step_time_s=$5:0.01 \
-            asi_step_length_m=$6:0.01 asi_braking_impulse=$7:0.01 asi_propelling_impulse=$8:0.01 \
-            asi_vertical_impulse=$9:0.01 prosthetic_shank_foot_omega=${10}:0.001 intact_shank_foot_omega=5.059:0.001
+        example_numbers "reflex_walker_asi$1" "./build/examples/reflex_walker $1 --params $2" walked_s=20.000 \
+            asi_stance_s=$3:0.01 asi_swing_s=$4:0.01 asi_double_stance_s=$5:0.01 asi_step_time_s=$6:0.01 \
+            asi_step_length_m=$7:0.01 asi_braking_impulse=$8:0.01 asi_propelling_impulse=$9:0.01 \
+            asi_vertical_impulse=${10}:0.01 prosthetic_shank_foot_omega=${11}:0.001 intact_shank_foot_omega=5.059:0.001
+    done
+    # the amputee on both of the 3R60's joints (README "The amputee on the 3R60's two joints";
+    # measured 2026-12-25): its walk, the stance and swing flexion beside Blumentritt et al.'s
+    # 15 deg, the asymmetries beside Timmers's, the forces and lean it has; and its rough terrains
+    example_numbers reflex_walker_amputee "./build/examples/reflex_walker --amputee" \
+        walked_s=20.000 speed=1.2015:0.0005 cost_eq3=5.58149 \
+        prosthetic_stance_flexion_deg=15.46:0.05 prosthetic_swing_flexion_deg=86.37:0.1 \
+        asi_stance_s=-13.2383:0.01 asi_swing_s=16.8251:0.01 asi_double_stance_s=19.2751:0.01 \
+        asi_step_time_s=-17.9840:0.01 asi_step_length_m=29.6673:0.01 asi_braking_impulse=104.7822:0.01 \
+        asi_propelling_impulse=-72.1463:0.01 asi_vertical_impulse=-15.6537:0.01 \
+        stride_peak_grf_bw=7.901:0.01 stance_peak_grf_bw=4.693:0.01 peak_grf_bw=82.024:0.01 \
+        trunk_lean_mean_deg=13.24:0.05 swing_knee_peak_flexion_deg=79.77:0.1 \
+        prosthetic_shank_foot_omega=4.539:0.001
+    for case in "1 6.43285" "2 6.03219" "3 6.41503"; do
+        set -- $case
+        example_numbers "reflex_walker_amputee_terrain$1" "./build/examples/reflex_walker --amputee --terrain $1" \
+            walked_s=20.000 cost_eq3=$2
     done
     # ... and the neutral angle's gaits (README: at 0 and -35 deg it falls, at -90 it walks)
     example_numbers reflex_walker_gamma0_0 "./build/examples/reflex_walker --cmg --gamma0 0" walked_s=5.435:0.01
@@ -527,7 +546,7 @@ fi
 # ... and in float (host, -DWM_FLOAT, tests/walker_digest.c): each walk's time and speed within
 # their bounds. float_walk LABEL MODE WALKED_LO WALKED_HI SPEED_LO SPEED_HI VERDICT
 float_walk() {
-    if out=$(./build/walker_published_float 20 "$2") &&
+    if out=$(./build/walker_published_float 20 $2) &&
         echo "$out" | awk -v wl="$3" -v wh="$4" -v sl="$5" -v sh="$6" '
             $1 == "walked_s" { n++; if ($3 < wl || $3 > wh) bad = 1 }
             $1 == "speed" { n++; if ($3 < sl || $3 > sh) bad = 1 }
@@ -549,6 +568,9 @@ if want reproducible; then
         # the WalkMECH amputee's shipped set: it falls (README: on the edge of its basin), at
         # 8.56 s (measured 8.562 s, 1.1850 m/s; double walks 20 s at 1.2008)
         float_walk data/amputee_walkmech_params.txt --walkmech 8.5 8.62 1.175 1.195 "falls as measured"
+        # the amputee on both of the 3R60's joints: it falls, at 6.45 s (measured 6.453 s,
+        # 1.3002 m/s; double walks 20 s at 1.2015)
+        float_walk data/amputee_params.txt "--amputee data/amputee_params.txt" 6.40 6.50 1.29 1.31 "falls as measured"
     else
         echo "walker in float: FAILED (tests/walker_digest.c does not build with -DWM_FLOAT)"
         total_fail=$((total_fail + 1))

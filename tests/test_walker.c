@@ -409,6 +409,28 @@ static void test_ros2(void)
     CHECK(rms_deg < TOL(0.5, 1.0));
 }
 
+#ifndef WM_FLOAT /* the two-joint amputee's set walks in double only (test_two_joint_amputee) */
+/* The prosthetic knee's stance flexion sigma and whole flexion at the observer's 1 kHz, for
+   the two-joint amputee's books to be counted again. */
+#define TRACE_MAX 8192
+typedef struct knee_trace {
+    int n;
+    double t[TRACE_MAX], sigma[TRACE_MAX], knee[TRACE_MAX];
+} knee_trace;
+static knee_trace trace;
+static void knee_observer(void *ctx, wm_real t, const wm_real *y, const wm_biped_out *o,
+                          const wm_real stim[2][WM_WALKER_MUSCLES])
+{
+    knee_trace *k = (knee_trace *)ctx;
+    (void)y;
+    (void)stim;
+    if (k->n >= TRACE_MAX) return;
+    k->t[k->n] = (double)t;
+    k->sigma[k->n] = (double)o->stance;
+    k->knee[k->n++] = (double)o->joint[1];
+}
+#endif
+
 static void test_amputee(void)
 {
     wm_walker_t w = amputee(), v;
@@ -749,6 +771,89 @@ static void test_walk_books(void)
    has it relative to the knee, its rest length on the walker's segments), the checks, C2's pull
    and the slider's rate by hand at a state, the device's trigger on the prosthetic foot, and a
    run that stays finite with the slider on its rail. */
+/* The amputee on both of the 3R60's joints (data/amputee_params.txt, a search's set in double):
+   its books' stance and swing flexion of the prosthetic knee counted again from the observer's
+   1 kHz trace over the stances and swings the run's own events bound (those that end after
+   the fourth touchdown, as the books take them); sigma within its stops' reach; and on the
+   one-joint switch (data/amputee_switch_params.txt) no stance flexion at all. */
+static void test_two_joint_amputee(void)
+{
+    static wm_walker_t v;
+    SECTION("walker amputee on both of the 3R60's joints: its books counted again");
+#ifdef WM_FLOAT
+    (void)v;
+    printf("     data/amputee_params.txt: a double search's set (it falls in float at 6.5 s: README), not walked here\n");
+#else
+    v = amputee();
+    if (walker_params_read("data/amputee_params.txt", &v) > 0) {
+        double t4 = 1e9, sum_s = 0.0, sum_k = 0.0, lo_min = 1e9, hi_max = -1e9;
+        int i0 = 0, i1 = 0, n, j, ns = 0, nk = 0;
+        CHECK_EQ_INT(v.body.stance_joint, 1);
+        CHECK_EQ_INT(v.knee_kind, WM_WALKER_KNEE_3R60);
+        memset(&trace, 0, sizeof trace);
+        CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(8.0), &work_a, &res_a, knee_observer, &trace), WM_OK);
+        CHECK(!res_a.fell);
+        for (n = 0; n < 4 && (i0 < res_a.n_td[0] || i1 < res_a.n_td[1]); ++n) /* the 4th touchdown */
+            t4 = (i1 >= res_a.n_td[1] || (i0 < res_a.n_td[0] && res_a.td[0][i0] < res_a.td[1][i1]))
+                     ? (double)res_a.td[0][i0++] : (double)res_a.td[1][i1++];
+        /* a stance: a touchdown to the next lift-off; a swing: a lift-off to the next touchdown */
+        for (i0 = 0; i0 < res_a.n_td[0]; ++i0) {
+            const double a = (double)res_a.td[0][i0];
+            double b = -1.0, peak = 0.0;
+            for (i1 = 0; i1 < res_a.n_lo[0]; ++i1)
+                if ((double)res_a.lo[0][i1] > a) { b = (double)res_a.lo[0][i1]; break; }
+            if (b < 0.0 || b <= t4) continue;
+            for (j = 0; j < trace.n; ++j)
+                if (trace.t[j] >= a && trace.t[j] <= b && trace.sigma[j] > peak) peak = trace.sigma[j];
+            sum_s += peak;
+            ++ns;
+        }
+        for (i1 = 0; i1 < res_a.n_lo[0]; ++i1) {
+            const double a = (double)res_a.lo[0][i1];
+            double b = -1.0, peak = -1e30;
+            for (i0 = 0; i0 < res_a.n_td[0]; ++i0)
+                if ((double)res_a.td[0][i0] > a) { b = (double)res_a.td[0][i0]; break; }
+            if (b < 0.0 || b <= t4) continue;
+            for (j = 0; j < trace.n; ++j)
+                if (trace.t[j] >= a && trace.t[j] <= b && trace.knee[j] > peak) peak = trace.knee[j];
+            sum_k += peak;
+            ++nk;
+        }
+        for (j = 0; j < trace.n; ++j) {
+            if (trace.sigma[j] < lo_min) lo_min = trace.sigma[j];
+            if (trace.sigma[j] > hi_max) hi_max = trace.sigma[j];
+        }
+        CHECK(ns >= 3 && nk >= 3);
+        CHECK_EQ_INT(res_a.prosthetic_stances, ns);
+        CHECK_EQ_INT(res_a.prosthetic_swings, nk);
+        /* the books sample at each control period as the observer does; their windows start a
+           debounce later (sigma is near 0 there): the same peaks within 0.1 deg */
+        if (ns > 0) CHECK_NEAR(res_a.prosthetic_stance_flexion, sum_s / ns, 0.1 * (double)WM_DEG);
+        if (nk > 0) CHECK_NEAR(res_a.prosthetic_swing_flexion, sum_k / nk, 0.1 * (double)WM_DEG);
+        /* a stance flexes the EBS (Blumentritt et al. 1997: up to 15 deg) ... */
+        CHECK((double)res_a.prosthetic_stance_flexion > 5.0 * (double)WM_DEG);
+        /* ... and the stops at 0 and 15 deg (5000 N m/rad) hold sigma within 3 deg of them: 260
+           N m past either, more than the leg's whole moment at 3 BW on a 10 cm arm */
+        CHECK(lo_min > -3.0 * (double)WM_DEG && hi_max < 18.0 * (double)WM_DEG);
+        printf("     two joints: stance flexion %.2f deg (%d stances), swing %.2f deg (%d), sigma %.2f..%.2f deg\n",
+               (double)res_a.prosthetic_stance_flexion / (double)WM_DEG, ns,
+               (double)res_a.prosthetic_swing_flexion / (double)WM_DEG, nk, lo_min / (double)WM_DEG,
+               hi_max / (double)WM_DEG);
+    } else {
+        printf("     data/amputee_params.txt not readable here: the walk runs on the host builds\n");
+    }
+    v = amputee();
+    if (walker_params_read("data/amputee_switch_params.txt", &v) > 0) {
+        CHECK_EQ_INT(v.knee_kind, WM_WALKER_KNEE_3R60_SWITCH);
+        CHECK_EQ_INT(v.body.stance_joint, 0);
+        CHECK_EQ_INT(wm_walker_run(&v, NULL, WM_R(4.0), &work_a, &res_a, NULL, NULL), WM_OK);
+        CHECK(res_a.prosthetic_stances >= 1);
+        CHECK_NEAR(res_a.prosthetic_stance_flexion, 0.0, 0.0);
+        CHECK((double)res_a.prosthetic_swing_flexion > 0.0);
+    }
+#endif
+}
+
 static void test_walkmech_walker(void)
 {
     static wm_walker_t w, v;
@@ -924,6 +1029,7 @@ int main(void)
     test_cmg();
     test_standing();
     test_walk_books();
+    test_two_joint_amputee();
     test_walkmech_walker();
     test_obstacle();
     return CHECK_DONE();

@@ -5,7 +5,7 @@
    data/walker_params.txt for argv[1] s; with --published after it, Geyer's model, printing the
    walked time and speed (tests/run.sh runs that in the float build), with --walked the shipped
    file's walked time and speed, with --walkmech those of data/amputee_walkmech_params.txt on the
-   WalkMECH amputee. */
+   WalkMECH amputee, with --amputee FILE those of an amputee's set FILE. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +32,13 @@ int main(int argc, char **argv)
         (void)wm_walker_amputee(&w);
         (void)wm_walker_use_walkmech(&w, &leg);
         if (walker_params_read("data/amputee_walkmech_params.txt", &w) < 0) return 1;
+        (void)wm_walker_run(&w, NULL, (wm_real)seconds, &work, &result, NULL, NULL);
+        printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
+        return result.status != WM_OK;
+    }
+    if (argc > 3 && !strcmp(argv[2], "--amputee")) { /* an amputee's set, the file argv[3] */
+        (void)wm_walker_amputee(&w);
+        if (walker_params_read(argv[3], &w) < 0) return 1;
         (void)wm_walker_run(&w, NULL, (wm_real)seconds, &work, &result, NULL, NULL);
         printf("walked_s = %.3f s\nspeed = %.4f m/s\n", (double)result.t_end, (double)result.speed);
         return result.status != WM_OK;
