@@ -126,7 +126,8 @@ def main():
               "  (%d evaluations in %.0f s) on the trip scan of data/amputee_cmg_params.txt's walker;\n"
               "the scan's mean eq 3 with Delta H (wm_walker_fall_cost): %.6g (printed gains %.6g),\n"
               "recovered %d of %d trips (printed gains %d); read by reflex_walker --fall-gains"
-              % (datetime.date.today().isoformat(), args.trip, args.seed, args.sigma, res.generations,
+              % (datetime.date.today().isoformat(), args.trip,
+                 "" if args.gamma0 is None else " --gamma0 %g" % args.gamma0, args.seed, args.sigma, res.generations,
                  args.pop, res.evaluations, wall, found[0], start[0], int(found[1]), int(found[2]),
                  int(start[1])))
     optimize.write_parameters(args.out, [g[0] for g in GAINS], best, header)
