@@ -492,15 +492,15 @@ if want reproducible; then
     # measured 2026-12-25): its walk, the stance and swing flexion beside Blumentritt et al.'s
     # 15 deg, the asymmetries beside Timmers's, the forces and lean it has; and its rough terrains
     example_numbers reflex_walker_amputee "./build/examples/reflex_walker --amputee" \
-        walked_s=20.000 speed=1.2015:0.0005 cost_eq3=5.58149 \
-        prosthetic_stance_flexion_deg=15.46:0.05 prosthetic_swing_flexion_deg=86.37:0.1 \
-        asi_stance_s=-13.2383:0.01 asi_swing_s=16.8251:0.01 asi_double_stance_s=19.2751:0.01 \
-        asi_step_time_s=-17.9840:0.01 asi_step_length_m=29.6673:0.01 asi_braking_impulse=104.7822:0.01 \
-        asi_propelling_impulse=-72.1463:0.01 asi_vertical_impulse=-15.6537:0.01 \
-        stride_peak_grf_bw=7.901:0.01 stance_peak_grf_bw=4.693:0.01 peak_grf_bw=82.024:0.01 \
-        trunk_lean_mean_deg=13.24:0.05 swing_knee_peak_flexion_deg=79.77:0.1 \
+        walked_s=20.000 speed=1.2158:0.0005 cost_eq3=7.05279 \
+        prosthetic_stance_flexion_deg=13.36:0.05 prosthetic_swing_flexion_deg=82.51:0.1 \
+        asi_stance_s=-10.2275:0.01 asi_swing_s=14.0877:0.01 asi_double_stance_s=14.4813:0.01 \
+        asi_step_time_s=-13.9380:0.01 asi_step_length_m=27.7915:0.01 asi_braking_impulse=108.8339:0.01 \
+        asi_propelling_impulse=-68.9624:0.01 asi_vertical_impulse=-10.3067:0.01 \
+        stride_peak_grf_bw=7.039:0.01 stance_peak_grf_bw=4.396:0.01 peak_grf_bw=7.039:0.01 \
+        trunk_lean_mean_deg=14.34:0.05 swing_knee_peak_flexion_deg=78.41:0.1 \
         prosthetic_shank_foot_omega=4.539:0.001
-    for case in "1 6.43285" "2 6.03219" "3 6.41503"; do
+    for case in "1 6.75659" "2 7.48097" "3 6.69675"; do
         set -- $case
         example_numbers "reflex_walker_amputee_terrain$1" "./build/examples/reflex_walker --amputee --terrain $1" \
             walked_s=20.000 cost_eq3=$2
@@ -568,9 +568,9 @@ if want reproducible; then
         # the WalkMECH amputee's shipped set: it falls (README: on the edge of its basin), at
         # 8.56 s (measured 8.562 s, 1.1850 m/s; double walks 20 s at 1.2008)
         float_walk data/amputee_walkmech_params.txt --walkmech 8.5 8.62 1.175 1.195 "falls as measured"
-        # the amputee on both of the 3R60's joints: it falls, at 6.45 s (measured 6.453 s,
-        # 1.3002 m/s; double walks 20 s at 1.2015)
-        float_walk data/amputee_params.txt "--amputee data/amputee_params.txt" 6.40 6.50 1.29 1.31 "falls as measured"
+        # the amputee on both of the 3R60's joints (its search's cost the mean of the run in
+        # double and in float): 20 s, its speed within 0.01 m/s of 1.2069 (double: 1.2158)
+        float_walk data/amputee_params.txt "--amputee data/amputee_params.txt" 20 1e9 1.197 1.217 "walks 20 s"
     else
         echo "walker in float: FAILED (tests/walker_digest.c does not build with -DWM_FLOAT)"
         total_fail=$((total_fail + 1))

@@ -409,9 +409,8 @@ static void test_ros2(void)
     CHECK(rms_deg < TOL(0.5, 1.0));
 }
 
-#ifndef WM_FLOAT /* the two-joint amputee's set walks in double only (test_two_joint_amputee) */
 /* The prosthetic knee's stance flexion sigma and whole flexion at the observer's 1 kHz, for
-   the two-joint amputee's books to be counted again. */
+   the two-joint amputee's books to be counted again (test_two_joint_amputee). */
 #define TRACE_MAX 8192
 typedef struct knee_trace {
     int n;
@@ -429,7 +428,6 @@ static void knee_observer(void *ctx, wm_real t, const wm_real *y, const wm_biped
     k->sigma[k->n] = (double)o->stance;
     k->knee[k->n++] = (double)o->joint[1];
 }
-#endif
 
 static void test_amputee(void)
 {
@@ -771,19 +769,16 @@ static void test_walk_books(void)
    has it relative to the knee, its rest length on the walker's segments), the checks, C2's pull
    and the slider's rate by hand at a state, the device's trigger on the prosthetic foot, and a
    run that stays finite with the slider on its rail. */
-/* The amputee on both of the 3R60's joints (data/amputee_params.txt, a search's set in double):
-   its books' stance and swing flexion of the prosthetic knee counted again from the observer's
-   1 kHz trace over the stances and swings the run's own events bound (those that end after
-   the fourth touchdown, as the books take them); sigma within its stops' reach; and on the
-   one-joint switch (data/amputee_switch_params.txt) no stance flexion at all. */
+/* The amputee on both of the 3R60's joints (data/amputee_params.txt, searched in both
+   precisions): its books' stance and swing flexion of the prosthetic knee counted again from
+   the observer's 1 kHz trace over the stances and swings the run's own events bound (those
+   that end after the fourth touchdown, as the books take them); sigma within its stops'
+   reach; and on the one-joint switch (data/amputee_switch_params.txt) no stance flexion at
+   all. Host builds (the emulated Cortex-M4F cannot read the files). */
 static void test_two_joint_amputee(void)
 {
     static wm_walker_t v;
     SECTION("walker amputee on both of the 3R60's joints: its books counted again");
-#ifdef WM_FLOAT
-    (void)v;
-    printf("     data/amputee_params.txt: a double search's set (it falls in float at 6.5 s: README), not walked here\n");
-#else
     v = amputee();
     if (walker_params_read("data/amputee_params.txt", &v) > 0) {
         double t4 = 1e9, sum_s = 0.0, sum_k = 0.0, lo_min = 1e9, hi_max = -1e9;
@@ -842,6 +837,7 @@ static void test_two_joint_amputee(void)
     } else {
         printf("     data/amputee_params.txt not readable here: the walk runs on the host builds\n");
     }
+#ifndef WM_FLOAT /* the one-joint set falls in float at 3.4 s (README), within its first strides */
     v = amputee();
     if (walker_params_read("data/amputee_switch_params.txt", &v) > 0) {
         CHECK_EQ_INT(v.knee_kind, WM_WALKER_KNEE_3R60_SWITCH);
