@@ -488,7 +488,7 @@ if want reproducible; then
             asi_step_length_m=$7:0.01 asi_braking_impulse=$8:0.01 asi_propelling_impulse=$9:0.01 \
             asi_vertical_impulse=${10}:0.01 prosthetic_shank_foot_omega=${11}:0.001 intact_shank_foot_omega=5.059:0.001
     done
-    # the amputee on both of the 3R60's joints (README "The amputee on the 3R60's two joints";
+    # the amputee on both of the 3R60's joints (README "The transfemoral amputee";
     # measured 2026-12-25): its walk, the stance and swing flexion beside Blumentritt et al.'s
     # 15 deg, the asymmetries beside Timmers's, the forces and lean it has; and its rough terrains
     example_numbers reflex_walker_amputee "./build/examples/reflex_walker --amputee" \
