@@ -441,6 +441,35 @@ static void test_amputee(void)
     CHECK_EQ_INT(n, 3); /* HAM, GLU, HFL on the residual hip */
     CHECK(w.present[0][WM_REFLEX_HFL] && !w.present[0][WM_REFLEX_VAS]);
     CHECK_NEAR(w.muscle[0][WM_REFLEX_GLU].f_max, 900.0, 0.0); /* Timmers Table C-3 */
+    /* the 3R60's two joints and its one-joint switch: the option, the stance joint they set,
+       the knee kinds that admit a stance joint and the switch's refusals */
+    CHECK_EQ_INT(w.knee_kind, WM_WALKER_KNEE_3R60);
+    CHECK_EQ_INT(w.body.stance_joint, 1);
+    CHECK_NEAR(wm_walker_option_get(&w, 9), 0.0, 0.0);
+    CHECK(!strcmp(wm_walker_option_name(9), "ebs_switch"));
+    CHECK_NEAR(wm_walker_option_get(&w, WM_WALKER_OPTIONS), 0.0, 0.0);
+    v = w;
+    CHECK_EQ_INT(wm_walker_3r60_switch(&v, 1), WM_OK);
+    CHECK_EQ_INT(v.knee_kind, WM_WALKER_KNEE_3R60_SWITCH);
+    CHECK_EQ_INT(v.body.stance_joint, 0);
+    CHECK_NEAR(v.body.shank[0].distal.x, 0.0, 0.0); /* the pylon straight under the one joint */
+    CHECK_NEAR(wm_walker_option_get(&v, 9), 1.0, 0.0);
+    CHECK_EQ_INT(wm_walker_check(&v), WM_OK);
+    v.body.stance_joint = 1; /* a stance joint beside the one-joint switch */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    CHECK_EQ_INT(wm_walker_3r60_switch(&v, 0), WM_OK);
+    CHECK_NEAR(v.body.shank[0].distal.x, 0.04, TOL(1e-15, 1e-7)); /* WM_WALKER_KNEE_BEHIND again */
+    v.body.stance_joint = 0; /* the two-joint 3R60 without its stance joint */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_EDOMAIN);
+    v = w;
+    v.knee_kind = WM_WALKER_KNEE_INTERFACE; /* the 3R60 as a user's knee: a stance joint allowed */
+    CHECK_EQ_INT(wm_walker_check(&v), WM_OK);
+    CHECK_EQ_INT(wm_walker_3r60_switch(&v, 1), WM_EDOMAIN); /* no switch on a knee of the interface */
+    v.body.stance_joint = 0;
+    CHECK_EQ_INT(wm_walker_check(&v), WM_OK);
+    v.knee = wm_knee_default(WM_KNEE_SPRING);
+    CHECK_EQ_INT(wm_walker_3r60_switch(&v, 0), WM_EDOMAIN); /* no 3R60 */
+    CHECK_EQ_INT(wm_walker_3r60_switch(NULL, 0), WM_EINVAL);
     /* the prosthetic hip's own gains: p_kp moves the right leg's, not the left's */
     CHECK_EQ_INT(wm_walker_param_set_named(&w, "p_kp", WM_R(3.0)), 1);
     CHECK_NEAR(w.reflex[0].kp, 3.0, 0.0);
